@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project builds with, skipping those already installed.
+# Debian's archive is the only source: no downloads from anywhere else.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libeigen3-dev            # sph/ (dense/sparse linear algebra)
+  libdeal.ii-dev           # reference_fem/ (brings OpenMPI and the OpenMPI build of HDF5)
+  libsundials-dev          # reference_fem/ startup flows (CVODE/ARKode)
+  libhdf5-openmpi-dev      # results.h5: the same HDF5 build deal.II links (architecture.md)
+  libvtk9-dev              # particle snapshots (.vtp/.pvd)
+  libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev       # summary.json
+  python3-h5py python3-matplotlib python3-numpy   # postprocess/ plots
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" != "install ok installed" ]; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-dependencies: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null; then as_root=(sudo); else
+    echo "install-dependencies: missing packages (${missing[*]}) and not root; run as root" >&2
+    exit 1
+  fi
+fi
+echo "install-dependencies: installing ${missing[*]}"
+"${as_root[@]}" apt-get update -q
+DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

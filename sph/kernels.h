@@ -1,0 +1,114 @@
+// Smoothing kernels in 2D (physics.md section 1). Each kernel is a small value type built from the
+// smoothing length h; the step loop is instantiated per kernel so that value() and derivative()
+// inline into the pair loops.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+namespace sph {
+
+enum class KernelType { cubic_spline, quintic_spline, wendland_c2 };
+
+std::string to_string(KernelType);
+// Throws std::invalid_argument naming the allowed values.
+KernelType kernel_type_from_string(const std::string&);
+
+// Cubic B-spline, thesis eq. 3.39 (Monaghan & Lattanzio 1985), support 2h. The thesis writes it as
+// 15 / (7 pi h^2) (2/3 - q^2 + q^3/2); this is the same kernel as 10 / (7 pi h^2) (1 - 3/2 q^2 + 3/4 q^3).
+struct CubicSpline {
+  static constexpr double support_factor = 2.0;
+  explicit CubicSpline(double h)
+      : h(h), inv_h(1.0 / h), alpha(10.0 / (7.0 * M_PI * h * h)) {}
+
+  double radius() const { return support_factor * h; }
+
+  double value(double r) const {
+    const double q = r * inv_h;
+    if (q < 1.0) return alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) {
+      const double s = 2.0 - q;
+      return alpha * 0.25 * s * s * s;
+    }
+    return 0.0;
+  }
+  // dW/dr.
+  double derivative(double r) const {
+    const double q = r * inv_h;
+    if (q < 1.0) return alpha * inv_h * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) {
+      const double s = 2.0 - q;
+      return -alpha * inv_h * 0.75 * s * s;
+    }
+    return 0.0;
+  }
+
+  double h, inv_h, alpha;
+};
+
+// Quintic spline (Morris, Fox & Zhu 1997), thesis eq. 3.40: alpha = 7 / (478 pi h^2),
+// support 3h.
+struct QuinticSpline {
+  static constexpr double support_factor = 3.0;
+  explicit QuinticSpline(double h)
+      : h(h), inv_h(1.0 / h), alpha(7.0 / (478.0 * M_PI * h * h)) {}
+
+  double radius() const { return support_factor * h; }
+
+  double value(double r) const {
+    const double q = r * inv_h;
+    if (q >= 3.0) return 0.0;
+    const double s3 = 3.0 - q, s2 = 2.0 - q, s1 = 1.0 - q;
+    double w = pow5(s3);
+    if (q < 2.0) w -= 6.0 * pow5(s2);
+    if (q < 1.0) w += 15.0 * pow5(s1);
+    return alpha * w;
+  }
+  double derivative(double r) const {
+    const double q = r * inv_h;
+    if (q >= 3.0) return 0.0;
+    const double s3 = 3.0 - q, s2 = 2.0 - q, s1 = 1.0 - q;
+    double dw = -5.0 * pow4(s3);
+    if (q < 2.0) dw += 30.0 * pow4(s2);
+    if (q < 1.0) dw -= 75.0 * pow4(s1);
+    return alpha * inv_h * dw;
+  }
+
+  double h, inv_h, alpha;
+
+ private:
+  static double pow4(double s) { const double s2 = s * s; return s2 * s2; }
+  static double pow5(double s) { return pow4(s) * s; }
+};
+
+// Wendland C2 (Wendland 1995; Dehnen & Aly 2012 for its immunity to the pairing instability):
+// W = alpha (1 - q/2)^4 (1 + 2q), alpha = 7 / (4 pi h^2), support 2h.
+struct WendlandC2 {
+  static constexpr double support_factor = 2.0;
+  explicit WendlandC2(double h)
+      : h(h), inv_h(1.0 / h), alpha(7.0 / (4.0 * M_PI * h * h)) {}
+
+  double radius() const { return support_factor * h; }
+
+  double value(double r) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    const double s2 = s * s;
+    return alpha * s2 * s2 * (1.0 + 2.0 * q);
+  }
+  // d/dq [(1 - q/2)^4 (1 + 2q)] = -5 q (1 - q/2)^3.
+  double derivative(double r) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    return -5.0 * alpha * inv_h * q * s * s * s;
+  }
+
+  double h, inv_h, alpha;
+};
+
+// Support radius (kappa h) of a kernel type, for scene set-up and input checks.
+double support_factor(KernelType);
+
+}  // namespace sph

@@ -1,0 +1,58 @@
+// Verlet neighbour list (Verlet 1967; the standard of molecular dynamics, used in SPH by e.g.
+// Dominguez et al. 2011): the neighbours of each particle within the support radius plus a skin,
+// found with the cell-linked list and kept until some particle has moved more than half the skin.
+// At micro scale particles move a tiny fraction of a spacing per step, so one search serves many
+// steps; every pass of a step then walks a short contiguous list.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cell_list.h"
+
+namespace sph {
+
+class NeighbourList {
+ public:
+  // skin: extra search distance (m), reduced if the period cannot hold 2 (support + skin).
+  NeighbourList(const Domain& domain, double support_radius, double skin);
+
+  // True when some particle moved more than skin / 2 since the last build (or there was none).
+  bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
+  // Bins the particles into cells; the cell order is what a reorder by cell uses.
+  void bin(const std::vector<double>& x, const std::vector<double>& y) { cells_.build(x, y); }
+  const std::vector<std::uint32_t>& cell_order() const { return cells_.sorted_indices(); }
+  // Builds the lists from the current binning (bin() first, with the same positions).
+  void build(const std::vector<double>& x, const std::vector<double>& y);
+
+  // Calls f(j, dx, dy, r2) for every j != i within the support radius, (dx, dy) = x_i - x_j
+  // (minimum image).
+  template <class F>
+  void for_each_neighbour(std::size_t i, const std::vector<double>& x, const std::vector<double>& y,
+                          F&& f) const {
+    const double xi = x[i], yi = y[i];
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      const std::uint32_t j = neighbours_[k];
+      const double dx = domain_.minimum_image_dx(xi - x[j]);
+      const double dy = domain_.minimum_image_dy(yi - y[j]);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 < radius2_) f(j, dx, dy, r2);
+    }
+  }
+
+  double skin() const { return skin_; }
+  std::uint64_t builds() const { return builds_; }
+  const CellList& cells() const { return cells_; }
+
+ private:
+  static double fitting_skin(const Domain& domain, double support_radius, double skin);
+
+  Domain domain_;
+  double radius_, radius2_, skin_;
+  CellList cells_;
+  std::vector<std::uint32_t> start_, neighbours_, count_;
+  std::vector<double> x_built_, y_built_;
+  std::uint64_t builds_ = 0;
+};
+
+}  // namespace sph

@@ -1,0 +1,50 @@
+// The particle state as a structure of arrays (architecture.md, "The SPH core, shaped for speed").
+// Every per-particle quantity is one contiguous array; a particle is an index. Particles are
+// reordered by cell from time to time, so `id` is what identifies a particle across snapshots.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+// The VTK `kind` array carries these values (architecture.md, contracts).
+enum class Kind : std::uint8_t { fluid = 0, wall = 1, membrane = 2, cytoplasm = 3 };
+
+struct Particles {
+  // Position (m), velocity (m/s), acceleration (m/s^2).
+  std::vector<double> x, y, vx, vy, ax, ay;
+  // Density (kg/m^3, 2D mass per area), its rate (continuity form), pressure (Pa per unit depth:
+  // N/m^2 with the 2D mass per unit depth), mass per unit depth (kg/m), dynamic viscosity (Pa s).
+  std::vector<double> rho, drho, p, m, mu;
+  // XSPH velocity correction (Monaghan 1989, thesis eq. 3.52), m/s.
+  std::vector<double> xsph_vx, xsph_vy;
+  // Wall particles: the wall's own velocity is vx, vy. wall_nx, wall_ny is the unit normal of the
+  // wall line pointing into the fluid, wall_depth the distance of the particle behind the wall
+  // line (m, > 0): what the Morris 1997 extrapolation needs for walls of any shape.
+  std::vector<double> wall_nx, wall_ny, wall_depth;
+  // Wall particles, Adami 2012 model: the velocity used in the viscous term (2 v_wall - v~).
+  std::vector<double> ghost_vx, ghost_vy;
+  // Strain-rate viscosity form: the deviatoric strain rate (1/s), xx, xy, yy.
+  std::vector<double> strain_xx, strain_xy, strain_yy;
+  std::vector<Kind> kind;
+  std::vector<std::int64_t> id;
+
+  std::size_t size() const { return x.size(); }
+
+  // Appends a particle at rest with the wall fields zeroed; returns its index.
+  std::size_t add(Kind kind, double x, double y, double mass, double density, double viscosity);
+  // Reorders every array so that new index k holds the particle that was at order[k]. The scratch
+  // arrays keep their capacity between calls, so a reorder inside the time loop allocates nothing.
+  struct Scratch {
+    std::vector<double> real;
+    std::vector<Kind> kind;
+    std::vector<std::int64_t> id;
+  };
+  void permute(const std::vector<std::uint32_t>& order, Scratch& scratch);
+  std::size_t count(Kind kind) const;
+};
+
+inline bool is_wall(Kind k) { return k == Kind::wall; }
+
+}  // namespace sph

@@ -1,0 +1,108 @@
+// The physics of one run, chosen once (architecture.md): every option of physics.md section 1 is
+// a field here, and Simulation instantiates its step loop for the kernel, viscosity form and wall
+// model chosen, so that a run pays nothing for the options it does not use.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "kernels.h"
+
+namespace sph {
+
+// Continuity / density (physics.md section 1).
+enum class DensityForm {
+  summation,             // thesis eq. 3.42: rho_i = sum_j m_j W_ij
+  number_density,        // Hu & Adams 2006: rho_i = m_i sum_j W_ij
+  normalised_summation,  // thesis eq. 3.43: sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij
+  continuity             // thesis eq. 3.45: d rho_i / dt = sum_j m_j v_ij . grad_i W_ij
+};
+
+enum class ViscosityForm {
+  morris,      // Morris, Fox & Zhu 1997
+  strain_rate  // thesis eq. 3.48-3.50 (Liu & Liu): divergence of mu times the strain rate
+};
+
+enum class WallModel {
+  dummy,   // wall particles take part in the sums as they are (thesis' coupled boundary)
+  morris,  // Morris 1997: wall velocity extrapolated through the wall line for the viscous term
+  adami    // Adami, Hu & Adams 2012: pressure and velocity extrapolated from the fluid
+};
+
+enum class EquationOfState {
+  absolute,  // p = c^2 rho (thesis eq. 3.51, Morris 1997)
+  relative   // p = c^2 (rho - rho0) + p_b
+};
+
+std::string to_string(DensityForm);
+std::string to_string(ViscosityForm);
+std::string to_string(WallModel);
+std::string to_string(EquationOfState);
+// Each throws std::invalid_argument whose message lists the allowed names.
+DensityForm density_form_from_string(const std::string&);
+ViscosityForm viscosity_form_from_string(const std::string&);
+WallModel wall_model_from_string(const std::string&);
+EquationOfState equation_of_state_from_string(const std::string&);
+
+// F(t) = F0 (1 + amplitude sin(angular_frequency t)), m/s^2, on fluid particles only.
+struct BodyForce {
+  double x = 0.0, y = 0.0;
+  double amplitude = 0.0;
+  double angular_frequency = 0.0;
+
+  double factor(double t) const {
+    return amplitude == 0.0 ? 1.0 : 1.0 + amplitude * std::sin(angular_frequency * t);
+  }
+  double magnitude_bound() const { return std::hypot(x, y) * (1.0 + std::abs(amplitude)); }
+};
+
+struct Physics {
+  KernelType kernel = KernelType::quintic_spline;
+  double smoothing_length = 0.0;  // h, m
+  DensityForm density = DensityForm::summation;
+  ViscosityForm viscosity = ViscosityForm::morris;
+  WallModel wall_model = WallModel::morris;
+  EquationOfState equation_of_state = EquationOfState::absolute;
+
+  double sound_speed = 0.0;          // c, m/s
+  double reference_density = 0.0;    // rho0, kg/m^3
+  double background_pressure = 0.0;  // p_b, relative equation of state only, Pa
+  // eta^2 / h^2 in the Morris viscous term's denominator (r^2 + eta^2). Morris 1997 used 0.01;
+  // on a lattice that scales the viscous term by a constant 0.99 (quintic), an error that no
+  // resolution removes (README, "What the verification found"). It only guards r -> 0.
+  double viscous_regularisation = 1e-4;
+  // Bound on the Morris extrapolation factor beta = min(beta_max, 1 + d_B / d_A). Morris 1997 used
+  // 1.5, which cuts the linear extrapolation short for every wall row but the first and lets the
+  // wall slip by O(dx); 10 keeps it exact for fluid particles at least dx/2 from the wall line.
+  double morris_beta_max = 10.0;
+  double xsph_epsilon = 0.0;  // XSPH off when 0
+  BodyForce body_force;
+
+  // Time step: dt = time_step_factor * (the smallest bound of TimeStepBounds); a forced time step
+  // (> 0) is used as it is, and is refused if it exceeds the bound.
+  double time_step_factor = 1.0;
+  double forced_time_step = 0.0;
+
+  // Run-time stability checks (exit code 3 in the driver): the largest allowed speed (m/s) and
+  // relative density deviation |rho / rho0 - 1| of any fluid particle.
+  double speed_limit = 0.0;  // 0: 0.5 * sound_speed
+  double density_deviation_limit = 0.1;
+
+  // Neighbour search: the Verlet skin as a fraction of the support radius, and the number of
+  // searches between reorders of the particles by cell (memory locality; 0 never).
+  double neighbour_skin = 0.1;
+  int reorder_interval = 4;
+};
+
+// Morris 1997 time-step bounds (physics.md section 1), each in s.
+struct TimeStepBounds {
+  double acoustic;      // 0.25 h / c
+  double viscous;       // 0.125 h^2 / nu_max
+  double acceleration;  // 0.25 sqrt(h / |a|_max)
+  double smallest() const { return std::min(acoustic, std::min(viscous, acceleration)); }
+};
+
+TimeStepBounds time_step_bounds(double smoothing_length, double sound_speed,
+                                double max_kinematic_viscosity, double max_acceleration);
+
+}  // namespace sph

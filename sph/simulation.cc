@@ -1,0 +1,464 @@
+#include "simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sph {
+
+namespace {
+
+void require_positive(const char* name, double value) {
+  if (!(value > 0.0)) {
+    std::ostringstream message;
+    message << name << " = " << value << " is not allowed; it must be > 0";
+    throw std::invalid_argument(message.str());
+  }
+}
+
+double checked_support_radius(const Physics& physics) {
+  require_positive("smoothing_length", physics.smoothing_length);
+  return support_factor(physics.kernel) * physics.smoothing_length;
+}
+
+// The velocity difference v_ij = v_i - v_j a pair sees in the viscous term, with the wall model's
+// velocity for a wall particle (physics.md section 1, "Walls").
+template <WallModel wall>
+inline void viscous_velocity_difference(const Particles& p, std::size_t i, std::size_t j, double dx,
+                                        double dy, double beta_max, double& vx, double& vy) {
+  const bool wall_i = is_wall(p.kind[i]), wall_j = is_wall(p.kind[j]);
+  if (wall == WallModel::dummy || wall_i == wall_j) {
+    vx = p.vx[i] - p.vx[j];
+    vy = p.vy[i] - p.vy[j];
+    return;
+  }
+  if constexpr (wall == WallModel::morris) {
+    // Morris 1997 (section 3.2): v_A - v_B = beta (v_A - v_w), beta = min(beta_max, 1 + d_B / d_A),
+    // d_B the depth of wall particle B behind the wall line, d_A the distance of fluid particle A
+    // in front of it (measured along B's normal).
+    const std::size_t a = wall_i ? j : i, b = wall_i ? i : j;
+    const double sign = wall_i ? -1.0 : 1.0;  // (dx, dy) = x_i - x_j; x_A - x_B = sign (dx, dy)
+    const double d_b = p.wall_depth[b];
+    const double d_a = sign * (dx * p.wall_nx[b] + dy * p.wall_ny[b]) - d_b;
+    const double beta = d_a > 0.0 ? std::min(beta_max, 1.0 + d_b / d_a) : beta_max;
+    vx = sign * beta * (p.vx[a] - p.vx[b]);
+    vy = sign * beta * (p.vy[a] - p.vy[b]);
+  } else {
+    // Adami, Hu & Adams 2012 (section 2.3): the wall particle carries 2 v_wall - v~ (ghost_v).
+    if (wall_j) {
+      vx = p.vx[i] - p.ghost_vx[j];
+      vy = p.vy[i] - p.ghost_vy[j];
+    } else {
+      vx = p.ghost_vx[i] - p.vx[j];
+      vy = p.ghost_vy[i] - p.vy[j];
+    }
+  }
+}
+
+}  // namespace
+
+Simulation::Simulation(Particles particles, const Physics& physics, const Domain& domain)
+    : particles_(std::move(particles)),
+      physics_(physics),
+      domain_(domain),
+      neighbours_(domain, checked_support_radius(physics), physics.neighbour_skin * checked_support_radius(physics)) {
+  require_positive("sound_speed", physics.sound_speed);
+  require_positive("reference_density", physics.reference_density);
+  if (physics.xsph_epsilon < 0.0 || physics.xsph_epsilon > 1.0) {
+    std::ostringstream message;
+    message << "xsph_epsilon = " << physics.xsph_epsilon << " is not allowed; allowed: 0 <= eps <= 1";
+    throw std::invalid_argument(message.str());
+  }
+  require_positive("time_step_factor", physics.time_step_factor);
+  if (physics_.speed_limit <= 0.0) physics_.speed_limit = 0.5 * physics.sound_speed;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (is_wall(particles_.kind[i])) continue;
+    max_kinematic_viscosity_ = std::max(max_kinematic_viscosity_, particles_.mu[i] / particles_.rho[i]);
+    particles_.x[i] = domain_.wrap_x(particles_.x[i]);
+    particles_.y[i] = domain_.wrap_y(particles_.y[i]);
+  }
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    particles_.ghost_vx[i] = particles_.vx[i];
+    particles_.ghost_vy[i] = particles_.vy[i];
+  }
+  choose_step_functions();
+  update_neighbours();
+  (this->*rates_function_)(0.0);
+  if (physics.forced_time_step > 0.0) {
+    const double bound = time_step_bounds_now().smallest();
+    if (physics.forced_time_step > bound) {
+      std::ostringstream message;
+      message << "time_step = " << physics.forced_time_step
+              << " s is above the stability bound; allowed: <= " << bound
+              << " s (Morris 1997: 0.25 h/c, 0.125 h^2/nu, 0.25 sqrt(h/|a|))";
+      throw std::invalid_argument(message.str());
+    }
+  }
+}
+
+// The table of supported combinations: every kernel with every viscosity form and wall model.
+void Simulation::choose_step_functions() {
+  auto choose_wall = [this](auto kernel_tag, auto viscosity_tag) {
+    using Kernel = decltype(kernel_tag);
+    constexpr ViscosityForm viscosity = decltype(viscosity_tag)::value;
+    switch (physics_.wall_model) {
+      case WallModel::dummy:
+        step_function_ = &Simulation::step<Kernel, viscosity, WallModel::dummy>;
+        rates_function_ = &Simulation::compute_rates<Kernel, viscosity, WallModel::dummy>;
+        break;
+      case WallModel::morris:
+        step_function_ = &Simulation::step<Kernel, viscosity, WallModel::morris>;
+        rates_function_ = &Simulation::compute_rates<Kernel, viscosity, WallModel::morris>;
+        break;
+      case WallModel::adami:
+        step_function_ = &Simulation::step<Kernel, viscosity, WallModel::adami>;
+        rates_function_ = &Simulation::compute_rates<Kernel, viscosity, WallModel::adami>;
+        break;
+    }
+  };
+  auto choose_viscosity = [&](auto kernel_tag) {
+    if (physics_.viscosity == ViscosityForm::morris)
+      choose_wall(kernel_tag, std::integral_constant<ViscosityForm, ViscosityForm::morris>{});
+    else
+      choose_wall(kernel_tag, std::integral_constant<ViscosityForm, ViscosityForm::strain_rate>{});
+  };
+  const double h = physics_.smoothing_length;
+  switch (physics_.kernel) {
+    case KernelType::cubic_spline: choose_viscosity(CubicSpline(h)); break;
+    case KernelType::quintic_spline: choose_viscosity(QuinticSpline(h)); break;
+    case KernelType::wendland_c2: choose_viscosity(WendlandC2(h)); break;
+  }
+}
+
+TimeStepBounds Simulation::time_step_bounds_now() const {
+  return time_step_bounds(physics_.smoothing_length, physics_.sound_speed, max_kinematic_viscosity_,
+                          max_acceleration_);
+}
+
+double Simulation::next_time_step() const {
+  if (physics_.forced_time_step > 0.0) return physics_.forced_time_step;
+  return physics_.time_step_factor * time_step_bounds_now().smallest();
+}
+
+void Simulation::advance_to(double t_end, const std::function<void(const Simulation&)>& after_step) {
+  while (time_ < t_end) {
+    double dt = next_time_step();
+    // Land exactly on t_end; avoid a sliver of a last step by splitting the remainder in two.
+    const double remaining = t_end - time_;
+    if (remaining <= dt * (1.0 + 1e-12)) dt = remaining;
+    else if (remaining < 2.0 * dt) dt = 0.5 * remaining;
+    (this->*step_function_)(dt);
+    time_ = remaining == dt ? t_end : time_ + dt;
+    ++steps_;
+    check_stability();
+    if (after_step) after_step(*this);
+  }
+}
+
+template <class Kernel, ViscosityForm viscosity, WallModel wall>
+void Simulation::step(double dt) {
+  kick(0.5 * dt);
+  drift(dt);
+  update_neighbours();
+  rates_time_ = time_ + dt;
+  compute_rates<Kernel, viscosity, wall>(dt);
+  kick(0.5 * dt);
+}
+
+template <class Kernel, ViscosityForm viscosity, WallModel wall>
+void Simulation::compute_rates(double dt) {
+  density_pass<Kernel>(dt);
+  equation_of_state();
+  if constexpr (wall == WallModel::adami) adami_wall_states<Kernel>();
+  if constexpr (viscosity == ViscosityForm::strain_rate) strain_rate_pass<Kernel, wall>();
+  momentum_pass<Kernel, viscosity, wall>();
+}
+
+void Simulation::kick(double half_dt) {
+  Particles& p = particles_;
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_wall(p.kind[i])) continue;
+    p.vx[i] += half_dt * p.ax[i];
+    p.vy[i] += half_dt * p.ay[i];
+  }
+}
+
+void Simulation::drift(double dt) {
+  Particles& p = particles_;
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    // XSPH (thesis eq. 3.52): dx/dt = v + dv_XSPH; walls move with their own velocity.
+    p.x[i] = domain_.wrap_x(p.x[i] + dt * (p.vx[i] + p.xsph_vx[i]));
+    p.y[i] = domain_.wrap_y(p.y[i] + dt * (p.vy[i] + p.xsph_vy[i]));
+  }
+}
+
+// A new neighbour search only when some particle has moved half the skin; every few searches
+// the particles are also reordered by cell, so that neighbours are near in memory.
+void Simulation::update_neighbours() {
+  if (!neighbours_.needs_rebuild(particles_.x, particles_.y)) return;
+  neighbours_.bin(particles_.x, particles_.y);
+  if (physics_.reorder_interval > 0 && neighbours_.builds() % physics_.reorder_interval == 0) {
+    particles_.permute(neighbours_.cell_order(), scratch_);
+    neighbours_.bin(particles_.x, particles_.y);
+  }
+  neighbours_.build(particles_.x, particles_.y);
+}
+
+// Density (physics.md section 1). Summation forms: thesis eq. 3.42 and 3.43, Hu & Adams 2006;
+// continuity, thesis eq. 3.45, integrated as rho^{n+1} = rho^n + dt (d rho/dt)(x^{n+1}, v^{n+1/2}).
+// With Adami walls the wall densities come from the wall pressure instead (adami_wall_states).
+template <class Kernel>
+void Simulation::density_pass(double dt) {
+  Particles& p = particles_;
+  const Kernel kernel(physics_.smoothing_length);
+  const double w0 = kernel.value(0.0);
+  const std::size_t n = p.size();
+  const DensityForm form = physics_.density;
+  const bool skip_walls = physics_.wall_model == WallModel::adami;
+  std::vector<double>& result = p.drho;  // new densities, or the rate for the continuity form
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (skip_walls && is_wall(p.kind[i])) continue;
+    double sum = 0.0, volume_sum = 0.0;
+    switch (form) {
+      case DensityForm::summation:
+        sum = p.m[i] * w0;
+        neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double, double, double r2) {
+          sum += p.m[j] * kernel.value(std::sqrt(r2));
+        });
+        result[i] = sum;
+        break;
+      case DensityForm::number_density:
+        sum = w0;
+        neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t, double, double, double r2) {
+          sum += kernel.value(std::sqrt(r2));
+        });
+        result[i] = p.m[i] * sum;
+        break;
+      case DensityForm::normalised_summation:
+        sum = p.m[i] * w0;
+        volume_sum = p.m[i] / p.rho[i] * w0;
+        neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double, double, double r2) {
+          const double w = kernel.value(std::sqrt(r2));
+          sum += p.m[j] * w;
+          volume_sum += p.m[j] / p.rho[j] * w;
+        });
+        result[i] = sum / volume_sum;
+        break;
+      case DensityForm::continuity:
+        neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
+          const double r = std::sqrt(r2);
+          const double f = kernel.derivative(r) / r;  // grad_i W_ij = (x_ij / r) W'(r)
+          sum += p.m[j] * ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) * f;
+        });
+        result[i] = sum;
+        break;
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (skip_walls && is_wall(p.kind[i])) continue;
+    if (form == DensityForm::continuity) p.rho[i] += dt * result[i];
+    else p.rho[i] = result[i];
+  }
+}
+
+// Equation of state (thesis eq. 3.51): p = c^2 rho, or p = c^2 (rho - rho0) + p_b.
+void Simulation::equation_of_state() {
+  Particles& p = particles_;
+  const double c2 = physics_.sound_speed * physics_.sound_speed;
+  const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
+  const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
+  const bool skip_walls = physics_.wall_model == WallModel::adami;
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (skip_walls && is_wall(p.kind[i])) continue;
+    p.p[i] = absolute ? c2 * p.rho[i] : c2 * (p.rho[i] - rho0) + pb;
+  }
+}
+
+// Adami, Hu & Adams 2012 (section 2.3): wall pressure from the Shepard-weighted fluid
+// pressure plus the body-force term, p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf] /
+// sum_f W_wf; wall density from the inverse equation of state; the wall velocity seen by the
+// viscous term 2 v_w - v~, v~ = sum_f v_f W_wf / sum_f W_wf.
+template <class Kernel>
+void Simulation::adami_wall_states() {
+  Particles& p = particles_;
+  const Kernel kernel(physics_.smoothing_length);
+  const double c2 = physics_.sound_speed * physics_.sound_speed;
+  const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
+  const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
+  const double force_factor = physics_.body_force.factor(rates_time_);
+  const double gx = physics_.body_force.x * force_factor, gy = physics_.body_force.y * force_factor;
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_wall(p.kind[i])) continue;
+    double sum_w = 0.0, sum_pw = 0.0, sum_rx = 0.0, sum_ry = 0.0, sum_vx = 0.0, sum_vy = 0.0;
+    neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
+      if (is_wall(p.kind[j])) return;
+      const double w = kernel.value(std::sqrt(r2));
+      sum_w += w;
+      sum_pw += p.p[j] * w;
+      sum_rx += p.rho[j] * dx * w;
+      sum_ry += p.rho[j] * dy * w;
+      sum_vx += p.vx[j] * w;
+      sum_vy += p.vy[j] * w;
+    });
+    if (sum_w > 0.0) {
+      // The walls move at constant velocity here, so a_w = 0.
+      p.p[i] = (sum_pw + gx * sum_rx + gy * sum_ry) / sum_w;
+      p.ghost_vx[i] = 2.0 * p.vx[i] - sum_vx / sum_w;
+      p.ghost_vy[i] = 2.0 * p.vy[i] - sum_vy / sum_w;
+    } else {
+      p.p[i] = absolute ? c2 * rho0 : pb;
+      p.ghost_vx[i] = p.vx[i];
+      p.ghost_vy[i] = p.vy[i];
+    }
+    p.rho[i] = absolute ? p.p[i] / c2 : rho0 + (p.p[i] - pb) / c2;
+  }
+}
+
+// Deviatoric strain rate (thesis eq. 3.49-3.50, Liu & Liu 2003 eq. 4.46 in 2D):
+// eps^{ab}_i = L^{ab} + L^{ba} - delta^{ab} (L^{xx} + L^{yy}), L^{ab} = sum_j (m_j / rho_j) v_ji^a
+// d W_ij / d x_i^b, with the wall model's velocities for wall neighbours.
+template <class Kernel, WallModel wall>
+void Simulation::strain_rate_pass() {
+  Particles& p = particles_;
+  const Kernel kernel(physics_.smoothing_length);
+  const double beta_max = physics_.morris_beta_max;
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double lxx = 0.0, lxy = 0.0, lyx = 0.0, lyy = 0.0;
+    neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
+      const double r = std::sqrt(r2);
+      const double f = p.m[j] / p.rho[j] * kernel.derivative(r) / r;
+      double vx, vy;
+      viscous_velocity_difference<wall>(p, i, j, dx, dy, beta_max, vx, vy);
+      // v_ji = -v_ij
+      lxx -= vx * dx * f;
+      lxy -= vx * dy * f;
+      lyx -= vy * dx * f;
+      lyy -= vy * dy * f;
+    });
+    p.strain_xx[i] = lxx - lyy;
+    p.strain_yy[i] = lyy - lxx;
+    p.strain_xy[i] = lxy + lyx;
+  }
+}
+
+// Momentum (thesis eq. 3.47; Morris 1997) for the fluid particles:
+// dv_i/dt = - sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_i W_ij + viscous_i + F(t);
+// with XSPH (thesis eq. 3.52, with v_ij: the thesis' x_ij is a typo) alongside.
+template <class Kernel, ViscosityForm viscosity, WallModel wall>
+void Simulation::momentum_pass() {
+  Particles& p = particles_;
+  const Kernel kernel(physics_.smoothing_length);
+  const double eta2 = physics_.viscous_regularisation * physics_.smoothing_length * physics_.smoothing_length;
+  const double beta_max = physics_.morris_beta_max;
+  const double xsph = physics_.xsph_epsilon;
+  const double force_factor = physics_.body_force.factor(rates_time_);
+  const double fx = physics_.body_force.x * force_factor, fy = physics_.body_force.y * force_factor;
+  const std::size_t n = p.size();
+  std::uint64_t pairs = 0;
+  double max_a2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : pairs) reduction(max : max_a2)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_wall(p.kind[i])) continue;
+    const double pi_over_rho2 = p.p[i] / (p.rho[i] * p.rho[i]);
+    double ax = 0.0, ay = 0.0, xsph_x = 0.0, xsph_y = 0.0;
+    std::uint64_t my_pairs = 0;
+    neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
+      ++my_pairs;
+      const double r = std::sqrt(r2);
+      const double dw = kernel.derivative(r);
+      const double f = dw / r;  // grad_i W_ij = (dx, dy) f
+      const double pressure = -p.m[j] * (pi_over_rho2 + p.p[j] / (p.rho[j] * p.rho[j])) * f;
+      ax += pressure * dx;
+      ay += pressure * dy;
+      if constexpr (viscosity == ViscosityForm::morris) {
+        // Morris 1997: m_j (mu_i + mu_j) x_ij . grad_i W_ij / (rho_i rho_j (r^2 + eta^2)) v_ij
+        double vx, vy;
+        viscous_velocity_difference<wall>(p, i, j, dx, dy, beta_max, vx, vy);
+        const double coefficient =
+            p.m[j] * (p.mu[i] + p.mu[j]) * r * dw / (p.rho[i] * p.rho[j] * (r2 + eta2));
+        ax += coefficient * vx;
+        ay += coefficient * vy;
+      } else {
+        // Thesis eq. 3.47-3.48: sum_j m_j (mu_i eps_i / rho_i^2 + mu_j eps_j / rho_j^2) . grad_i W_ij
+        const double si = p.mu[i] / (p.rho[i] * p.rho[i]), sj = p.mu[j] / (p.rho[j] * p.rho[j]);
+        const double sxx = si * p.strain_xx[i] + sj * p.strain_xx[j];
+        const double sxy = si * p.strain_xy[i] + sj * p.strain_xy[j];
+        const double syy = si * p.strain_yy[i] + sj * p.strain_yy[j];
+        ax += p.m[j] * (sxx * dx + sxy * dy) * f;
+        ay += p.m[j] * (sxy * dx + syy * dy) * f;
+      }
+      if (xsph > 0.0) {
+        const double w = p.m[j] / p.rho[j] * kernel.value(r);
+        xsph_x -= w * (p.vx[i] - p.vx[j]);
+        xsph_y -= w * (p.vy[i] - p.vy[j]);
+      }
+    });
+    ax += fx;
+    ay += fy;
+    p.ax[i] = ax;
+    p.ay[i] = ay;
+    p.xsph_vx[i] = xsph * xsph_x;
+    p.xsph_vy[i] = xsph * xsph_y;
+    pairs += my_pairs;
+    max_a2 = std::max(max_a2, ax * ax + ay * ay);
+  }
+  pair_interactions_ += pairs;
+  max_acceleration_ = std::max(std::sqrt(max_a2), physics_.body_force.magnitude_bound());
+}
+
+// Run-time checks (architecture.md, exit code 3): every fluid particle finite, slower than the
+// speed limit, within the density deviation limit, and inside the domain.
+void Simulation::check_stability() const {
+  const Particles& p = particles_;
+  const double rho0 = physics_.reference_density;
+  const double limit2 = physics_.speed_limit * physics_.speed_limit;
+  const std::size_t n = p.size();
+  std::size_t first_bad = n;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_wall(p.kind[i])) continue;
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+    const bool ok = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(v2) &&
+                    std::isfinite(p.rho[i]) && v2 <= limit2 &&
+                    std::abs(p.rho[i] / rho0 - 1.0) <= physics_.density_deviation_limit &&
+                    (domain_.periodic_y || (p.y[i] >= domain_.y_min && p.y[i] <= domain_.y_max));
+    if (!ok) first_bad = std::min(first_bad, i);
+  }
+  if (first_bad == n) return;
+  const std::size_t i = first_bad;
+  const double speed = std::hypot(p.vx[i], p.vy[i]);
+  std::ostringstream where;
+  where << " at t = " << time_ << " s (step " << steps_ << "), particle id " << p.id[i] << " at (x, y) = ("
+        << p.x[i] << ", " << p.y[i] << ") m";
+  std::string check;
+  if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(speed) || !std::isfinite(p.rho[i]))
+    check = "non-finite value (position, velocity or density)";
+  else if (speed > physics_.speed_limit) {
+    std::ostringstream s;
+    s << "speed " << speed << " m/s above the limit " << physics_.speed_limit << " m/s";
+    check = s.str();
+  } else if (std::abs(p.rho[i] / rho0 - 1.0) > physics_.density_deviation_limit) {
+    std::ostringstream s;
+    s << "density " << p.rho[i] << " kg/m^3 deviates from rho0 = " << rho0 << " by more than "
+      << 100.0 * physics_.density_deviation_limit << "%";
+    check = s.str();
+  } else {
+    check = "particle outside the domain (through a wall)";
+  }
+  throw InstabilityError("unstable: " + check + where.str());
+}
+
+}  // namespace sph

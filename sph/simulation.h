@@ -1,0 +1,92 @@
+// Weakly compressible SPH (Morris, Fox & Zhu 1997; physics.md section 1) advanced in time by
+// kick-drift-kick. The public face is advance_to(); one step is
+//
+//   v^{n+1/2} = v^n + dt/2 a^n                        (kick)
+//   x^{n+1}   = x^n + dt (v^{n+1/2} + dv_XSPH)         (drift; walls move with their velocity)
+//   rho^{n+1} from the density form, p^{n+1} from the equation of state
+//   wall states (Adami), strain rates (strain-rate viscosity)
+//   a^{n+1}   = momentum equation (thesis eq. 3.47) at x^{n+1}, v^{n+1/2}
+//   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}                (kick)
+//
+// The kernel, the viscosity form and the wall model are template parameters of the step, chosen
+// once in the constructor from Physics; the other options are whole passes that run or not.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "cell_list.h"
+#include "neighbour_list.h"
+#include "particles.h"
+#include "physics.h"
+
+namespace sph {
+
+// The run became unstable (architecture.md: exit code 3). what() says which check, when, where.
+class InstabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+ public:
+  // Takes the particles of a scene; computes the initial density, pressure and accelerations.
+  // Throws std::invalid_argument for inconsistent physics (a forced time step above the bound,
+  // a periodic length below twice the support, a non-positive h, c or rho0).
+  Simulation(Particles particles, const Physics& physics, const Domain& domain);
+
+  // Steps until time() == t_end exactly (the last step is shortened). Calls after_step after every
+  // step. Throws InstabilityError when a stability check fails.
+  void advance_to(double t_end, const std::function<void(const Simulation&)>& after_step = {});
+
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  // Ordered pairs (i, j) within the support evaluated by the momentum pass, summed over steps.
+  std::uint64_t pair_interactions() const { return pair_interactions_; }
+  const Particles& particles() const { return particles_; }
+  const Physics& physics() const { return physics_; }
+  const Domain& domain() const { return domain_; }
+  // The bounds at the current state, and the step the next step takes (before shortening).
+  TimeStepBounds time_step_bounds_now() const;
+  double next_time_step() const;
+
+ private:
+  template <class Kernel, ViscosityForm viscosity, WallModel wall>
+  void step(double dt);
+  template <class Kernel, ViscosityForm viscosity, WallModel wall>
+  void compute_rates(double dt);
+
+  template <class Kernel> void density_pass(double dt);
+  void equation_of_state();
+  template <class Kernel> void adami_wall_states();
+  template <class Kernel, WallModel wall> void strain_rate_pass();
+  template <class Kernel, ViscosityForm viscosity, WallModel wall> void momentum_pass();
+
+  void kick(double half_dt);
+  void drift(double dt);
+  void update_neighbours();
+  void check_stability() const;
+
+  using StepFunction = void (Simulation::*)(double);
+  using RatesFunction = void (Simulation::*)(double);
+  void choose_step_functions();
+
+  Particles particles_;
+  Physics physics_;
+  Domain domain_;
+  NeighbourList neighbours_;
+  Particles::Scratch scratch_;
+  StepFunction step_function_ = nullptr;
+  RatesFunction rates_function_ = nullptr;
+
+  double time_ = 0.0;
+  double rates_time_ = 0.0;  // the time the accelerations are computed for (body force F(t))
+  std::uint64_t steps_ = 0;
+  std::uint64_t pair_interactions_ = 0;
+  double max_acceleration_ = 0.0;
+  double max_kinematic_viscosity_ = 0.0;
+};
+
+}  // namespace sph

@@ -1,0 +1,19 @@
+# The study driver: parameters, scenes, outputs (summary.json, results.h5, tables, VTK) and the
+# rbc-study command. The library is what the tests link.
+add_library(rbc_studies
+  parameters.cc
+  output_directory.cc
+  hdf5_file.cc
+  vtk_snapshot.cc
+  table.cc
+  progress.cc
+  startup_scene.cc
+  startup_convergence.cc
+  study_registry.cc)
+target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(rbc_studies
+  PUBLIC rbc_sph rbc_coupling rbc_reference_series
+  PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_C ${VTK_LIBRARIES} nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+
+add_executable(rbc-study main.cc)
+target_link_libraries(rbc-study PRIVATE rbc_studies OpenMP::OpenMP_CXX)

@@ -1,0 +1,101 @@
+#include "hdf5_file.h"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "output_directory.h"
+
+namespace studies {
+
+namespace {
+void require(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
+}
+}  // namespace
+
+Hdf5File::Hdf5File(const std::string& path) : path_(path) {
+  file_ = H5Fcreate(OutputDirectory::temporary(path).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("HDF5: cannot create '" + path + "'");
+}
+
+Hdf5File::~Hdf5File() {
+  // Not closed: the run failed part-way; leave no half-written file behind.
+  if (file_ >= 0) {
+    H5Fclose(file_);
+    std::remove(OutputDirectory::temporary(path_).c_str());
+  }
+}
+
+long long Hdf5File::open_group(const std::string& group) {
+  hid_t properties = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(properties, 1);
+  hid_t g;
+  if (group.empty() || group == "/") g = H5Gopen2(file_, "/", H5P_DEFAULT);
+  else if (H5Lexists(file_, group.c_str(), H5P_DEFAULT) > 0) g = H5Gopen2(file_, group.c_str(), H5P_DEFAULT);
+  else g = H5Gcreate2(file_, group.c_str(), properties, H5P_DEFAULT, H5P_DEFAULT);
+  H5Pclose(properties);
+  if (g < 0) throw std::runtime_error("HDF5: cannot open group '" + group + "'");
+  return g;
+}
+
+void Hdf5File::write(const std::string& group, const std::string& name, const std::vector<double>& values) {
+  const hid_t g = open_group(group);
+  const hsize_t size = values.size();
+  const hid_t space = H5Screate_simple(1, &size, nullptr);
+  const hid_t set = H5Dcreate2(g, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  H5Dclose(set);
+  H5Sclose(space);
+  H5Gclose(g);
+  require(status, "writing " + group + "/" + name);
+}
+
+void Hdf5File::write(const std::string& group, const std::string& name, const std::vector<long>& values) {
+  const hid_t g = open_group(group);
+  const hsize_t size = values.size();
+  const hid_t space = H5Screate_simple(1, &size, nullptr);
+  const hid_t set = H5Dcreate2(g, name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = H5Dwrite(set, H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  H5Dclose(set);
+  H5Sclose(space);
+  H5Gclose(g);
+  require(status, "writing " + group + "/" + name);
+}
+
+void Hdf5File::attribute(const std::string& group, const std::string& name, double value) {
+  const hid_t g = open_group(group);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(g, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Gclose(g);
+  require(status, "attribute " + group + "@" + name);
+}
+
+void Hdf5File::attribute(const std::string& group, const std::string& name, const std::string& value) {
+  const hid_t g = open_group(group);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(g, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = H5Awrite(a, type, value.c_str());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Gclose(g);
+  require(status, "attribute " + group + "@" + name);
+}
+
+void Hdf5File::close() {
+  if (file_ < 0) return;
+  const herr_t status = H5Fclose(file_);
+  file_ = -1;
+  require(status, "closing " + path_);
+  OutputDirectory::publish(path_);
+}
+
+}  // namespace studies

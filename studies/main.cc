@@ -1,0 +1,132 @@
+// rbc-study: the command line of the verification harness (architecture.md, "What users do").
+//   rbc-study list
+//   rbc-study params STUDY [--quick] [--prm]
+//   rbc-study run STUDY [--set name=value ...] [--prm FILE] [--output DIR] [--threads N] [--quick]
+// Exit codes: 0 success; 2 bad input (nothing written); 3 the run became unstable; 1 anything else.
+#include <omp.h>
+
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "input_error.h"
+#include "output_directory.h"
+#include "sph/simulation.h"
+#include "study.h"
+
+namespace {
+
+constexpr int exit_bad_input = 2;
+constexpr int exit_unstable = 3;
+
+void print_usage(std::ostream& out) {
+  out << "usage:\n"
+         "  rbc-study list                       the studies there are, one line each\n"
+         "  rbc-study params STUDY [--quick] [--prm]\n"
+         "                                       every parameter: default, unit, meaning, allowed values\n"
+         "                                       (--prm: as a parameter file to edit and pass back)\n"
+         "  rbc-study run STUDY [options]        run a study\n"
+         "options of run:\n"
+         "  --set name=value    override a parameter (repeatable; also --set \"a=1\" --set \"b=2\")\n"
+         "  --prm FILE          read parameters from a file of 'set name = value' lines\n"
+         "  --output DIR        results folder (default: results/STUDY)\n"
+         "  --threads N         OpenMP threads (default: all cores)\n"
+         "  --quick             the study's quick variant (coarser, shorter)\n"
+         "exit codes: 0 success, 2 bad input (nothing written), 3 the run became unstable\n";
+}
+
+struct Command {
+  std::string verb, study, output, prm;
+  std::vector<std::string> assignments;
+  int threads = 0;
+  bool quick = false, prm_format = false;
+};
+
+Command parse(int argc, char** argv) {
+  Command c;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) throw studies::InputError("no command given; allowed: list, params, run (see --help)");
+  c.verb = args[0];
+  std::size_t k = 1;
+  if (c.verb == "params" || c.verb == "run") {
+    if (args.size() < 2 || args[1].rfind("--", 0) == 0)
+      throw studies::InputError("'" + c.verb + "' needs a study name; see 'rbc-study list'");
+    c.study = args[1];
+    k = 2;
+  } else if (c.verb != "list") {
+    throw studies::InputError("unknown command '" + c.verb + "'; allowed: list, params, run");
+  }
+  auto value = [&](const std::string& option) -> std::string {
+    if (k + 1 >= args.size()) throw studies::InputError("option " + option + " needs a value");
+    return args[++k];
+  };
+  for (; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    if (a == "--quick") c.quick = true;
+    else if (a == "--set" && c.verb == "run") c.assignments.push_back(value(a));
+    else if (a == "--prm" && c.verb == "params") c.prm_format = true;
+    else if (a == "--prm" && c.verb == "run") c.prm = value(a);
+    else if (a == "--output" && c.verb == "run") c.output = value(a);
+    else if (a == "--threads" && c.verb == "run") {
+      const std::string v = value(a);
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 1024)
+        throw studies::InputError("option --threads = '" + v + "': allowed: a whole number from 1 to 1024");
+      c.threads = static_cast<int>(n);
+    } else
+      throw studies::InputError("unknown option '" + a + "' for '" + c.verb + "' (see --help)");
+  }
+  return c;
+}
+
+int run(const Command& c) {
+  if (c.verb == "list") {
+    for (const auto& study : studies::all_studies())
+      std::cout << study->name() << "  " << study->summary() << "\n";
+    return 0;
+  }
+  const studies::Study& study = studies::find_study(c.study);
+  studies::ParameterSet parameters;
+  study.declare_parameters(parameters, c.quick);
+  if (c.verb == "params") {
+    if (c.prm_format) parameters.print_prm(std::cout);
+    else parameters.print_table(std::cout);
+    return 0;
+  }
+  if (!c.prm.empty()) parameters.read_prm(c.prm);
+  for (const auto& assignment : c.assignments) parameters.set_assignment(assignment);
+  if (c.threads > 0) omp_set_num_threads(c.threads);
+  study.validate(parameters);
+  studies::RunContext context;
+  context.output_directory = c.output.empty() ? "results/" + study.name() : c.output;
+  context.threads = c.threads;
+  context.quick = c.quick;
+  studies::check_output_directory_writable(context.output_directory);
+  study.run(parameters, context);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k)
+    if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
+      print_usage(std::cout);
+      return 0;
+    }
+  try {
+    return run(parse(argc, argv));
+  } catch (const studies::InputError& e) {
+    std::cerr << "rbc-study: bad input: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const sph::InstabilityError& e) {
+    std::cerr << "\nrbc-study: " << e.what() << "\n"
+              << "rbc-study: the snapshots written before this point are kept\n";
+    return exit_unstable;
+  } catch (const std::exception& e) {
+    std::cerr << "\nrbc-study: error: " << e.what() << "\n";
+    return 1;
+  }
+}

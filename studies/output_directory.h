@@ -1,0 +1,31 @@
+// A study's output folder. Every file is written under a temporary name and renamed into place,
+// so that no reader ever sees a half-written file.
+#pragma once
+
+#include <string>
+
+namespace studies {
+
+class OutputDirectory {
+ public:
+  // Creates the folder (and its parents) and checks that a file can be written in it; throws
+  // InputError saying which folder and why otherwise.
+  explicit OutputDirectory(const std::string& path);
+
+  const std::string& root() const { return root_; }
+  // The full path of a file in the folder; creates its sub-folders.
+  std::string file(const std::string& relative) const;
+  // The temporary name to write `final_path` under, and the rename that publishes it.
+  static std::string temporary(const std::string& final_path);
+  static void publish(const std::string& final_path);
+  void write_text(const std::string& relative, const std::string& content) const;
+
+ private:
+  std::string root_;
+};
+
+// Throws InputError if `path` cannot be created or written, without leaving anything behind
+// that did not exist before.
+void check_output_directory_writable(const std::string& path);
+
+}  // namespace studies

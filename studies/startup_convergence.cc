@@ -1,0 +1,285 @@
+// Studies `couette-convergence` and `poiseuille-convergence` (issue 2; thesis section 4.1;
+// physics.md section 2, error protocol): the startup flows at a ladder of resolutions, every fluid
+// particle's velocity compared with the series solution at the comparison times; L2 and Linf
+// errors relative to U_ref, observed orders, and the cost of every run.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "coupling/error_norms.h"
+#include "hdf5_file.h"
+#include "input_error.h"
+#include "output_directory.h"
+#include "progress.h"
+#include "sph/simulation.h"
+#include "startup_scene.h"
+#include "study.h"
+#include "table.h"
+#include "vtk_snapshot.h"
+
+namespace studies {
+
+namespace {
+
+struct ComparisonAtTime {
+  double time;
+  coupling::ErrorNorms errors;
+  std::vector<double> y, u_sph, u_exact;
+};
+
+struct RunResult {
+  int resolution = 0;
+  std::size_t particles = 0, fluid_particles = 0;
+  double spacing = 0.0, smoothing_length = 0.0, time_step = 0.0;
+  std::uint64_t steps = 0, pair_interactions = 0;
+  double wall_time = 0.0;
+  std::vector<ComparisonAtTime> comparisons;
+};
+
+std::string resolution_tag(int n) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "n%03d", n);
+  return buffer;
+}
+
+// Every fluid particle's u against the series at its height above the lower plate.
+ComparisonAtTime compare_with_series(const sph::Simulation& simulation, const StartupScene& scene) {
+  ComparisonAtTime c;
+  c.time = simulation.time();
+  const sph::Particles& p = simulation.particles();
+  const double lower = scene.channel.lower_wall(0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sph::Kind::fluid) continue;
+    c.y.push_back(p.y[i] - lower);
+    c.u_sph.push_back(p.vx[i]);
+  }
+  c.u_exact = scene.exact->velocity(c.y, c.time);
+  c.errors = coupling::relative_errors(c.u_sph, c.u_exact, scene.exact->reference_velocity());
+  return c;
+}
+
+class StartupConvergenceStudy : public Study {
+ public:
+  explicit StartupConvergenceStudy(StartupFlowKind kind) : kind_(kind) {}
+
+  std::string name() const override { return to_string(kind_) + "-convergence"; }
+
+  std::string summary() const override {
+    return kind_ == StartupFlowKind::poiseuille
+               ? "startup Poiseuille flow at 10-80 particles across vs the series solution: L2/Linf errors, orders, cost"
+               : "startup Couette flow at 10-80 particles across vs the series solution: L2/Linf errors, orders, cost";
+  }
+
+  void declare_parameters(ParameterSet& p, bool quick) const override {
+    p.declare_integer_list("resolutions", quick ? "10,20" : "10,20,40,80",
+                           "particles across the channel, one run each", 4, 100000);
+    p.declare_real_list("times", quick ? "0.0225,0.225" : "0.0225,0.045,0.1125,0.225,1.0", "s",
+                        "comparison times; the run ends at the last", 0.0, false);
+    p.declare_flag("snapshots", true, "write a VTK particle snapshot at every comparison time");
+    declare_startup_scene_parameters(p, kind_);
+  }
+
+  void validate(const ParameterSet& p) const override {
+    for (long n : p.integer_list("resolutions")) {
+      try {
+        StartupScene scene = make_startup_scene(kind_, static_cast<int>(n), p);
+        sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(std::string(e.what()) + " (at " + std::to_string(n) + " particles across)");
+      }
+    }
+  }
+
+  void run(const ParameterSet& p, const RunContext& context) const override {
+    const std::vector<long> resolutions = p.integer_list("resolutions");
+    const std::vector<double> times = p.real_list("times");
+    const bool snapshots = p.flag("snapshots");
+    OutputDirectory out(context.output_directory);
+
+    // The work of each run in particle-steps, for the progress bar.
+    double total_work = 0.0;
+    for (long n : resolutions) {
+      StartupScene scene = make_startup_scene(kind_, static_cast<int>(n), p);
+      const double particles = double(scene.fill.particles.size());
+      sph::Simulation probe(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
+      total_work += particles * std::ceil(times.back() / probe.next_time_step());
+    }
+    Progress progress(total_work, name());
+
+    std::vector<RunResult> runs;
+    Hdf5File h5(out.file("results.h5"));
+    const std::string scene_name = to_string(kind_);
+    double reference_velocity = 0.0;
+    std::string reference_description;
+    for (long n : resolutions) {
+      StartupScene scene = make_startup_scene(kind_, static_cast<int>(n), p);
+      reference_velocity = scene.exact->reference_velocity();
+      reference_description = scene.exact->description();
+      RunResult run;
+      run.resolution = static_cast<int>(n);
+      run.particles = scene.fill.particles.size();
+      run.fluid_particles = scene.fill.particles.count(sph::Kind::fluid);
+      run.spacing = scene.fill.spacing_y;
+      run.smoothing_length = scene.physics.smoothing_length;
+      sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
+      run.time_step = simulation.next_time_step();
+      const std::string tag = scene_name + "_" + resolution_tag(run.resolution);
+      const std::string what = scene_name + " " + std::to_string(n) + " across";
+      PvdCollection pvd;
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        const auto start = std::chrono::steady_clock::now();
+        simulation.advance_to(times[k], [&](const sph::Simulation& s) {
+          progress.advance(double(s.particles().size()), what);
+        });
+        run.wall_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        run.comparisons.push_back(compare_with_series(simulation, scene));
+        if (snapshots) {
+          const std::string file = "vtk/" + tag + "_t" + std::to_string(k) + ".vtp";
+          write_particle_snapshot(out.file(file), simulation.particles(), simulation.time());
+          pvd.add(simulation.time(), tag + "_t" + std::to_string(k) + ".vtp");
+        }
+      }
+      if (snapshots) pvd.write(out.file("vtk/" + tag + ".pvd"));
+      run.steps = simulation.steps();
+      run.pair_interactions = simulation.pair_interactions();
+      write_run_to_hdf5(h5, scene_name, run);
+      runs.push_back(std::move(run));
+    }
+    progress.finish();
+    h5.close();
+
+    const nlohmann::json summary = make_summary(p, context, runs, reference_velocity, reference_description);
+    write_tables(out, runs);
+    out.write_text("summary.json", summary.dump(2) + "\n");
+    std::cout << convergence_table(runs).text() << "\n" << cost_table(runs).text() << "\n"
+              << "results in " << out.root() << ": summary.json, results.h5, tables/"
+              << (snapshots ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
+  }
+
+ private:
+  static void write_run_to_hdf5(Hdf5File& h5, const std::string& scene, const RunResult& run) {
+    const std::string group = scene + "/" + resolution_tag(run.resolution);
+    h5.attribute(group, "particles_across", double(run.resolution));
+    h5.attribute(group, "spacing_m", run.spacing);
+    h5.attribute(group, "smoothing_length_m", run.smoothing_length);
+    std::vector<double> times, l2, linf;
+    for (std::size_t k = 0; k < run.comparisons.size(); ++k) {
+      const auto& c = run.comparisons[k];
+      const std::string g = group + "/t" + std::to_string(k);
+      h5.attribute(g, "time_s", c.time);
+      h5.write(g, "y", c.y);
+      h5.write(g, "u_sph", c.u_sph);
+      h5.write(g, "u_exact", c.u_exact);
+      times.push_back(c.time);
+      l2.push_back(c.errors.l2);
+      linf.push_back(c.errors.linf);
+    }
+    h5.write(group, "times", times);
+    h5.write(group, "L2", l2);
+    h5.write(group, "Linf", linf);
+  }
+
+  nlohmann::json make_summary(const ParameterSet& p, const RunContext& context, const std::vector<RunResult>& runs,
+                              double reference_velocity, const std::string& reference) const {
+    nlohmann::json j;
+    j["study"] = name();
+    j["quick"] = context.quick;
+    j["threads"] = omp_get_max_threads();
+    j["reference"] = reference;
+    j["reference_velocity_m_per_s"] = reference_velocity;
+    j["error_definition"] = "L2 = sqrt(mean over fluid particles of (u - u_exact)^2) / U_ref; "
+                            "Linf = max |u - u_exact| / U_ref";
+    for (const auto& parameter : p.all()) j["parameters"][parameter.name] = parameter.value;
+    for (const auto& run : runs) {
+      nlohmann::json r;
+      r["scene"] = to_string(kind_);
+      r["resolution"] = run.resolution;
+      r["particles"] = run.particles;
+      r["fluid_particles"] = run.fluid_particles;
+      r["spacing_m"] = run.spacing;
+      r["smoothing_length_m"] = run.smoothing_length;
+      r["time_step_s"] = run.time_step;
+      r["steps"] = run.steps;
+      r["wall_time_s"] = run.wall_time;
+      r["pair_interactions"] = run.pair_interactions;
+      r["pair_interactions_per_s"] = double(run.pair_interactions) / run.wall_time;
+      r["particle_steps_per_s"] = double(run.particles) * double(run.steps) / run.wall_time;
+      for (const auto& c : run.comparisons)
+        r["errors"].push_back({{"time", c.time}, {"L2", c.errors.l2}, {"Linf", c.errors.linf}});
+      j["runs"].push_back(r);
+    }
+    j["observed_orders"] = nlohmann::json::array();
+    for (std::size_t k = 1; k < runs.size(); ++k)
+      for (std::size_t t = 0; t < runs[k].comparisons.size(); ++t) {
+        const auto& coarse = runs[k - 1].comparisons[t].errors;
+        const auto& fine = runs[k].comparisons[t].errors;
+        const double n0 = runs[k - 1].resolution, n1 = runs[k].resolution;
+        j["observed_orders"].push_back({{"time", runs[k].comparisons[t].time},
+                                        {"resolutions", {runs[k - 1].resolution, runs[k].resolution}},
+                                        {"L2", coupling::observed_order(coarse.l2, fine.l2, n0, n1)},
+                                        {"Linf", coupling::observed_order(coarse.linf, fine.linf, n0, n1)}});
+      }
+    j["units"] = {{"time", "s"}, {"L2", "1 (relative to U_ref)"}, {"Linf", "1 (relative to U_ref)"},
+                  {"wall_time_s", "s"}, {"spacing_m", "m"}};
+    return j;
+  }
+
+  static Table convergence_table(const std::vector<RunResult>& runs) {
+    Table table({"n across", "t [s]", "L2/U_ref", "L2 order", "Linf/U_ref", "Linf order"});
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      for (std::size_t t = 0; t < runs[k].comparisons.size(); ++t) {
+        const auto& e = runs[k].comparisons[t].errors;
+        std::string l2_order = "-", linf_order = "-";
+        if (k > 0) {
+          const auto& c = runs[k - 1].comparisons[t].errors;
+          const double n0 = runs[k - 1].resolution, n1 = runs[k].resolution;
+          l2_order = Table::fixed(coupling::observed_order(c.l2, e.l2, n0, n1));
+          linf_order = Table::fixed(coupling::observed_order(c.linf, e.linf, n0, n1));
+        }
+        table.add_row({std::to_string(runs[k].resolution), Table::fixed(runs[k].comparisons[t].time, 4),
+                       Table::scientific(e.l2), l2_order, Table::scientific(e.linf), linf_order});
+      }
+    return table;
+  }
+
+  static Table cost_table(const std::vector<RunResult>& runs) {
+    Table table({"n across", "particles", "steps", "wall time [s]", "pair interactions/s", "particle-steps/s"});
+    for (const auto& run : runs)
+      table.add_row({std::to_string(run.resolution), std::to_string(run.particles), std::to_string(run.steps),
+                     Table::fixed(run.wall_time, 2),
+                     Table::scientific(double(run.pair_interactions) / run.wall_time, 2),
+                     Table::scientific(double(run.particles) * double(run.steps) / run.wall_time, 2)});
+    return table;
+  }
+
+  void write_tables(const OutputDirectory& out, const std::vector<RunResult>& runs) const {
+    const Table convergence = convergence_table(runs), cost = cost_table(runs);
+    out.write_text("tables/convergence.txt", convergence.text());
+    out.write_text("tables/convergence.md", convergence.markdown());
+    out.write_text("tables/convergence.tex",
+                   convergence.latex(name() + ": errors against the series solution, relative to U_ref"));
+    out.write_text("tables/cost.txt", cost.text());
+    out.write_text("tables/cost.md", cost.markdown());
+    out.write_text("tables/cost.tex", cost.latex(name() + ": cost of each run"));
+  }
+
+  StartupFlowKind kind_;
+};
+
+}  // namespace
+
+std::unique_ptr<Study> make_couette_convergence_study() {
+  return std::make_unique<StartupConvergenceStudy>(StartupFlowKind::couette);
+}
+
+std::unique_ptr<Study> make_poiseuille_convergence_study() {
+  return std::make_unique<StartupConvergenceStudy>(StartupFlowKind::poiseuille);
+}
+
+}  // namespace studies

@@ -1,0 +1,104 @@
+#include "startup_scene.h"
+
+#include <sstream>
+
+#include "input_error.h"
+#include "sph/kernels.h"
+
+namespace studies {
+
+std::string to_string(StartupFlowKind kind) {
+  return kind == StartupFlowKind::couette ? "couette" : "poiseuille";
+}
+
+void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
+  p.declare_real("channel_width", "1e-3", "m", "gap l between the plates", 0.0, false);
+  p.declare_real("channel_length", "0.6e-3", "m",
+                 "periodic length along x (the thesis' 0.5e-3 is too short for the quintic support at 10 "
+                 "particles across: the period must be >= 2 x 3h)",
+                 0.0, false);
+  p.declare_real("kinematic_viscosity", "1e-6", "m^2/s", "kinematic viscosity nu of the fluid", 0.0, false);
+  p.declare_real("density", "1e3", "kg/m^3", "reference density rho0 of the fluid", 0.0, false);
+  p.declare_real("sound_speed", "2.5e-4", "m/s",
+                 "artificial sound speed c (Mach number U_ref / c <= 0.1, physics.md section 1)", 0.0, false);
+  if (kind == StartupFlowKind::poiseuille)
+    p.declare_real("body_force", "2e-4", "m/s^2", "body force F along x driving the flow from t = 0",
+                   0.0, false);
+  else
+    p.declare_real("wall_velocity", "2.5e-5", "m/s", "velocity v0 of the upper plate from t = 0", 0.0,
+                   false);
+  p.declare_choice("kernel", "quintic_spline", "smoothing kernel",
+                   {"cubic_spline", "quintic_spline", "wendland_c2"});
+  p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true,
+                 4.0, true);
+  p.declare_choice("wall_model", "morris", "wall boundary model (physics.md section 1)",
+                   {"dummy", "morris", "adami"});
+  p.declare_choice("density_form", "summation", "continuity / density form",
+                   {"summation", "number_density", "normalised_summation", "continuity"});
+  p.declare_choice("viscosity_form", "morris", "viscous term: Morris 1997 or the thesis' strain-rate form",
+                   {"morris", "strain_rate"});
+  p.declare_choice("equation_of_state", "absolute",
+                   "p = c^2 rho (absolute) or p = c^2 (rho - rho0) + p_b (relative)", {"absolute", "relative"});
+  p.declare_real_unbounded("background_pressure", "0", "Pa", "p_b of the relative equation of state");
+  p.declare_real("viscous_regularisation", "1e-4", "",
+                 "eta^2 / h^2 in the Morris viscous term's r^2 + eta^2 (Morris 1997: 0.01, which biases the "
+                 "viscous term by about 0.7% at any resolution; see README)",
+                 0.0, false);
+  p.declare_real("morris_beta_max", "10", "",
+                 "bound on the Morris wall extrapolation factor beta = 1 + d_B/d_A (Morris 1997: 1.5, which "
+                 "makes the wall slip by O(dx); see README)",
+                 1.0, true);
+  p.declare_real("xsph_epsilon", "0", "", "XSPH factor eps (0: off)", 0.0, true, 1.0, true);
+  p.declare_real("time_step", "0", "s", "forced time step (0: from the stability bounds)", 0.0, true);
+  p.declare_real("time_step_factor", "1", "", "time step as a fraction of the stability bound", 0.0, false,
+                 10.0, true);
+}
+
+StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, const ParameterSet& p) {
+  StartupScene scene{kind, coupling::ChannelGeometry::straight(p.real("channel_width"), p.real("channel_length")),
+                     {}, {}, nullptr};
+  const double gap = p.real("channel_width");
+  const double nu = p.real("kinematic_viscosity"), rho0 = p.real("density");
+  const bool couette = kind == StartupFlowKind::couette;
+  const double wall_velocity = couette ? p.real("wall_velocity") : 0.0;
+
+  sph::Physics& physics = scene.physics;
+  physics.kernel = sph::kernel_type_from_string(p.choice("kernel"));
+  physics.density = sph::density_form_from_string(p.choice("density_form"));
+  physics.viscosity = sph::viscosity_form_from_string(p.choice("viscosity_form"));
+  physics.wall_model = sph::wall_model_from_string(p.choice("wall_model"));
+  physics.equation_of_state = sph::equation_of_state_from_string(p.choice("equation_of_state"));
+  physics.sound_speed = p.real("sound_speed");
+  physics.reference_density = rho0;
+  physics.background_pressure = p.real("background_pressure");
+  physics.viscous_regularisation = p.real("viscous_regularisation");
+  physics.morris_beta_max = p.real("morris_beta_max");
+  physics.xsph_epsilon = p.real("xsph_epsilon");
+  physics.forced_time_step = p.real("time_step");
+  physics.time_step_factor = p.real("time_step_factor");
+
+  const reference_fem::PlateFlowParameters plates{gap, nu};
+  if (couette) scene.exact = std::make_unique<reference_fem::CouetteSeries>(plates, wall_velocity);
+  else {
+    physics.body_force.x = p.real("body_force");
+    scene.exact = std::make_unique<reference_fem::PoiseuilleSeries>(plates, physics.body_force.x);
+  }
+  // The expected maximum speed is U_ref; ten times that means the run has gone wrong.
+  physics.speed_limit = 10.0 * scene.exact->reference_velocity();
+
+  const double spacing = gap / particles_across;
+  physics.smoothing_length = p.real("smoothing_ratio") * spacing;
+  const double support = sph::support_factor(physics.kernel) * physics.smoothing_length;
+  if (p.real("channel_length") < 2.0 * support * (1.0 - 1e-9)) {
+    std::ostringstream message;
+    message << "parameter 'channel_length' = " << p.real("channel_length") << " m: shorter than twice the kernel "
+            << "support at " << particles_across << " particles across; allowed: >= " << 2.0 * support << " m";
+    throw InputError(message.str());
+  }
+  scene.fill = sph::fill_straight_channel(scene.channel.straight_channel(0.0, wall_velocity), particles_across,
+                                          sph::wall_rows_for_support(support, spacing),
+                                          {rho0, nu * rho0});
+  return scene;
+}
+
+}  // namespace studies

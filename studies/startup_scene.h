@@ -1,0 +1,36 @@
+// The scenes `couette` and `poiseuille` (thesis section 4.1, physics.md section 2): fluid between
+// plates at y = 0 and y = l, periodic in x, started from rest at t = 0 by the upper plate (Couette)
+// or a body force (Poiseuille); with the series solution that is their exact reference.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "coupling/channel_geometry.h"
+#include "parameters.h"
+#include "reference_fem/startup_flow.h"
+#include "sph/channel_fill.h"
+#include "sph/physics.h"
+
+namespace studies {
+
+enum class StartupFlowKind { couette, poiseuille };
+
+std::string to_string(StartupFlowKind);
+
+// Declares the scene's parameters (with the thesis' values as defaults).
+void declare_startup_scene_parameters(ParameterSet& parameters, StartupFlowKind kind);
+
+struct StartupScene {
+  StartupFlowKind kind;
+  coupling::ChannelGeometry channel;
+  sph::ChannelParticles fill;
+  sph::Physics physics;
+  std::unique_ptr<reference_fem::StartupFlow> exact;
+};
+
+// Throws InputError naming the parameter for combinations a single range cannot express (a period
+// shorter than twice the support at this resolution, say).
+StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, const ParameterSet& parameters);
+
+}  // namespace studies

@@ -1,0 +1,40 @@
+// A study: a named, parameterised computation that writes its results to a folder
+// (architecture.md, data flow). Each study lives in one source file; the registry lists them.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "parameters.h"
+
+namespace studies {
+
+struct RunContext {
+  std::string output_directory;
+  int threads = 0;  // 0: OpenMP's default
+  bool quick = false;
+};
+
+class Study {
+ public:
+  virtual ~Study() = default;
+  virtual std::string name() const = 0;
+  virtual std::string summary() const = 0;  // one line for `rbc-study list`
+  // Declares every parameter with its default (the quick variant's where `quick`).
+  virtual void declare_parameters(ParameterSet& parameters, bool quick) const = 0;
+  // Checks everything that can be checked before anything is written; throws InputError.
+  virtual void validate(const ParameterSet& parameters) const = 0;
+  // Runs and writes results; prints where they are. Throws sph::InstabilityError (exit 3).
+  virtual void run(const ParameterSet& parameters, const RunContext& context) const = 0;
+};
+
+std::unique_ptr<Study> make_couette_convergence_study();
+std::unique_ptr<Study> make_poiseuille_convergence_study();
+
+// Every study, in the order `rbc-study list` prints them; the first is the default study.
+const std::vector<std::unique_ptr<Study>>& all_studies();
+// Throws InputError listing the known names.
+const Study& find_study(const std::string& name);
+
+}  // namespace studies

@@ -1,0 +1,25 @@
+#include "input_error.h"
+#include "study.h"
+
+namespace studies {
+
+const std::vector<std::unique_ptr<Study>>& all_studies() {
+  static const std::vector<std::unique_ptr<Study>> studies = [] {
+    std::vector<std::unique_ptr<Study>> list;
+    list.push_back(make_poiseuille_convergence_study());
+    list.push_back(make_couette_convergence_study());
+    return list;
+  }();
+  return studies;
+}
+
+const Study& find_study(const std::string& name) {
+  std::string known;
+  for (const auto& study : all_studies()) {
+    if (study->name() == name) return *study;
+    known += (known.empty() ? "" : ", ") + study->name();
+  }
+  throw InputError("unknown study '" + name + "'; known studies: " + known);
+}
+
+}  // namespace studies

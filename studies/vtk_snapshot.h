@@ -1,0 +1,26 @@
+// Particle snapshots for ParaView (architecture.md, contracts): VTK XML PolyData (.vtp, binary,
+// compressed) with point arrays `velocity` (3 components), `density`, `pressure`, `kind`, `id`
+// and field data `TIME`; a .pvd collection per run lists the snapshots in time.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sph/particles.h"
+
+namespace studies {
+
+void write_particle_snapshot(const std::string& path, const sph::Particles& particles, double time);
+
+// A ParaView data collection: (time, file relative to the .pvd).
+class PvdCollection {
+ public:
+  void add(double time, const std::string& relative_file) { entries_.emplace_back(time, relative_file); }
+  void write(const std::string& path) const;
+
+ private:
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+}  // namespace studies
