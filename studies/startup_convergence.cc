@@ -27,12 +27,6 @@ namespace studies {
 
 namespace {
 
-struct ComparisonAtTime {
-  double time;
-  coupling::ErrorNorms errors;
-  std::vector<double> y, u_sph, u_exact;
-};
-
 struct RunResult {
   int resolution = 0;
   std::size_t particles = 0, fluid_particles = 0;
@@ -46,22 +40,6 @@ std::string resolution_tag(int n) {
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "n%03d", n);
   return buffer;
-}
-
-// Every fluid particle's u against the series at its height above the lower plate.
-ComparisonAtTime compare_with_series(const sph::Simulation& simulation, const StartupScene& scene) {
-  ComparisonAtTime c;
-  c.time = simulation.time();
-  const sph::Particles& p = simulation.particles();
-  const double lower = scene.channel.lower_wall(0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != sph::Kind::fluid) continue;
-    c.y.push_back(p.y[i] - lower);
-    c.u_sph.push_back(p.vx[i]);
-  }
-  c.u_exact = scene.exact->velocity(c.y, c.time);
-  c.errors = coupling::relative_errors(c.u_sph, c.u_exact, scene.exact->reference_velocity());
-  return c;
 }
 
 class StartupConvergenceStudy : public Study {

@@ -101,4 +101,19 @@ StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, cons
   return scene;
 }
 
+ComparisonAtTime compare_with_series(const sph::Simulation& simulation, const StartupScene& scene) {
+  ComparisonAtTime c;
+  c.time = simulation.time();
+  const sph::Particles& p = simulation.particles();
+  const double lower = scene.channel.lower_wall(0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sph::Kind::fluid) continue;
+    c.y.push_back(p.y[i] - lower);
+    c.u_sph.push_back(p.vx[i]);
+  }
+  c.u_exact = scene.exact->velocity(c.y, c.time);
+  c.errors = coupling::relative_errors(c.u_sph, c.u_exact, scene.exact->reference_velocity());
+  return c;
+}
+
 }  // namespace studies

@@ -7,10 +7,12 @@
 #include <string>
 
 #include "coupling/channel_geometry.h"
+#include "coupling/error_norms.h"
 #include "parameters.h"
 #include "reference_fem/startup_flow.h"
 #include "sph/channel_fill.h"
 #include "sph/physics.h"
+#include "sph/simulation.h"
 
 namespace studies {
 
@@ -32,5 +34,13 @@ struct StartupScene {
 // Throws InputError naming the parameter for combinations a single range cannot express (a period
 // shorter than twice the support at this resolution, say).
 StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, const ParameterSet& parameters);
+
+// Every fluid particle's u against the exact solution at its height above the lower plate.
+struct ComparisonAtTime {
+  double time = 0.0;
+  coupling::ErrorNorms errors;
+  std::vector<double> y, u_sph, u_exact;
+};
+ComparisonAtTime compare_with_series(const sph::Simulation& simulation, const StartupScene& scene);
 
 }  // namespace studies

@@ -1,1 +1,26 @@
+# One GoogleTest executable per module, mirroring the source folders; ctest runs them all.
 include(GoogleTest)
+
+function(rbc_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+rbc_test(test_sph
+  SOURCES sph/test_kernels.cc sph/test_cell_list.cc sph/test_neighbour_list.cc sph/test_simulation.cc
+  LIBRARIES rbc_sph)
+rbc_test(test_reference_fem
+  SOURCES reference_fem/test_startup_flow.cc
+  LIBRARIES rbc_reference_series)
+rbc_test(test_coupling
+  SOURCES coupling/test_channel_geometry.cc coupling/test_error_norms.cc
+  LIBRARIES rbc_coupling)
+rbc_test(test_studies
+  SOURCES studies/test_parameters.cc studies/test_table.cc studies/test_startup_scene.cc
+          studies/test_rbc_study.cc
+  LIBRARIES rbc_studies)
+target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>")
+add_dependencies(test_studies rbc-study)
+target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,107 @@
+// Kernel normalisation, gradient and symmetry on lattices (physics.md section 1, "Tests must
+// check"), for every kernel at the smoothing ratios the studies use.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sph/kernels.h"
+
+namespace {
+
+template <class Kernel>
+struct LatticeSums {
+  double integral = 0.0, gradient_x = 0.0, gradient_y = 0.0, second_moment = 0.0;
+};
+
+// Sums over a square lattice of spacing 1 around a point offset by (ox, oy) from a lattice site.
+template <class Kernel>
+LatticeSums<Kernel> lattice_sums(double h, double ox, double oy) {
+  const Kernel kernel(h);
+  LatticeSums<Kernel> s;
+  const int n = static_cast<int>(std::ceil(kernel.radius())) + 1;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j) {
+      const double dx = ox - i, dy = oy - j, r = std::hypot(dx, dy);
+      s.integral += kernel.value(r);
+      if (r > 0.0) {
+        const double f = kernel.derivative(r) / r;
+        s.gradient_x += f * dx;
+        s.gradient_y += f * dy;
+        // -sum x_ij . grad W_ij = 2 in 2D for an exact quadrature (the divergence of x).
+        s.second_moment -= f * (dx * dx + dy * dy);
+      }
+    }
+  return s;
+}
+
+template <class Kernel>
+class KernelTest : public ::testing::Test {};
+
+using Kernels = ::testing::Types<sph::CubicSpline, sph::QuinticSpline, sph::WendlandC2>;
+TYPED_TEST_SUITE(KernelTest, Kernels);
+
+TYPED_TEST(KernelTest, IntegratesToOneInThePlane) {
+  // Radial quadrature of 2 pi r W(r) dr: the normalisation constant itself.
+  const TypeParam kernel(0.7);
+  const int n = 200000;
+  double integral = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double r = (k + 0.5) * kernel.radius() / n;
+    integral += 2.0 * M_PI * r * kernel.value(r) * kernel.radius() / n;
+  }
+  EXPECT_NEAR(integral, 1.0, 1e-9);
+}
+
+TYPED_TEST(KernelTest, DerivativeMatchesFiniteDifferences) {
+  const TypeParam kernel(1.3);
+  for (double r = 0.05; r < kernel.radius(); r += 0.0371) {
+    const double e = 1e-6;
+    const double fd = (kernel.value(r + e) - kernel.value(r - e)) / (2.0 * e);
+    EXPECT_NEAR(kernel.derivative(r), fd, 1e-7) << "r = " << r;
+  }
+  EXPECT_EQ(kernel.value(kernel.radius()), 0.0);
+  EXPECT_EQ(kernel.derivative(kernel.radius() * 1.01), 0.0);
+}
+
+TYPED_TEST(KernelTest, LatticeSumsAreConsistentAtStudyRatios) {
+  // At h / dx = 1.3 every kernel's lattice sum of W is 1 to within 1.1% (Wendland C2 is the
+  // least accurate on lattices), and the lattice gradient of a constant vanishes by symmetry.
+  for (double offset : {0.0, 0.25, 0.5}) {
+    const auto s = lattice_sums<TypeParam>(1.3, offset, 0.0);
+    EXPECT_NEAR(s.integral, 1.0, 0.011) << "offset " << offset;
+    EXPECT_NEAR(s.gradient_y, 0.0, 1e-14);
+    if (offset == 0.0 || offset == 0.5) {
+      EXPECT_NEAR(s.gradient_x, 0.0, 1e-14);
+    }
+  }
+}
+
+TEST(QuinticSpline, LatticeSumsAreAccurateForTheStudies) {
+  // The studies' default (quintic, h = dx): W sums to 1 within 2e-4 and the second moment is 2
+  // within 2.5e-3 (measured: 1.5e-4 and 2.1e-3 midway between sites), at and between sites.
+  for (double offset : {0.0, 0.3, 0.5}) {
+    const auto s = lattice_sums<sph::QuinticSpline>(1.0, offset, offset);
+    EXPECT_NEAR(s.integral, 1.0, 2e-4) << "offset " << offset;
+    EXPECT_NEAR(s.second_moment, 2.0, 2.5e-3) << "offset " << offset;
+  }
+}
+
+TYPED_TEST(KernelTest, PairsAreSymmetric) {
+  // W_ij = W_ji and grad_i W_ij = -grad_j W_ji, exactly, for the same separation.
+  const TypeParam kernel(0.9);
+  for (double dx : {0.1, -0.37, 0.8}) {
+    const double dy = 0.3, r = std::hypot(dx, dy), r_back = std::hypot(-dx, -dy);
+    EXPECT_EQ(kernel.value(r), kernel.value(r_back));
+    const double grad_i = kernel.derivative(r) / r * dx;                 // x component of grad_i W_ij
+    const double grad_j = kernel.derivative(r_back) / r_back * (-dx);    // x component of grad_j W_ji
+    EXPECT_EQ(grad_i, -grad_j);
+  }
+}
+
+TEST(KernelType, NamesRoundTripAndUnknownNamesAreRefused) {
+  for (auto t : {sph::KernelType::cubic_spline, sph::KernelType::quintic_spline, sph::KernelType::wendland_c2})
+    EXPECT_EQ(sph::kernel_type_from_string(sph::to_string(t)), t);
+  EXPECT_THROW(sph::kernel_type_from_string("gaussian_typo"), std::invalid_argument);
+}
+
+}  // namespace

@@ -1,0 +1,160 @@
+// The step loop: total momentum of a periodic box with no walls and no body force is conserved
+// to round-off over 1000 steps, for every viscosity and density form; the Morris wall model
+// extrapolates a linear shear exactly through the wall; a forced time step above the bound and
+// inconsistent physics are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sph/channel_fill.h"
+#include "sph/simulation.h"
+
+namespace {
+
+struct Box {
+  sph::Particles particles;
+  sph::Domain domain;
+  sph::Physics physics;
+};
+
+// A doubly periodic box of 24 x 24 particles, lattice positions jittered by 3% of the spacing,
+// random velocities of Mach number about 0.05.
+Box periodic_box(sph::ViscosityForm viscosity, sph::DensityForm density) {
+  Box b;
+  const int n = 24;
+  const double dx = 1e-5, rho0 = 1e3, mu = 1e-3, c = 1e-2;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-0.03 * dx, 0.03 * dx), velocity(-5e-4, 5e-4);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const std::size_t k = b.particles.add(sph::Kind::fluid, (i + 0.5) * dx + jitter(random),
+                                            (j + 0.5) * dx + jitter(random), rho0 * dx * dx, rho0, mu);
+      b.particles.vx[k] = velocity(random);
+      b.particles.vy[k] = velocity(random);
+    }
+  b.domain = {0.0, n * dx, 0.0, n * dx, true};
+  b.physics.kernel = sph::KernelType::cubic_spline;
+  b.physics.smoothing_length = 1.2 * dx;
+  b.physics.viscosity = viscosity;
+  b.physics.density = density;
+  b.physics.sound_speed = c;
+  b.physics.reference_density = rho0;
+  return b;
+}
+
+struct Momentum {
+  double x = 0.0, y = 0.0, scale = 0.0;
+};
+
+Momentum total_momentum(const sph::Particles& p) {
+  Momentum m;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    m.x += p.m[i] * p.vx[i];
+    m.y += p.m[i] * p.vy[i];
+    m.scale += p.m[i] * std::hypot(p.vx[i], p.vy[i]);
+  }
+  return m;
+}
+
+class MomentumConservation
+    : public ::testing::TestWithParam<std::tuple<sph::ViscosityForm, sph::DensityForm>> {};
+
+TEST_P(MomentumConservation, PeriodicBoxConservesMomentumToRoundOffOver1000Steps) {
+  Box b = periodic_box(std::get<0>(GetParam()), std::get<1>(GetParam()));
+  const Momentum before = total_momentum(b.particles);
+  sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
+  const double dt = simulation.next_time_step();
+  simulation.advance_to(1000 * dt * (1.0 - 1e-9));
+  EXPECT_GE(simulation.steps(), 999u);
+  const Momentum after = total_momentum(simulation.particles());
+  // The velocities did change (the flow is not trivial) ...
+  double change = 0.0;
+  for (std::size_t i = 0; i < simulation.particles().size(); ++i) change += std::abs(simulation.particles().ax[i]);
+  EXPECT_GT(change, 0.0);
+  // ... but the total momentum only by round-off.
+  EXPECT_NEAR(after.x, before.x, 1e-12 * before.scale);
+  EXPECT_NEAR(after.y, before.y, 1e-12 * before.scale);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryForm, MomentumConservation,
+    ::testing::Combine(::testing::Values(sph::ViscosityForm::morris, sph::ViscosityForm::strain_rate),
+                       ::testing::Values(sph::DensityForm::summation, sph::DensityForm::number_density,
+                                         sph::DensityForm::continuity)));
+
+TEST(MorrisWalls, LinearShearHasNoViscousAccelerationAtTheWalls) {
+  // Couette's steady state u = v0 y / l: with the Morris extrapolation (beta up to the deepest
+  // wall row) the SPH Laplacian of the linear profile nearly vanishes next to the walls as in the
+  // bulk; what is left comes from the deepest wall row's lower summation density (its support is
+  // cut off), measured at 2.7e-5 of nu v0 / dx^2.
+  const double l = 1e-3, v0 = 2.5e-5;
+  const int across = 20;
+  sph::StraightChannel channel{0.6e-3, 0.0, l, 0.0, v0};
+  sph::Physics physics;
+  physics.kernel = sph::KernelType::quintic_spline;
+  physics.smoothing_length = l / across;
+  physics.sound_speed = 2.5e-4;
+  physics.reference_density = 1e3;
+  physics.wall_model = sph::WallModel::morris;
+  physics.equation_of_state = sph::EquationOfState::relative;
+  auto fill = sph::fill_straight_channel(channel, across, 3, {1e3, 1e-3});
+  for (std::size_t i = 0; i < fill.particles.size(); ++i)
+    if (fill.particles.kind[i] == sph::Kind::fluid) fill.particles.vx[i] = v0 * fill.particles.y[i] / l;
+  const sph::Simulation simulation(std::move(fill.particles), physics, fill.domain);
+  const double scale = 1e-3 / 1e3 * v0 / (l / across * l / across);  // nu v0 / dx^2
+  double largest = 0.0;
+  for (std::size_t i = 0; i < simulation.particles().size(); ++i)
+    if (simulation.particles().kind[i] == sph::Kind::fluid)
+      largest = std::max(largest, std::abs(simulation.particles().ax[i]));
+  EXPECT_LT(largest, 5e-5 * scale);
+
+  // With Morris 1997's bound beta <= 1.5 the extrapolation falls short and the wall drags.
+  physics.morris_beta_max = 1.5;
+  auto capped = sph::fill_straight_channel(channel, across, 3, {1e3, 1e-3});
+  for (std::size_t i = 0; i < capped.particles.size(); ++i)
+    if (capped.particles.kind[i] == sph::Kind::fluid) capped.particles.vx[i] = v0 * capped.particles.y[i] / l;
+  const sph::Simulation capped_simulation(std::move(capped.particles), physics, capped.domain);
+  double capped_largest = 0.0;
+  for (std::size_t i = 0; i < capped_simulation.particles().size(); ++i)
+    if (capped_simulation.particles().kind[i] == sph::Kind::fluid)
+      capped_largest = std::max(capped_largest, std::abs(capped_simulation.particles().ax[i]));
+  EXPECT_GT(capped_largest, 100.0 * largest) << capped_largest / scale;
+}
+
+TEST(Simulation, RefusesAForcedTimeStepAboveTheBound) {
+  Box b = periodic_box(sph::ViscosityForm::morris, sph::DensityForm::summation);
+  sph::Simulation probe(b.particles, b.physics, b.domain);
+  b.physics.forced_time_step = 1.5 * probe.next_time_step();
+  EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
+  b.physics.forced_time_step = 0.5 * probe.next_time_step();
+  EXPECT_NO_THROW(sph::Simulation(b.particles, b.physics, b.domain));
+}
+
+TEST(Simulation, RefusesNonPositiveSoundSpeedAndSmoothingLength) {
+  Box b = periodic_box(sph::ViscosityForm::morris, sph::DensityForm::summation);
+  b.physics.sound_speed = 0.0;
+  EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
+  b.physics.sound_speed = 1e-2;
+  b.physics.smoothing_length = -1.0;
+  EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
+}
+
+TEST(Simulation, StopsWithAnInstabilityErrorWhenTheTimeStepIsFarTooLarge) {
+  // Twenty times the viscous bound: explicit viscosity blows up, and a check must say so.
+  Box b = periodic_box(sph::ViscosityForm::morris, sph::DensityForm::summation);
+  b.physics.time_step_factor = 10.0;
+  b.physics.sound_speed = 1e-3;
+  sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
+  EXPECT_THROW(simulation.advance_to(1e6 * simulation.next_time_step()), sph::InstabilityError);
+}
+
+TEST(TimeStepBounds, AreMorrisBounds) {
+  const auto b = sph::time_step_bounds(2.0, 4.0, 0.5, 8.0);
+  EXPECT_DOUBLE_EQ(b.acoustic, 0.25 * 2.0 / 4.0);
+  EXPECT_DOUBLE_EQ(b.viscous, 0.125 * 4.0 / 0.5);
+  EXPECT_DOUBLE_EQ(b.acceleration, 0.25 * std::sqrt(2.0 / 8.0));
+  EXPECT_DOUBLE_EQ(b.smallest(), 0.125);
+}
+
+}  // namespace

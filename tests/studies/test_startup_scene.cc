@@ -1,0 +1,58 @@
+// The scenes as the studies build them: the thesis' particle count, and a coarse Poiseuille run
+// whose error against the series stays under a bound and falls at second order.
+#include <gtest/gtest.h>
+
+#include "coupling/error_norms.h"
+#include "sph/simulation.h"
+#include "studies/input_error.h"
+#include "studies/startup_scene.h"
+
+namespace {
+
+studies::ParameterSet scene_parameters(studies::StartupFlowKind kind) {
+  studies::ParameterSet p;
+  studies::declare_startup_scene_parameters(p, kind);
+  return p;
+}
+
+TEST(StartupScene, HasTheThesisParticleCountOnTheThesisDomain) {
+  // Thesis section 4.1: 20 x 40 fluid particles and 60 wall particles on each side, 920 in all.
+  auto p = scene_parameters(studies::StartupFlowKind::couette);
+  p.set("channel_length", "0.5e-3");
+  const auto scene = studies::make_startup_scene(studies::StartupFlowKind::couette, 40, p);
+  EXPECT_EQ(scene.fill.particles.count(sph::Kind::fluid), 800u);
+  EXPECT_EQ(scene.fill.particles.count(sph::Kind::wall), 120u);
+  EXPECT_DOUBLE_EQ(scene.exact->reference_velocity(), 2.5e-5);
+}
+
+TEST(StartupScene, RefusesAPeriodShorterThanTwoSupportsNamingIt) {
+  auto p = scene_parameters(studies::StartupFlowKind::poiseuille);
+  p.set("channel_length", "0.5e-3");
+  try {
+    studies::make_startup_scene(studies::StartupFlowKind::poiseuille, 10, p);
+    FAIL() << "not refused";
+  } catch (const studies::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'channel_length'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0.0006"), std::string::npos) << e.what();
+  }
+}
+
+// L2 error of a Poiseuille run at `across` particles, at t = 0.225 s (a quarter of the viscous time).
+double poiseuille_error(int across) {
+  const auto p = scene_parameters(studies::StartupFlowKind::poiseuille);
+  auto scene = studies::make_startup_scene(studies::StartupFlowKind::poiseuille, across, p);
+  sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
+  simulation.advance_to(0.225);
+  const auto comparison = studies::compare_with_series(simulation, scene);
+  return comparison.errors.l2;
+}
+
+TEST(StartupScene, CoarsePoiseuilleRunIsUnderItsErrorBoundAndConvergesAtSecondOrder) {
+  // Measured: 1.04e-2 at 10 across and 2.44e-3 at 20 across (README, poiseuille-convergence).
+  const double coarse = poiseuille_error(10), fine = poiseuille_error(20);
+  EXPECT_LT(coarse, 1.2e-2);
+  EXPECT_LT(fine, 3.0e-3);
+  EXPECT_GT(coupling::observed_order(coarse, fine, 10, 20), 1.8);
+}
+
+}  // namespace
