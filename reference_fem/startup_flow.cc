@@ -31,6 +31,14 @@ long terms_needed(Bound amplitude_bound, double decay_rate, double t) {
   return n;
 }
 
+// u at every height, from the pointwise series.
+template <class Series>
+std::vector<double> profile(const Series& series, const std::vector<double>& y, double t) {
+  std::vector<double> u(y.size());
+  for (std::size_t i = 0; i < y.size(); ++i) u[i] = series.velocity(y[i], t);
+  return u;
+}
+
 }  // namespace
 
 CouetteSeries::CouetteSeries(const PlateFlowParameters& parameters, double wall_velocity)
@@ -59,9 +67,7 @@ double CouetteSeries::velocity(double y, double t) const {
 }
 
 std::vector<double> CouetteSeries::velocity(const std::vector<double>& y, double t) const {
-  std::vector<double> u(y.size());
-  for (std::size_t i = 0; i < y.size(); ++i) u[i] = velocity(y[i], t);
-  return u;
+  return profile(*this, y, t);
 }
 
 std::string CouetteSeries::description() const {
@@ -102,9 +108,7 @@ double PoiseuilleSeries::velocity(double y, double t) const {
 }
 
 std::vector<double> PoiseuilleSeries::velocity(const std::vector<double>& y, double t) const {
-  std::vector<double> u(y.size());
-  for (std::size_t i = 0; i < y.size(); ++i) u[i] = velocity(y[i], t);
-  return u;
+  return profile(*this, y, t);
 }
 
 std::string PoiseuilleSeries::description() const {

@@ -40,28 +40,25 @@ long long Hdf5File::open_group(const std::string& group) {
   return g;
 }
 
-void Hdf5File::write(const std::string& group, const std::string& name, const std::vector<double>& values) {
+void Hdf5File::write_array(const std::string& group, const std::string& name, long long file_type,
+                           long long memory_type, const void* data, std::size_t size) {
   const hid_t g = open_group(group);
-  const hsize_t size = values.size();
-  const hid_t space = H5Screate_simple(1, &size, nullptr);
-  const hid_t set = H5Dcreate2(g, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  const hsize_t extent = size;
+  const hid_t space = H5Screate_simple(1, &extent, nullptr);
+  const hid_t set = H5Dcreate2(g, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = H5Dwrite(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
   H5Dclose(set);
   H5Sclose(space);
   H5Gclose(g);
   require(status, "writing " + group + "/" + name);
 }
 
+void Hdf5File::write(const std::string& group, const std::string& name, const std::vector<double>& values) {
+  write_array(group, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size());
+}
+
 void Hdf5File::write(const std::string& group, const std::string& name, const std::vector<long>& values) {
-  const hid_t g = open_group(group);
-  const hsize_t size = values.size();
-  const hid_t space = H5Screate_simple(1, &size, nullptr);
-  const hid_t set = H5Dcreate2(g, name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = H5Dwrite(set, H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
-  H5Dclose(set);
-  H5Sclose(space);
-  H5Gclose(g);
-  require(status, "writing " + group + "/" + name);
+  write_array(group, name, H5T_STD_I64LE, H5T_NATIVE_LONG, values.data(), values.size());
 }
 
 void Hdf5File::attribute(const std::string& group, const std::string& name, double value) {

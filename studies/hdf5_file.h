@@ -25,6 +25,8 @@ class Hdf5File {
 
  private:
   long long open_group(const std::string& group);
+  void write_array(const std::string& group, const std::string& name, long long file_type,
+                   long long memory_type, const void* data, std::size_t size);
   std::string path_;
   long long file_ = -1;
 };
