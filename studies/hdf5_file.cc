@@ -28,16 +28,25 @@ Hdf5File::~Hdf5File() {
   }
 }
 
+// Opens the group at a path like "a/b/c", creating each missing level (H5Lexists needs the
+// levels above the one it tests to exist).
 long long Hdf5File::open_group(const std::string& group) {
-  hid_t properties = H5Pcreate(H5P_LINK_CREATE);
-  H5Pset_create_intermediate_group(properties, 1);
-  hid_t g;
-  if (group.empty() || group == "/") g = H5Gopen2(file_, "/", H5P_DEFAULT);
-  else if (H5Lexists(file_, group.c_str(), H5P_DEFAULT) > 0) g = H5Gopen2(file_, group.c_str(), H5P_DEFAULT);
-  else g = H5Gcreate2(file_, group.c_str(), properties, H5P_DEFAULT, H5P_DEFAULT);
-  H5Pclose(properties);
-  if (g < 0) throw std::runtime_error("HDF5: cannot open group '" + group + "'");
-  return g;
+  hid_t current = H5Gopen2(file_, "/", H5P_DEFAULT);
+  std::size_t begin = 0;
+  while (current >= 0 && begin < group.size()) {
+    std::size_t end = group.find('/', begin);
+    if (end == std::string::npos) end = group.size();
+    const std::string level = group.substr(begin, end - begin);
+    begin = end + 1;
+    if (level.empty()) continue;
+    const hid_t next = H5Lexists(current, level.c_str(), H5P_DEFAULT) > 0
+                           ? H5Gopen2(current, level.c_str(), H5P_DEFAULT)
+                           : H5Gcreate2(current, level.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Gclose(current);
+    current = next;
+  }
+  if (current < 0) throw std::runtime_error("HDF5: cannot open group '" + group + "'");
+  return current;
 }
 
 void Hdf5File::write_array(const std::string& group, const std::string& name, long long file_type,
