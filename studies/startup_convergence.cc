@@ -110,6 +110,10 @@ class StartupConvergenceStudy : public Study {
       const std::string tag = scene_name + "_" + resolution_tag(run.resolution);
       const std::string what = scene_name + " " + std::to_string(n) + " across";
       PvdCollection pvd;
+      if (snapshots) {  // the state at rest, so that ParaView shows the start of the run too
+        write_particle_snapshot(out.file("vtk/" + tag + "_initial.vtp"), simulation.particles(), 0.0);
+        pvd.add(0.0, tag + "_initial.vtp");
+      }
       for (std::size_t k = 0; k < times.size(); ++k) {
         const auto start = std::chrono::steady_clock::now();
         simulation.advance_to(times[k], [&](const sph::Simulation& s) {

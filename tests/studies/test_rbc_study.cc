@@ -139,7 +139,7 @@ TEST(RbcStudy, QuickPoiseuilleStudyWritesSummaryTablesHdf5AndVtk) {
   EXPECT_EQ(summary["observed_orders"].size(), 2u);
   for (const char* file : {"results.h5", "tables/convergence.txt", "tables/convergence.md",
                            "tables/convergence.tex", "tables/cost.md", "vtk/poiseuille_n010.pvd",
-                           "vtk/poiseuille_n020_t1.vtp"})
+                           "vtk/poiseuille_n020_initial.vtp", "vtk/poiseuille_n020_t1.vtp"})
     EXPECT_TRUE(fs::exists(output + "/" + file)) << file;
   for (const auto& entry : fs::recursive_directory_iterator(output))
     EXPECT_NE(entry.path().extension(), ".part") << entry.path();
