@@ -141,7 +141,7 @@ TEST(Simulation, RefusesNonPositiveSoundSpeedAndSmoothingLength) {
 }
 
 TEST(Simulation, StopsWithAnInstabilityErrorWhenTheTimeStepIsFarTooLarge) {
-  // Twenty times the viscous bound: explicit viscosity blows up, and a check must say so.
+  // Ten times the viscous bound: explicit viscosity blows up, and a check must say so.
   Box b = periodic_box(sph::ViscosityForm::morris, sph::DensityForm::summation);
   b.physics.time_step_factor = 10.0;
   b.physics.sound_speed = 1e-3;
