@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -80,35 +81,37 @@ class StartupConvergenceStudy : public Study {
     const bool snapshots = p.flag("snapshots");
     OutputDirectory out(context.output_directory);
 
-    // The work of each run in particle-steps, for the progress bar.
-    double total_work = 0.0;
+    // Every run's scene and simulation, set up once: their time steps size the progress bar.
+    struct Run {
+      StartupScene scene;
+      std::unique_ptr<sph::Simulation> simulation;
+    };
+    std::vector<Run> setups;
+    double total_work = 0.0;  // particle-steps
     for (long n : resolutions) {
       StartupScene scene = make_startup_scene(kind_, static_cast<int>(n), p);
-      const double particles = double(scene.fill.particles.size());
-      sph::Simulation probe(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
-      total_work += particles * std::ceil(times.back() / probe.next_time_step());
+      auto simulation =
+          std::make_unique<sph::Simulation>(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
+      total_work += double(simulation->particles().size()) * std::ceil(times.back() / simulation->next_time_step());
+      setups.push_back({std::move(scene), std::move(simulation)});
     }
     Progress progress(total_work, name());
 
     std::vector<RunResult> runs;
     Hdf5File h5(out.file("results.h5"));
     const std::string scene_name = to_string(kind_);
-    double reference_velocity = 0.0;
-    std::string reference_description;
-    for (long n : resolutions) {
-      StartupScene scene = make_startup_scene(kind_, static_cast<int>(n), p);
-      reference_velocity = scene.exact->reference_velocity();
-      reference_description = scene.exact->description();
+    for (Run& setup : setups) {
+      const StartupScene& scene = setup.scene;
+      sph::Simulation& simulation = *setup.simulation;
       RunResult run;
-      run.resolution = static_cast<int>(n);
-      run.particles = scene.fill.particles.size();
-      run.fluid_particles = scene.fill.particles.count(sph::Kind::fluid);
+      run.resolution = scene.fill.particles_across;
+      run.particles = simulation.particles().size();
+      run.fluid_particles = simulation.particles().count(sph::Kind::fluid);
       run.spacing = scene.fill.spacing_y;
       run.smoothing_length = scene.physics.smoothing_length;
-      sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
       run.time_step = simulation.next_time_step();
       const std::string tag = scene_name + "_" + resolution_tag(run.resolution);
-      const std::string what = scene_name + " " + std::to_string(n) + " across";
+      const std::string what = scene_name + " " + std::to_string(run.resolution) + " across";
       PvdCollection pvd;
       if (snapshots) {  // the state at rest, so that ParaView shows the start of the run too
         write_particle_snapshot(out.file("vtk/" + tag + "_initial.vtp"), simulation.particles(), 0.0);
@@ -136,7 +139,9 @@ class StartupConvergenceStudy : public Study {
     progress.finish();
     h5.close();
 
-    const nlohmann::json summary = make_summary(p, context, runs, reference_velocity, reference_description);
+    const reference_fem::StartupFlow& exact = *setups.front().scene.exact;  // the same at every resolution
+    const nlohmann::json summary =
+        make_summary(p, context, runs, exact.reference_velocity(), exact.description());
     write_tables(out, runs);
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << convergence_table(runs).text() << "\n" << cost_table(runs).text() << "\n"
