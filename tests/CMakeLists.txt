@@ -12,7 +12,7 @@ rbc_test(test_sph
   SOURCES sph/test_kernels.cc sph/test_cell_list.cc sph/test_neighbour_list.cc sph/test_simulation.cc
   LIBRARIES rbc_sph)
 rbc_test(test_reference_fem
-  SOURCES reference_fem/test_startup_flow.cc
+  SOURCES reference_fem/test_startup_flow.cc reference_fem/test_startup_integration.cc
   LIBRARIES rbc_reference_series)
 rbc_test(test_coupling
   SOURCES coupling/test_channel_geometry.cc coupling/test_error_norms.cc
