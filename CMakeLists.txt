@@ -35,6 +35,16 @@ endif()
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
+find_package(SUNDIALS 6 REQUIRED)
+# deal.II is used by reference_fem/ and what links it only. Its optimised library in every
+# configuration (the debug one would need DEBUG defined consistently in every user).
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
+include(${DEAL_II_TARGET_CONFIG})  # the imported targets deal.ii (optimised), deal.ii.g
+function(rbc_use_deal_ii target)
+  target_include_directories(${target} SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
+  target_compile_definitions(${target} PRIVATE ${DEAL_II_USER_DEFINITIONS})
+  target_link_libraries(${target} PRIVATE deal.ii)
+endfunction()
 
 enable_testing()
 

@@ -26,3 +26,14 @@ add_dependencies(test_studies rbc-study)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ${HDF5_C_LIBRARIES}
                       MPI::MPI_C)
 target_include_directories(test_studies PRIVATE ${HDF5_C_INCLUDE_DIRS})
+
+# The deal.II reference: its own executable with an MPI-initialising main.
+add_executable(test_channel_flow reference_fem/test_channel_flow.cc)
+target_link_libraries(test_channel_flow PRIVATE rbc_reference_fem GTest::gtest)
+rbc_use_deal_ii(test_channel_flow)
+gtest_discover_tests(test_channel_flow DISCOVERY_TIMEOUT 60)
+# The same suite on two MPI ranks: every check must hold with the mesh distributed.
+add_test(NAME test_channel_flow_on_two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_channel_flow>)
+set_tests_properties(test_channel_flow_on_two_ranks PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")

@@ -1,0 +1,125 @@
+// Steady flow through a periodic channel by finite elements (physics.md section 4, issue 3):
+// Taylor-Hood Q(k)/Q(k-1) on a mesh of the channel's own description, periodic in x, no-slip or
+// moving walls, driven by a body force; Stokes, or Navier-Stokes by Newton's method (step-57).
+// Distributed over MPI ranks (parallel::distributed::Triangulation, Trilinos); a direct solver
+// (MUMPS) for small systems, a block-preconditioned Krylov solver for large ones.
+//
+// The header holds no deal.II: studies and tests that include it compile in seconds; the solver
+// lives in channel_flow.cc.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace reference_fem {
+
+// The channel as plain data, handed down from coupling::ChannelGeometry: walls at
+// y = centre_y -+ W(x)/2, W piecewise linear through the knots (knot_x from 0 to period).
+struct ChannelShape {
+  double period = 0.0, centre_y = 0.0;
+  std::vector<double> knot_x, knot_width;
+
+  double width(double x) const;  // x wrapped into [0, period)
+  double lower_wall(double x) const { return centre_y - 0.5 * width(x); }
+  double upper_wall(double x) const { return centre_y + 0.5 * width(x); }
+  // Within the fluid's closure, 0 <= x <= period, with a tolerance of 1e-9 of the width.
+  bool contains(double x, double y) const;
+};
+
+enum class FlowEquations { stokes, navier_stokes };
+enum class LinearSolver { automatic, direct, krylov };
+
+struct ChannelFlowParameters {
+  ChannelShape channel;
+  double density = 1e3;              // kg/m^3
+  double kinematic_viscosity = 1e-6;  // m^2/s
+  double body_force = 0.0;           // m/s^2 along x
+  double lower_wall_velocity = 0.0, upper_wall_velocity = 0.0;  // m/s along x
+
+  int degree = 2;          // velocity Q(degree), pressure Q(degree - 1); >= 2
+  int cells_across = 4;    // coarse mesh; the coarse cells along x follow from it and the knots
+  int refinements = 3;     // global refinements of the coarse mesh
+  FlowEquations equations = FlowEquations::navier_stokes;
+  LinearSolver solver = LinearSolver::automatic;
+  unsigned long direct_solver_limit = 300000;  // unknowns; automatic uses MUMPS up to this
+  double linear_tolerance = 1e-12;  // Krylov: relative to the right-hand side
+  double newton_tolerance = 1e-11;  // nonlinear residual relative to the first one
+  int max_newton_iterations = 20;
+
+  // Throws std::invalid_argument naming the bad parameter, its value and what is allowed.
+  void check() const;
+};
+
+struct ChannelFlowStatistics {
+  unsigned long cells = 0, unknowns = 0, velocity_unknowns = 0, pressure_unknowns = 0;
+  int ranks = 1, newton_iterations = 0, linear_iterations = 0;
+  std::string linear_solver;
+  double setup_seconds = 0.0, assembly_seconds = 0.0, solve_seconds = 0.0;
+  double final_residual = 0.0;  // relative to the first
+};
+
+struct PointValue {
+  double x = 0.0, y = 0.0, u = 0.0, v = 0.0, p = 0.0;
+};
+
+// Thrown when Newton's method or a linear solver does not converge (rbc-study exits with 3).
+struct SolverFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class ChannelFlow {
+ public:
+  // Collective: every MPI rank constructs and calls the same methods in the same order.
+  explicit ChannelFlow(const ChannelFlowParameters& parameters);
+  ~ChannelFlow();
+
+  void run();  // make the grid, set up the unknowns, solve; throws SolverFailure
+
+  // The FE solution (u, v, p) at the given points (exactly, in the cell holding each point);
+  // the same answer on every rank. The pressure has zero mean over the channel.
+  std::vector<PointValue> evaluate(const std::vector<std::array<double, 2>>& points) const;
+  // Q(x) = int u dy across the channel at each x, per unit depth (m^2/s), integrated exactly
+  // (Gauss rules on the mesh's own segments of the section).
+  std::vector<double> flow_rates(const std::vector<double>& x) const;
+  // (1 / (x_end - x_begin)) int u dA over x_begin < x < x_end: the section flux averaged over
+  // that stretch, m^2/s. Where both ends are mesh lines (the knots always are), this is the
+  // flux Taylor-Hood conserves exactly: (psi, div u_h) = 0 for the pressure-space function psi
+  // that ramps from 0 to 1 across the stretch, so every stretch carries the same averaged flux
+  // to solver tolerance, while the pointwise Q(x) differ at the discretisation error.
+  double averaged_flow_rate(double x_begin, double x_end) const;
+  double mean_flow_rate() const;  // over the whole period
+  // Velocity error against an exact (u, v)(x, y): the maximum over each cell's Gauss-Lobatto
+  // points and the root mean square over the channel (Gauss quadrature), both in m/s.
+  struct VelocityError {
+    double max = 0.0, rms = 0.0;
+  };
+  VelocityError velocity_error(const std::function<std::array<double, 2>(double, double)>& exact) const;
+
+  // deal.II DataOut, one .vtu for all ranks (MPI-IO), published by renaming; collective.
+  void write_vtu(const std::string& path) const;
+  ChannelFlowStatistics statistics() const;
+
+ private:
+  struct Implementation;
+  std::unique_ptr<Implementation> implementation_;
+};
+
+// MPI for the executables that link deal.II (architecture.md: initialise it in every one).
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  static int rank();  // of MPI_COMM_WORLD; 0 when MPI is not initialised
+  static int size();
+  static void barrier();
+
+ private:
+  struct Implementation;
+  std::unique_ptr<Implementation> implementation_;
+};
+
+}  // namespace reference_fem
