@@ -2,4 +2,4 @@
 # profiles, shape distances).
 add_library(rbc_coupling channel_geometry.cc error_norms.cc)
 target_include_directories(rbc_coupling PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rbc_coupling PUBLIC rbc_sph)
+target_link_libraries(rbc_coupling PUBLIC rbc_sph rbc_reference_series)

@@ -29,14 +29,42 @@ ChannelGeometry ChannelGeometry::straight(double gap, double period, double lowe
   return g;
 }
 
-double ChannelGeometry::width(double x) const {
-  const double s = x - period * std::floor(x / period);
-  const auto upper = std::upper_bound(knot_x.begin(), knot_x.end(), s);
-  if (upper == knot_x.begin()) return knot_width.front();
-  if (upper == knot_x.end()) return knot_width.back();
-  const std::size_t k = static_cast<std::size_t>(upper - knot_x.begin());
-  const double t = (s - knot_x[k - 1]) / (knot_x[k] - knot_x[k - 1]);
-  return (1.0 - t) * knot_width[k - 1] + t * knot_width[k];
+ChannelGeometry ChannelGeometry::contraction(const ContractionLengths& lengths, double centre_y) {
+  require_positive_length("period", lengths.period);
+  require_positive_length("wide_width", lengths.wide_width);
+  require_positive_length("throat_width", lengths.throat_width);
+  require_positive_length("taper_length", lengths.taper_length);
+  if (!(lengths.wide_length >= 0.0) || !std::isfinite(lengths.wide_length)) {
+    std::ostringstream message;
+    message << "wide_length = " << lengths.wide_length << " m is not allowed; it must be a length >= 0";
+    throw std::invalid_argument(message.str());
+  }
+  if (lengths.throat_width > lengths.wide_width) {
+    std::ostringstream message;
+    message << "throat_width = " << lengths.throat_width << " m is wider than the ends (wide_width = "
+            << lengths.wide_width << " m); a contraction needs throat_width <= wide_width";
+    throw std::invalid_argument(message.str());
+  }
+  if (!(lengths.throat_length() > 0.0)) {
+    std::ostringstream message;
+    message << "taper_length = " << lengths.taper_length << " m with wide_length = " << lengths.wide_length
+            << " m leaves no throat in period = " << lengths.period
+            << " m; they need 2 (wide_length + taper_length) < period";
+    throw std::invalid_argument(message.str());
+  }
+  ChannelGeometry g;
+  g.name = "contraction";
+  g.period = lengths.period;
+  g.centre_y = centre_y;
+  const double a = lengths.wide_length, b = a + lengths.taper_length;
+  const double W = lengths.wide_width, w = lengths.throat_width, L = lengths.period;
+  g.knot_x = {0.0, a, b, L - b, L - a, L};
+  g.knot_width = {W, W, w, w, W, W};
+  if (a == 0.0) {  // no straight ends: the tapers start at x = 0 and end at x = L
+    g.knot_x = {0.0, b, L - b, L};
+    g.knot_width = {W, w, w, W};
+  }
+  return g;
 }
 
 bool ChannelGeometry::is_straight() const {

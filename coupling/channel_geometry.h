@@ -1,29 +1,38 @@
 // The one description of a channel (architecture.md): SPH scenes fill it with particles, the
 // finite-element reference meshes it, tests and plots read its lengths. Walls at
-// y = centre_y -+ W(x)/2 with a piecewise-linear width W(x), periodic in x with `period`.
+// y = centre_y -+ W(x)/2 with a piecewise-linear width W(x), periodic in x with `period`: the
+// plain data of reference_fem::ChannelShape, plus a name and the channels of physics.md.
 #pragma once
 
 #include <string>
-#include <vector>
 
+#include "reference_fem/channel_shape.h"
 #include "sph/channel_fill.h"
 
 namespace coupling {
 
-struct ChannelGeometry {
+// The converging-diverging channel of physics.md section 3 (thesis section 4.2.2), in metres:
+// wide ends of `wide_width` over `wide_length` at each end, linear tapers of `taper_length`,
+// and the throat of `throat_width` over what remains of the period.
+struct ContractionLengths {
+  double period = 50e-6;
+  double wide_width = 15e-6;
+  double throat_width = 5e-6;
+  double wide_length = 5e-6;
+  double taper_length = 10e-6;
+  double throat_length() const { return period - 2.0 * (wide_length + taper_length); }
+};
+
+struct ChannelGeometry : reference_fem::ChannelShape {
   std::string name;
-  double period = 0.0;    // m
-  double centre_y = 0.0;  // m
-  // W(x) as knots (x_k, W_k), x from 0 to period; linear in between.
-  std::vector<double> knot_x, knot_width;
 
   // Parallel plates at y = lower_wall_y and y = lower_wall_y + gap (Couette, Poiseuille,
   // parachute channel). Throws std::invalid_argument naming the bad length.
   static ChannelGeometry straight(double gap, double period, double lower_wall_y = 0.0);
+  // Centred on y = centre_y. Throws std::invalid_argument naming the bad length: non-positive
+  // lengths, a throat wider than the ends, tapers and ends longer than the period.
+  static ChannelGeometry contraction(const ContractionLengths& lengths, double centre_y = 0.0);
 
-  double width(double x) const;
-  double lower_wall(double x) const { return centre_y - 0.5 * width(x); }
-  double upper_wall(double x) const { return centre_y + 0.5 * width(x); }
   bool is_straight() const;
 
   // The plain data the particle solver fills (straight channels; the plates' velocities given).

@@ -1,6 +1,6 @@
-# Exact and SUNDIALS-integrated references of the startup flows need no deal.II: they stay in
-# their own library, so that SPH-only studies and tests do not compile or link deal.II for them.
-add_library(rbc_reference_series startup_flow.cc startup_problem.cc startup_integration.cc)
+# What needs no deal.II (the channel as plain data, the exact and SUNDIALS-integrated startup
+# flows) stays in its own library, so that SPH-only studies and tests never compile or link it.
+add_library(rbc_reference_series channel_shape.cc startup_flow.cc startup_problem.cc startup_integration.cc)
 target_include_directories(rbc_reference_series PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rbc_reference_series
   PUBLIC Eigen3::Eigen
@@ -10,4 +10,5 @@ target_link_libraries(rbc_reference_series
 # The deal.II solvers: one library, one translation unit per solver (each takes 20-60 s).
 add_library(rbc_reference_fem channel_flow.cc)
 target_include_directories(rbc_reference_fem PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rbc_reference_fem PUBLIC rbc_reference_series)
 rbc_use_deal_ii(rbc_reference_fem)

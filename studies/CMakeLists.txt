@@ -9,11 +9,15 @@ add_library(rbc_studies
   progress.cc
   startup_scene.cc
   startup_convergence.cc
+  startup_reference.cc
+  probe_points.cc
+  channel_reference.cc
   study_registry.cc)
 target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(rbc_studies
-  PUBLIC rbc_sph rbc_coupling rbc_reference_series
+  PUBLIC rbc_sph rbc_coupling rbc_reference_series rbc_reference_fem
   PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_C ${VTK_LIBRARIES} nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 
 add_executable(rbc-study main.cc)
 target_link_libraries(rbc-study PRIVATE rbc_studies OpenMP::OpenMP_CXX)
+rbc_use_deal_ii(rbc-study)

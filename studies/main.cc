@@ -12,6 +12,7 @@
 
 #include "input_error.h"
 #include "output_directory.h"
+#include "reference_fem/channel_flow.h"
 #include "sph/simulation.h"
 #include "study.h"
 
@@ -99,7 +100,13 @@ int run(const Command& c) {
   for (const auto& assignment : c.assignments) parameters.set_assignment(assignment);
   if (c.threads > 0) omp_set_num_threads(c.threads);
   study.validate(parameters);
+  if (!study.distributed() && reference_fem::MpiSession::size() > 1)
+    throw studies::InputError("study '" + study.name() + "' runs on one MPI rank; started on " +
+                              std::to_string(reference_fem::MpiSession::size()) +
+                              " (the finite-element studies run distributed: see 'rbc-study list')");
   studies::RunContext context;
+  context.rank = reference_fem::MpiSession::rank();
+  context.ranks = reference_fem::MpiSession::size();
   context.output_directory = c.output.empty() ? "results/" + study.name() : c.output;
   context.threads = c.threads;
   context.quick = c.quick;
@@ -111,6 +118,7 @@ int run(const Command& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  reference_fem::MpiSession mpi(argc, argv);  // deal.II is linked: MPI for every run (architecture.md)
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
       print_usage(std::cout);
@@ -121,6 +129,9 @@ int main(int argc, char** argv) {
   } catch (const studies::InputError& e) {
     std::cerr << "rbc-study: bad input: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const reference_fem::SolverFailure& e) {
+    std::cerr << "\nrbc-study: the solver failed: " << e.what() << "\n";
+    return exit_unstable;
   } catch (const sph::InstabilityError& e) {
     std::cerr << "\nrbc-study: " << e.what() << "\n"
               << "rbc-study: the snapshots written before this point are kept\n";

@@ -91,6 +91,7 @@ std::string ParameterSet::Parameter::allowed() const {
       return s;
     }
     case Type::flag: return "true or false";
+    case Type::text: return "a non-empty text (a file name)";
   }
   return "";
 }
@@ -160,6 +161,13 @@ void ParameterSet::declare_choice(const std::string& name, const std::string& de
   declare(std::move(p));
 }
 
+void ParameterSet::declare_text(const std::string& name, const std::string& default_value,
+                                const std::string& meaning) {
+  Parameter p = make(name, default_value, "", meaning);
+  p.type = Type::text;
+  declare(std::move(p));
+}
+
 void ParameterSet::declare_flag(const std::string& name, bool default_value, const std::string& meaning) {
   Parameter p = make(name, default_value ? "true" : "false", "", meaning);
   p.type = Type::flag;
@@ -216,6 +224,9 @@ void ParameterSet::check_value(const Parameter& p, const std::string& value) con
       break;
     case Type::flag:
       if (trim(value) != "true" && trim(value) != "false") refuse(p, value, "not a flag");
+      break;
+    case Type::text:
+      if (trim(value).empty()) refuse(p, value, "empty");
       break;
   }
 }
@@ -300,6 +311,8 @@ std::vector<long> ParameterSet::integer_list(const std::string& name) const {
 std::string ParameterSet::choice(const std::string& name) const { return trim(find(name).value); }
 
 bool ParameterSet::flag(const std::string& name) const { return trim(find(name).value) == "true"; }
+
+std::string ParameterSet::text(const std::string& name) const { return trim(find(name).value); }
 
 void ParameterSet::print_table(std::ostream& out) const {
   for (const auto& p : parameters_) {

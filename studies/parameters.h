@@ -11,7 +11,7 @@ namespace studies {
 
 class ParameterSet {
  public:
-  enum class Type { real, integer, real_list, integer_list, choice, flag };
+  enum class Type { real, integer, real_list, integer_list, choice, flag, text };
 
   struct Parameter {
     std::string name, default_value, unit, meaning;
@@ -42,6 +42,8 @@ class ParameterSet {
   void declare_choice(const std::string& name, const std::string& default_value,
                       const std::string& meaning, const std::vector<std::string>& choices);
   void declare_flag(const std::string& name, bool default_value, const std::string& meaning);
+  // Free text that must not be empty (a file name); what it means is checked by the study.
+  void declare_text(const std::string& name, const std::string& default_value, const std::string& meaning);
   // Changes the default of a declared parameter (a study's quick variant).
   void set_default(const std::string& name, const std::string& value);
 
@@ -59,6 +61,7 @@ class ParameterSet {
   std::vector<long> integer_list(const std::string& name) const;
   std::string choice(const std::string& name) const;
   bool flag(const std::string& name) const;
+  std::string text(const std::string& name) const;
 
   const std::vector<Parameter>& all() const { return parameters_; }
   void print_table(std::ostream&) const;

@@ -14,6 +14,7 @@ struct RunContext {
   std::string output_directory;
   int threads = 0;  // 0: OpenMP's default
   bool quick = false;
+  int rank = 0, ranks = 1;  // MPI: every rank runs the study, rank 0 writes what is not collective
 };
 
 class Study {
@@ -27,10 +28,17 @@ class Study {
   virtual void validate(const ParameterSet& parameters) const = 0;
   // Runs and writes results; prints where they are. Throws sph::InstabilityError (exit 3).
   virtual void run(const ParameterSet& parameters, const RunContext& context) const = 0;
+  // Whether the study runs distributed over MPI ranks (the finite-element studies); the others
+  // refuse to start on more than one rank.
+  virtual bool distributed() const { return false; }
 };
 
 std::unique_ptr<Study> make_couette_convergence_study();
 std::unique_ptr<Study> make_poiseuille_convergence_study();
+std::unique_ptr<Study> make_fem_convergence_study();
+std::unique_ptr<Study> make_channel_reference_study();
+std::unique_ptr<Study> make_contraction_reference_study();
+std::unique_ptr<Study> make_startup_reference_study();
 
 // Every study, in the order `rbc-study list` prints them; the first is the default study.
 const std::vector<std::unique_ptr<Study>>& all_studies();

@@ -8,6 +8,10 @@ const std::vector<std::unique_ptr<Study>>& all_studies() {
     std::vector<std::unique_ptr<Study>> list;
     list.push_back(make_poiseuille_convergence_study());
     list.push_back(make_couette_convergence_study());
+    list.push_back(make_startup_reference_study());
+    list.push_back(make_fem_convergence_study());
+    list.push_back(make_channel_reference_study());
+    list.push_back(make_contraction_reference_study());
     return list;
   }();
   return studies;

@@ -1,0 +1,206 @@
+// `startup-reference` (issue 3): the SUNDIALS-integrated startup flows against the series at the
+// comparison times of physics.md, then the cases without a series (pulsatile body force,
+// oscillating plate, two fluid layers) against their exact long-time solutions and against a
+// twice-as-tight integration, each with its cost.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "hdf5_file.h"
+#include "input_error.h"
+#include "output_directory.h"
+#include "reference_fem/startup_flow.h"
+#include "reference_fem/startup_integration.h"
+#include "reference_fem/startup_problem.h"
+#include "study.h"
+#include "table.h"
+
+namespace studies {
+
+namespace {
+
+using namespace reference_fem;
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+class StartupReferenceStudy : public Study {
+ public:
+  std::string name() const override { return "startup-reference"; }
+  std::string summary() const override {
+    return "SUNDIALS (CVODE) startup flows against the series, and the pulsatile, oscillating and two-layer cases";
+  }
+
+  void declare_parameters(ParameterSet& p, bool) const override {
+    p.declare_real("gap", "1e-3", "m", "distance l between the plates (physics.md section 2)", 0.0, false);
+    p.declare_real("kinematic_viscosity", "1e-6", "m^2/s", "nu of the fluid", 0.0, false);
+    p.declare_real("density", "1e3", "kg/m^3", "rho of the fluid", 0.0, false);
+    p.declare_real("wall_velocity", "2.5e-5", "m/s", "Couette: upper plate velocity v0", 0.0, false);
+    p.declare_real("body_force", "2e-4", "m/s^2", "Poiseuille: body force F", 0.0, false);
+    p.declare_real_list("times", "0.0225,0.045,0.1125,0.225,1.0", "l^2/nu", "comparison times", 0.0, false);
+    p.declare_real("pulsation", "0.5", "", "a of F(t) = F0 (1 + a sin(omega t)) and of the oscillating plate", 0.0,
+                   true);
+    p.declare_real("angular_frequency", "12.566370614359172", "rad/s", "omega of the pulsation (2 Hz)", 0.0, false);
+    p.declare_real("lower_layer_fraction", "0.3", "", "two layers: thickness of the lower (plasma) layer / l", 0.0,
+                   false, 1.0, true);
+    p.declare_real("viscosity_ratio", "5", "", "two layers: mu_upper / mu_lower", 0.0, false);
+    p.declare_real("density_ratio", "1.05", "", "two layers: rho_upper / rho_lower", 0.0, false);
+    p.declare_integer("elements", "8", "spectral elements across the gap", 1, 10000);
+    p.declare_integer("degree", "12", "polynomial degree of each element", 1, 32);
+    p.declare_real("relative_tolerance", "1e-11", "", "CVODE's relative tolerance", 0.0, false, 1.0, false);
+  }
+
+  void validate(const ParameterSet& p) const override {
+    if (p.real("lower_layer_fraction") >= 1.0)
+      throw InputError("lower_layer_fraction = " + std::to_string(p.real("lower_layer_fraction")) +
+                       ": must be < 1 (the upper layer needs a thickness)");
+    try {
+      for (const Case& c : cases(p)) c.problem.check();
+      IntegratedStartupFlow(StartupProblem::couette(p.real("gap"), p.real("density"), p.real("kinematic_viscosity"),
+                                                    p.real("wall_velocity")),
+                            settings(p));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+  }
+
+  void run(const ParameterSet& p, const RunContext& context) const override {
+    const OutputDirectory out(context.output_directory);
+    const bool writer = context.rank == 0;
+    const double l = p.real("gap"), nu = p.real("kinematic_viscosity");
+    std::vector<double> y(201);
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] = l * double(i) / double(y.size() - 1);
+
+    Table table({"case", "reference", "t [l^2/nu]", "max|u-u_ref|/U_ref", "unknowns", "steps", "rhs evals",
+                 "wall [s]"});
+    nlohmann::json results = nlohmann::json::array();
+    std::optional<Hdf5File> h5;
+    if (writer) h5.emplace(out.file("results.h5"));
+    if (h5) h5->write("", "y", y);
+    double worst_series = 0.0, slowest = 0.0;
+    for (const Case& c : cases(p)) {
+      IntegratedStartupFlow integrated(c.problem, settings(p));
+      StartupIntegrationSettings tighter = settings(p);
+      tighter.relative_tolerance *= 0.1, tighter.elements *= 2;
+      const double U = c.problem.reference_velocity(), t_unit = c.problem.viscous_time();
+      nlohmann::json rows = nlohmann::json::array();
+      for (double t_scaled : c.times) {
+        const double t = t_scaled * t_unit;
+        const std::vector<double> u = integrated.velocity(y, t);
+        std::vector<double> reference;
+        std::string against;
+        if (c.series) {
+          reference = c.series->velocity(y, t), against = "series";
+        } else if (c.exact_at_late_times) {
+          const TimePeriodicSolution exact(c.problem);
+          for (double yi : y) reference.push_back(exact.velocity(yi, t));
+          against = "exact long-time";
+        } else {
+          reference = IntegratedStartupFlow(c.problem, tighter).velocity(y, t), against = "2x elements, rtol/10";
+        }
+        const double difference = max_difference(u, reference) / U;
+        if (c.series) worst_series = std::max(worst_series, difference);
+        const auto s = integrated.statistics();
+        rows.push_back({{"time_over_viscous_time", t_scaled}, {"reference", against},
+                        {"max_difference_over_U_ref", difference}});
+        table.add_row({c.name, against, Table::fixed(t_scaled, 4), Table::scientific(difference),
+                       std::to_string(integrated.unknowns()), std::to_string(s.steps), std::to_string(s.rhs_evaluations),
+                       Table::fixed(s.wall_seconds, 3)});
+        if (h5) {
+          const std::string group = c.name + "/t" + std::to_string(rows.size() - 1);
+          h5->write(group, "u", u), h5->write(group, "u_reference", reference);
+          h5->attribute(group, "time_s", t);
+          h5->attribute(group, "reference", against);
+        }
+      }
+      const auto s = integrated.statistics();
+      slowest = std::max(slowest, s.wall_seconds);
+      results.push_back({{"case", c.name},
+                         {"description", integrated.description()},
+                         {"U_ref_m_per_s", U},
+                         {"viscous_time_s", t_unit},
+                         {"comparisons", rows},
+                         {"unknowns", integrated.unknowns()},
+                         {"cvode_steps", s.steps},
+                         {"rhs_evaluations", s.rhs_evaluations},
+                         {"wall_seconds", s.wall_seconds}});
+      std::cout << "startup-reference: " << c.name << " done in " << s.wall_seconds << " s\n";
+    }
+    if (!writer) return;
+    h5->close();
+    nlohmann::json summary = {{"study", name()},
+                              {"cases", results},
+                              {"max_difference_to_series_over_U_ref", worst_series},
+                              {"slowest_case_seconds", slowest},
+                              {"gap_m", l},
+                              {"kinematic_viscosity_m2_per_s", nu}};
+    out.write_text("tables/startup_reference.txt", table.text());
+    out.write_text("tables/startup_reference.md", table.markdown());
+    out.write_text("tables/startup_reference.tex", table.latex("startup-reference: CVODE against its references"));
+    out.write_text("summary.json", summary.dump(2) + "\n");
+    std::cout << "\n" << table.text() << "\nmax difference to the series: " << worst_series
+              << " U_ref; slowest case " << slowest << " s\nresults in " << out.root()
+              << ": summary.json, results.h5, tables/\n";
+  }
+
+ private:
+  struct Case {
+    std::string name;
+    StartupProblem problem;
+    std::vector<double> times;            // in units of the problem's viscous time
+    std::shared_ptr<StartupFlow> series;  // where there is one
+    bool exact_at_late_times = false;     // compare with TimePeriodicSolution
+  };
+
+  static StartupIntegrationSettings settings(const ParameterSet& p) {
+    StartupIntegrationSettings s;
+    s.elements = int(p.integer("elements"));
+    s.degree = int(p.integer("degree"));
+    s.relative_tolerance = p.real("relative_tolerance");
+    return s;
+  }
+
+  static std::vector<Case> cases(const ParameterSet& p) {
+    const double l = p.real("gap"), nu = p.real("kinematic_viscosity"), rho = p.real("density");
+    const double v0 = p.real("wall_velocity"), F = p.real("body_force");
+    const std::vector<double> times = p.real_list("times");
+    const double a = p.real("pulsation"), omega = p.real("angular_frequency");
+    std::vector<Case> list;
+    list.push_back({"couette", StartupProblem::couette(l, rho, nu, v0), times,
+                    std::make_shared<CouetteSeries>(PlateFlowParameters{l, nu}, v0), false});
+    list.push_back({"poiseuille", StartupProblem::poiseuille(l, rho, nu, F), times,
+                    std::make_shared<PoiseuilleSeries>(PlateFlowParameters{l, nu}, F), false});
+    // The pulsatile cases at the comparison times (against a tighter integration) and after the
+    // transient has decayed (t = 6 l^2/nu: exp(-6 pi^2) ~ 1e-26), against the exact solution.
+    StartupProblem pulsatile = StartupProblem::poiseuille(l, rho, nu, F);
+    pulsatile.body_force.pulsation = a, pulsatile.body_force.angular_frequency = omega;
+    list.push_back({"pulsatile_force", pulsatile, times, nullptr, false});
+    list.push_back({"pulsatile_force_periodic", pulsatile, {6.0, 6.0625, 6.125}, nullptr, true});
+    StartupProblem oscillating = StartupProblem::couette(l, rho, nu, v0);
+    oscillating.upper_wall_velocity.pulsation = a, oscillating.upper_wall_velocity.angular_frequency = omega;
+    list.push_back({"oscillating_plate", oscillating, times, nullptr, false});
+    list.push_back({"oscillating_plate_periodic", oscillating, {6.0, 6.0625, 6.125}, nullptr, true});
+    StartupProblem layers;
+    const double f = p.real("lower_layer_fraction");
+    layers.layers = {{f * l, rho, rho * nu},
+                     {(1.0 - f) * l, rho * p.real("density_ratio"), rho * nu * p.real("viscosity_ratio")}};
+    layers.body_force.mean = F;
+    list.push_back({"two_layers", layers, times, nullptr, false});
+    // Steady after 40 viscous times of the more viscous layer (several hundred decay times).
+    list.push_back({"two_layers_steady", layers, {40.0}, nullptr, true});
+    return list;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Study> make_startup_reference_study() { return std::make_unique<StartupReferenceStudy>(); }
+
+}  // namespace studies
