@@ -23,6 +23,7 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
@@ -134,6 +135,8 @@ void ChannelFlowParameters::check() const {
     fail("degree", degree, "the velocity degree must be in [2, 6] (Taylor-Hood needs >= 2)");
   if (cells_across < 1 || cells_across > 1024) fail("cells_across", cells_across, "must be in [1, 1024]");
   if (refinements < 0 || refinements > 10) fail("refinements", refinements, "must be in [0, 10]");
+  if (corner_refinements < 0 || corner_refinements > 10)
+    fail("corner_refinements", corner_refinements, "must be in [0, 10]");
   if (!(linear_tolerance > 0.0) || linear_tolerance >= 1.0)
     fail("linear_tolerance", linear_tolerance, "must be in (0, 1)");
   if (!(newton_tolerance > 0.0) || newton_tolerance >= 1.0)
@@ -160,6 +163,9 @@ struct ChannelFlow::Implementation {
   TrilinosWrappers::MPI::Vector solution;                     // with ghosts
   TrilinosWrappers::MPI::Vector newton_update, system_rhs;    // owned only
   bool use_direct_solver = true;
+  // The factorised Jacobian, kept while Newton contracts fast enough to reuse it.
+  SolverControl direct_control{1, 0.0};
+  std::unique_ptr<TrilinosWrappers::SolverDirect> factorisation;
 
   ChannelFlowStatistics statistics;
 
@@ -194,8 +200,37 @@ struct ChannelFlow::Implementation {
     std::vector<GridTools::PeriodicFacePair<parallel::distributed::Triangulation<dim>::cell_iterator>> periodic;
     GridTools::collect_periodic_faces(triangulation, left_boundary, right_boundary, /*direction=*/0, periodic);
     triangulation.add_periodicity(periodic);
+    const std::vector<Point<dim>> corners = reentrant_corners();
+    for (int level = 0; level < parameters.corner_refinements; ++level) {
+      for (const auto& cell : triangulation.active_cell_iterators()) {
+        if (!cell->is_locally_owned()) continue;
+        for (const unsigned int v : cell->vertex_indices())
+          for (const Point<dim>& corner : corners)
+            if (cell->vertex(v).distance(corner) < 1e-9 * channel.period) cell->set_refine_flag();
+      }
+      triangulation.execute_coarsening_and_refinement();
+    }
     triangulation.refine_global(parameters.refinements);
-    cells_across_fine = parameters.cells_across << parameters.refinements;
+    // The finest subdivision of a section: every cell's edges across lie on these lines.
+    cells_across_fine = parameters.cells_across << (parameters.refinements + parameters.corner_refinements);
+  }
+
+  // The wall corners that bend into the fluid (interior angle > 180 degrees): interior knots
+  // where the slope of W(x) increases, on both walls.
+  std::vector<Point<dim>> reentrant_corners() const {
+    const ChannelShape& channel = parameters.channel;
+    std::vector<Point<dim>> corners;
+    for (std::size_t k = 1; k + 1 < channel.knot_x.size(); ++k) {
+      const double slope_before = (channel.knot_width[k] - channel.knot_width[k - 1]) /
+                                  (channel.knot_x[k] - channel.knot_x[k - 1]);
+      const double slope_after = (channel.knot_width[k + 1] - channel.knot_width[k]) /
+                                 (channel.knot_x[k + 1] - channel.knot_x[k]);
+      if (slope_after > slope_before + 1e-12) {
+        corners.emplace_back(channel.knot_x[k], channel.lower_wall(channel.knot_x[k]));
+        corners.emplace_back(channel.knot_x[k], channel.upper_wall(channel.knot_x[k]));
+      }
+    }
+    return corners;
   }
 
   // Unknowns numbered velocity first, then pressure (two blocks); constraints: periodicity in
@@ -205,7 +240,6 @@ struct ChannelFlow::Implementation {
   void setup_dofs() {
     dof_handler.distribute_dofs(fe);
     const std::vector<unsigned int> block_component = {0, 0, 1};
-    DoFRenumbering::Cuthill_McKee(dof_handler);
     DoFRenumbering::component_wise(dof_handler, block_component);
     const std::vector<types::global_dof_index> dofs_per_block =
         DoFTools::count_dofs_per_fe_block(dof_handler, block_component);
@@ -362,13 +396,18 @@ struct ChannelFlow::Implementation {
     statistics.assembly_seconds += seconds_since(start);
   }
 
-  void solve_linear_system() {
+  // J du = -R. `new_matrix`: J was assembled anew (the direct solver factorises it again).
+  void solve_linear_system(bool new_matrix) {
     const auto start = std::chrono::steady_clock::now();
     newton_update = 0.0;
     if (use_direct_solver) {
-      SolverControl control(1, 0.0);
-      TrilinosWrappers::SolverDirect direct(control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
-      direct.solve(system_matrix, newton_update, system_rhs);
+      if (new_matrix || !factorisation) {
+        factorisation = std::make_unique<TrilinosWrappers::SolverDirect>(
+            direct_control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
+        factorisation->initialize(system_matrix);
+        ++statistics.factorisations;
+      }
+      factorisation->solve(newton_update, system_rhs);
     } else {
       TrilinosWrappers::PreconditionAMG velocity_amg;
       {
@@ -414,6 +453,10 @@ struct ChannelFlow::Implementation {
     const double first_residual = system_rhs.l2_norm();
     double residual = first_residual;
     int iteration = 0;
+    // With the direct solver, the Jacobian's factorisation is reused while each step cuts the
+    // residual at least twentyfold (at the Reynolds numbers of microchannels the convective
+    // part of J hardly changes); otherwise J is assembled and factorised again (full Newton).
+    double reduction = 1.0;
     while (residual > parameters.newton_tolerance * first_residual) {
       if (iteration == parameters.max_newton_iterations) {
         std::ostringstream message;
@@ -421,15 +464,18 @@ struct ChannelFlow::Implementation {
                 << residual / first_residual << " of the first (tolerance " << parameters.newton_tolerance << ")";
         throw SolverFailure(message.str());
       }
-      assemble(true);
-      solve_linear_system();
+      const bool new_matrix = !use_direct_solver || iteration == 0 || reduction > 0.05;
+      if (new_matrix) assemble(true);  // the residual -R is in system_rhs already otherwise
+      solve_linear_system(new_matrix);
       TrilinosWrappers::MPI::Vector updated(owned, communicator);
       updated = solution;
       updated += newton_update;
       nonzero_constraints.distribute(updated);
       solution = updated;
       assemble(false);
+      const double previous = residual;
       residual = system_rhs.l2_norm();
+      reduction = residual / previous;
       ++iteration;
     }
     statistics.newton_iterations = iteration;
@@ -591,9 +637,32 @@ void ChannelFlow::write_vtu(const std::string& path) const {
   std::vector<DataComponentInterpretation::DataComponentInterpretation> interpretation = {
       DataComponentInterpretation::component_is_part_of_vector, DataComponentInterpretation::component_is_part_of_vector,
       DataComponentInterpretation::component_is_scalar};
+  // DataOut builds a ghosted vector of the unknowns it writes; in deal.II 9.4 that hangs on two
+  // ranks when a rank's unknowns are not one contiguous range, as the velocity-then-pressure
+  // numbering of the solver makes them. So the output uses a DoFHandler of its own, numbered
+  // in deal.II's default (contiguous per rank) order, and the solution copied cell by cell.
+  DoFHandler<dim> output_dofs(flow.triangulation);
+  output_dofs.distribute_dofs(flow.fe);
+  IndexSet output_relevant;
+  DoFTools::extract_locally_relevant_dofs(output_dofs, output_relevant);
+  const IndexSet& output_owned = output_dofs.locally_owned_dofs();
+  LinearAlgebra::distributed::Vector<double> output(output_owned, output_relevant, flow.communicator);
+  {
+    std::vector<types::global_dof_index> solver_indices(flow.fe.n_dofs_per_cell()),
+        output_indices(flow.fe.n_dofs_per_cell());
+    auto output_cell = output_dofs.begin_active();
+    for (auto cell = flow.dof_handler.begin_active(); cell != flow.dof_handler.end(); ++cell, ++output_cell) {
+      if (!cell->is_locally_owned()) continue;
+      cell->get_dof_indices(solver_indices);
+      output_cell->get_dof_indices(output_indices);
+      for (unsigned int k = 0; k < solver_indices.size(); ++k)
+        if (output_owned.is_element(output_indices[k])) output(output_indices[k]) = flow.solution(solver_indices[k]);
+    }
+    output.update_ghost_values();
+  }
   DataOut<dim> data_out;
-  data_out.attach_dof_handler(flow.dof_handler);
-  data_out.add_data_vector(flow.solution, names, DataOut<dim>::type_dof_data, interpretation);
+  data_out.attach_dof_handler(output_dofs);
+  data_out.add_data_vector(output, names, DataOut<dim>::type_dof_data, interpretation);
   Vector<float> subdomain(flow.triangulation.n_active_cells());
   subdomain = float(flow.triangulation.locally_owned_subdomain());
   data_out.add_data_vector(subdomain, "subdomain");

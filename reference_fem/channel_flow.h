@@ -32,9 +32,14 @@ struct ChannelFlowParameters {
   int degree = 2;          // velocity Q(degree), pressure Q(degree - 1); >= 2
   int cells_across = 4;    // coarse mesh; the coarse cells along x follow from it and the knots
   int refinements = 3;     // global refinements of the coarse mesh
+  // Local refinements of the coarse mesh at the re-entrant wall corners (where the width's slope
+  // increases, e.g. the throat's entry and exit), before the global ones: the corner
+  // singularity limits uniform meshes to order ~1.5 in the flow rate; every level of the ladder
+  // stays a uniform refinement of the same graded mesh, so Richardson extrapolation holds.
+  int corner_refinements = 0;
   FlowEquations equations = FlowEquations::navier_stokes;
   LinearSolver solver = LinearSolver::automatic;
-  unsigned long direct_solver_limit = 300000;  // unknowns; automatic uses MUMPS up to this
+  unsigned long direct_solver_limit = 1000000;  // unknowns; automatic uses MUMPS up to this
   double linear_tolerance = 1e-12;  // Krylov: relative to the right-hand side
   double newton_tolerance = 1e-11;  // nonlinear residual relative to the first one
   int max_newton_iterations = 20;
@@ -45,7 +50,7 @@ struct ChannelFlowParameters {
 
 struct ChannelFlowStatistics {
   unsigned long cells = 0, unknowns = 0, velocity_unknowns = 0, pressure_unknowns = 0;
-  int ranks = 1, newton_iterations = 0, linear_iterations = 0;
+  int ranks = 1, newton_iterations = 0, linear_iterations = 0, factorisations = 0;
   std::string linear_solver;
   double setup_seconds = 0.0, assembly_seconds = 0.0, solve_seconds = 0.0;
   double final_residual = 0.0;  // relative to the first

@@ -46,11 +46,13 @@ void declare_channel_parameters(ParameterSet& p, ChannelKind kind) {
 void declare_solver_parameters(ParameterSet& p) {
   p.declare_integer("degree", "2", "velocity degree k of Taylor-Hood Q(k)/Q(k-1)", 2, 6);
   p.declare_integer("cells_across", "4", "coarse cells across the channel", 1, 1024);
+  p.declare_integer("corner_refinements", "6",
+                    "local refinements of the coarse mesh at re-entrant wall corners (the throat's ends)", 0, 10);
   p.declare_choice("equations", "navier_stokes", "steady equations solved (Newton for Navier-Stokes)",
                    {"navier_stokes", "stokes"});
   p.declare_choice("solver", "automatic", "linear solver: MUMPS, FGMRES with a block preconditioner, or "
                    "MUMPS up to direct_solver_limit unknowns", {"automatic", "direct", "krylov"});
-  p.declare_integer("direct_solver_limit", "300000", "largest system the automatic choice solves directly", 1,
+  p.declare_integer("direct_solver_limit", "1000000", "largest system the automatic choice solves directly", 1,
                     1000000000L);
   p.declare_real("linear_tolerance", "1e-12", "", "Krylov solver: residual relative to the right-hand side", 0.0,
                  false, 1.0, true);
@@ -84,6 +86,7 @@ reference_fem::ChannelFlowParameters make_flow_parameters(const ParameterSet& p,
   f.degree = int(p.integer("degree"));
   f.cells_across = int(p.integer("cells_across"));
   f.refinements = refinements;
+  f.corner_refinements = int(p.integer("corner_refinements"));
   f.equations = p.choice("equations") == "stokes" ? reference_fem::FlowEquations::stokes
                                                   : reference_fem::FlowEquations::navier_stokes;
   const std::string solver = p.choice("solver");
@@ -143,6 +146,7 @@ nlohmann::json statistics_json(const reference_fem::ChannelFlowStatistics& s) {
           {"mpi_ranks", s.ranks},
           {"newton_iterations", s.newton_iterations},
           {"linear_iterations", s.linear_iterations},
+          {"factorisations", s.factorisations},
           {"linear_solver", s.linear_solver},
           {"setup_seconds", s.setup_seconds},
           {"assembly_seconds", s.assembly_seconds},
@@ -193,6 +197,7 @@ class ChannelReferenceStudy : public Study {
 
     reference_fem::ChannelFlow flow(f);
     flow.run();
+    flow.write_vtu(out.file("vtk/solution.vtu"));
     const auto statistics = flow.statistics();
     const double U_ref = reference_velocity(flow, f, kind_);
     const double Q = flow.mean_flow_rate();
@@ -222,7 +227,6 @@ class ChannelReferenceStudy : public Study {
     std::vector<std::vector<reference_fem::PointValue>> profiles;
     for (double x : profile_stations(f.channel, kind_)) profiles.push_back(flow.evaluate(section_points(f.channel, x, 100)));
 
-    flow.write_vtu(out.file("vtk/solution.vtu"));
     if (!writer) return;
     PvdCollection pvd;
     pvd.add(0.0, "solution.vtu");
@@ -272,8 +276,11 @@ class FemConvergenceStudy : public Study {
                    true);
     p.declare_integer_list("straight_refinements", quick ? "0,1" : "0,1,2,3", "refinement ladder, straight channel",
                            0, 10);
-    p.declare_integer_list("contraction_refinements", quick ? "0,1,2" : "0,1,2,3,4,5",
+    p.declare_integer_list("contraction_refinements", quick ? "0,1,2" : "0,1,2,3,4",
                            "refinement ladder, contraction (the finest is the reference)", 0, 10);
+    p.declare_text("probe_points", "none",
+                   "CSV file of points 'x,y' (m) in the contraction compared across the ladder (their values on "
+                   "the finest mesh go to probes.csv); none: 11 sections x 9 heights");
   }
 
   void validate(const ParameterSet& p) const override {
@@ -282,6 +289,8 @@ class FemConvergenceStudy : public Study {
     if (p.integer_list("contraction_refinements").size() < 3)
       throw InputError("contraction_refinements: needs at least three levels (the finest is the reference, "
                        "two more give an order)");
+    if (p.text("probe_points") != "none")
+      read_probe_points(p.text("probe_points"), make_flow_parameters(p, ChannelKind::contraction, 0).channel);
   }
 
   void run(const ParameterSet& p, const RunContext& context) const override {
@@ -331,7 +340,8 @@ class FemConvergenceStudy : public Study {
     };
     std::vector<Level> levels;
     const auto f0 = make_flow_parameters(p, ChannelKind::contraction, 0);
-    const std::vector<std::array<double, 2>> probes = probe_grid(f0.channel);
+    const std::vector<std::array<double, 2>> probes =
+        p.text("probe_points") == "none" ? probe_grid(f0.channel) : read_probe_points(p.text("probe_points"), f0.channel);
     for (long r : ladder) {
       const auto f = make_flow_parameters(p, ChannelKind::contraction, int(r));
       reference_fem::ChannelFlow flow(f);
@@ -419,6 +429,7 @@ class FemConvergenceStudy : public Study {
     std::vector<double> px, py;
     for (const auto& point : probes) px.push_back(point[0]), py.push_back(point[1]);
     h5->write("contraction", "probe_x", px), h5->write("contraction", "probe_y", py);
+    if (p.text("probe_points") != "none") out.write_text("probes.csv", probe_csv(finest.probes));
     h5->close();
     write_table(out, "straight", straight, "fem-convergence: straight channel, Taylor-Hood against the exact flow");
     write_table(out, "contraction", contraction,
@@ -444,7 +455,7 @@ class FemConvergenceStudy : public Study {
     declare_channel_parameters(s, ChannelKind::straight);
     declare_solver_parameters(s);
     for (const char* name : {"channel_width", "channel_length", "kinematic_viscosity", "density", "degree",
-                             "cells_across", "equations", "solver", "direct_solver_limit", "linear_tolerance"})
+                             "cells_across", "corner_refinements", "equations", "solver", "direct_solver_limit", "linear_tolerance"})
       s.set(name, value_of(p, name));
     s.set("body_force", value_of(p, "straight_body_force"));
     return s;

@@ -19,9 +19,10 @@ rbc_test(test_coupling
   LIBRARIES rbc_coupling)
 rbc_test(test_studies
   SOURCES studies/test_parameters.cc studies/test_table.cc studies/test_startup_scene.cc
-          studies/test_rbc_study.cc studies/test_outputs.cc
+          studies/test_rbc_study.cc studies/test_outputs.cc studies/test_fem_studies.cc
   LIBRARIES rbc_studies)
-target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>")
+target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
+                                               MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_studies rbc-study)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ${HDF5_C_LIBRARIES}
                       MPI::MPI_C)

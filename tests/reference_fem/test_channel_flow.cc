@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "reference_fem/channel_flow.h"
 
@@ -134,6 +136,19 @@ TEST(ChannelFlow, RefusesBadParametersAndPointsOutsideTheMesh) {
   ChannelFlow flow(poiseuille(LinearSolver::direct, FlowEquations::stokes));
   flow.run();
   EXPECT_THROW(flow.evaluate({{{20e-6, 6e-6}}}), std::invalid_argument);  // above the upper wall
+}
+
+TEST(ChannelFlow, WritesOneVtuForAllRanks) {
+  ChannelFlow flow(poiseuille(LinearSolver::direct, FlowEquations::stokes));
+  flow.run();
+  const std::string path = ::testing::TempDir() + "channel_flow_test.vtu";
+  flow.write_vtu(path);
+  FILE* file = std::fopen(path.c_str(), "r");
+  ASSERT_NE(file, nullptr);
+  char header[64] = {};
+  EXPECT_GT(std::fread(header, 1, sizeof header - 1, file), 0u);
+  std::fclose(file);
+  EXPECT_NE(std::string(header).find("<?xml"), std::string::npos);
 }
 
 }  // namespace
