@@ -22,6 +22,7 @@ rbc_test(test_studies
           studies/test_rbc_study.cc studies/test_outputs.cc studies/test_fem_studies.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
+                                               RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_studies rbc-study)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ${HDF5_C_LIBRARIES}

@@ -5,6 +5,7 @@
 
 #include "studies/input_error.h"
 #include "studies/parameters.h"
+#include "studies/study.h"
 
 namespace {
 
@@ -87,3 +88,20 @@ TEST(ParameterSet, ReadsAParameterFileAndRefusesMalformedLines) {
 }
 
 }  // namespace
+
+// Every study ships a parameter file (studies/prm/STUDY.prm, from `rbc-study params STUDY --prm`):
+// it must be accepted by its study and give the embedded defaults.
+TEST(ShippedParameterFiles, EveryStudyReadsItsOwnFileBackToItsDefaults) {
+  for (const auto& study : studies::all_studies()) {
+    studies::ParameterSet defaults, from_file;
+    study->declare_parameters(defaults, false);
+    study->declare_parameters(from_file, false);
+    const std::string path = std::string(RBC_SOURCE_DIR) + "/studies/prm/" + study->name() + ".prm";
+    ASSERT_NO_THROW(from_file.read_prm(path)) << path;
+    ASSERT_EQ(defaults.all().size(), from_file.all().size());
+    for (std::size_t k = 0; k < defaults.all().size(); ++k) {
+      EXPECT_EQ(defaults.all()[k].value, from_file.all()[k].value) << study->name() << ": " << defaults.all()[k].name;
+      EXPECT_TRUE(from_file.all()[k].given) << study->name() << ": " << defaults.all()[k].name << " not in the file";
+    }
+  }
+}
