@@ -168,6 +168,15 @@ struct ChannelFlow::Implementation {
   std::unique_ptr<TrilinosWrappers::SolverDirect> factorisation;
 
   ChannelFlowStatistics statistics;
+  double mean_pressure = 0.0;  // of `solution` (pinned at one unknown); subtracted in every output
+  bool set_up = false;
+
+  // Time stepping (BDF): the term rho alpha (u - u_history) of the discrete time derivative,
+  // alpha = 1/dt, u_history = u^n (BDF1) or alpha = 3/(2 dt), u_history = (4 u^n - u^{n-1}) / 3
+  // (BDF2). alpha = 0: steady.
+  double bdf_alpha = 0.0, factorised_alpha = -1.0;
+  TrilinosWrappers::MPI::Vector bdf_history;  // with ghosts
+  double last_reduction = 1.0;                // of the last Newton step: may J be reused?
 
   explicit Implementation(const ChannelFlowParameters& p)
       : parameters(p), triangulation(MPI_COMM_WORLD), fe(FE_Q<dim>(p.degree), dim, FE_Q<dim>(p.degree - 1), 1),
@@ -340,6 +349,8 @@ struct ChannelFlow::Implementation {
     std::vector<Tensor<1, dim>> u_q(n_q);
     std::vector<Tensor<2, dim>> grad_u_q(n_q);
     std::vector<double> div_u_q(n_q), p_q(n_q);
+    std::vector<Tensor<1, dim>> history_q(n_q);
+    const bool transient = bdf_alpha > 0.0;
     std::vector<Tensor<1, dim>> phi_u(n);
     std::vector<Tensor<2, dim>> grad_phi_u(n);
     std::vector<double> div_phi_u(n), phi_p(n);
@@ -354,6 +365,7 @@ struct ChannelFlow::Implementation {
       fe_values[velocities].get_function_gradients(solution, grad_u_q);
       fe_values[velocities].get_function_divergences(solution, div_u_q);
       fe_values[pressure].get_function_values(solution, p_q);
+      if (transient) fe_values[velocities].get_function_values(bdf_history, history_q);
       for (unsigned int q = 0; q < n_q; ++q) {
         for (unsigned int k = 0; k < n; ++k) {
           phi_u[k] = fe_values[velocities].value(k, q);
@@ -369,13 +381,15 @@ struct ChannelFlow::Implementation {
               double a = mu * scalar_product(grad_phi_u[j], grad_phi_u[i]);
               if (convection)
                 a += rho * (grad_phi_u[j] * u_q[q] + grad_u_q[q] * phi_u[j]) * phi_u[i];
+              if (transient) a += rho * bdf_alpha * phi_u[j] * phi_u[i];
               local_matrix(i, j) += (a - div_phi_u[i] * phi_p[j] - phi_p[i] * div_phi_u[j]) * JxW;
               if (!use_direct_solver)
                 local_preconditioner(i, j) += (a + phi_p[i] * phi_p[j] / mu) * JxW;
             }
           // -R: the body force minus the weak form at the current state
           local_rhs(i) += (force * phi_u[i] - mu * scalar_product(grad_u_q[q], grad_phi_u[i]) -
-                           rho * convective * phi_u[i] + p_q[q] * div_phi_u[i] + phi_p[i] * div_u_q[q]) *
+                           rho * convective * phi_u[i] + p_q[q] * div_phi_u[i] + phi_p[i] * div_u_q[q] -
+                           (transient ? rho * bdf_alpha * (u_q[q] - history_q[q]) * phi_u[i] : 0.0)) *
                           JxW;
         }
       }
@@ -443,29 +457,34 @@ struct ChannelFlow::Implementation {
     statistics.solve_seconds += seconds_since(start);
   }
 
+  void impose_rest_state() {  // at rest, the wall values imposed
+    TrilinosWrappers::MPI::Vector initial(owned, communicator);
+    nonzero_constraints.distribute(initial);
+    solution = initial;
+  }
+
+  // Newton's method from the current `solution`. With the direct solver, the factorised
+  // Jacobian is reused (within a solve and from one time step to the next) while each Newton
+  // step cuts the residual at least twentyfold: at the Reynolds numbers of microchannels the
+  // convective part of J hardly changes. Otherwise J is assembled and factorised again.
   void newton_iteration() {
-    {  // the first state: at rest, the wall values imposed
-      TrilinosWrappers::MPI::Vector initial(owned, communicator);
-      nonzero_constraints.distribute(initial);
-      solution = initial;
-    }
     assemble(false);
     const double first_residual = system_rhs.l2_norm();
     double residual = first_residual;
     int iteration = 0;
-    // With the direct solver, the Jacobian's factorisation is reused while each step cuts the
-    // residual at least twentyfold (at the Reynolds numbers of microchannels the convective
-    // part of J hardly changes); otherwise J is assembled and factorised again (full Newton).
-    double reduction = 1.0;
-    while (residual > parameters.newton_tolerance * first_residual) {
+    while (residual > parameters.newton_tolerance * first_residual && residual > 0.0) {
       if (iteration == parameters.max_newton_iterations) {
         std::ostringstream message;
         message << "Newton's method did not converge in " << iteration << " iterations: residual "
                 << residual / first_residual << " of the first (tolerance " << parameters.newton_tolerance << ")";
         throw SolverFailure(message.str());
       }
-      const bool new_matrix = !use_direct_solver || iteration == 0 || reduction > 0.05;
-      if (new_matrix) assemble(true);  // the residual -R is in system_rhs already otherwise
+      const bool new_matrix = !use_direct_solver || !factorisation || factorised_alpha != bdf_alpha ||
+                              last_reduction > 0.05;
+      if (new_matrix) {
+        assemble(true);  // otherwise -R is in system_rhs already
+        factorised_alpha = bdf_alpha;
+      }
       solve_linear_system(new_matrix);
       TrilinosWrappers::MPI::Vector updated(owned, communicator);
       updated = solution;
@@ -475,16 +494,16 @@ struct ChannelFlow::Implementation {
       assemble(false);
       const double previous = residual;
       residual = system_rhs.l2_norm();
-      reduction = residual / previous;
+      last_reduction = residual / previous;
       ++iteration;
     }
-    statistics.newton_iterations = iteration;
-    statistics.final_residual = first_residual > 0.0 ? residual / first_residual : 0.0;
-    remove_mean_pressure();
+    statistics.newton_iterations += iteration;
+    statistics.final_residual = first_residual > 0.0 ? std::max(statistics.final_residual, residual / first_residual) : 0.0;
+    compute_mean_pressure();
   }
 
-  // The pressure is defined up to a constant: report the one with zero mean over the channel.
-  void remove_mean_pressure() {
+  // The pressure is defined up to a constant: outputs report the one with zero mean.
+  void compute_mean_pressure() {
     const QGauss<dim> quadrature(parameters.degree + 1);
     FEValues<dim> fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
     const FEValuesExtractors::Scalar pressure(dim);
@@ -496,13 +515,16 @@ struct ChannelFlow::Implementation {
       fe_values[pressure].get_function_values(solution, p_q);
       for (unsigned int q = 0; q < quadrature.size(); ++q) integral += p_q[q] * fe_values.JxW(q), area += fe_values.JxW(q);
     }
-    const double mean = Utilities::MPI::sum(integral, communicator) / Utilities::MPI::sum(area, communicator);
-    TrilinosWrappers::MPI::Vector shifted(owned, communicator);
-    shifted = solution;
-    for (const auto i : owned)
-      if (i >= velocity_unknowns) shifted(i) -= mean;
-    shifted.compress(VectorOperation::insert);
-    solution = shifted;
+    mean_pressure = Utilities::MPI::sum(integral, communicator) / Utilities::MPI::sum(area, communicator);
+  }
+
+  void set_up_once() {
+    if (set_up) return;
+    const auto start = std::chrono::steady_clock::now();
+    make_grid();
+    setup_dofs();
+    statistics.setup_seconds = seconds_since(start);
+    set_up = true;
   }
 };
 
@@ -515,11 +537,58 @@ ChannelFlow::~ChannelFlow() = default;
 
 void ChannelFlow::run() {
   Implementation& flow = *implementation_;
-  const auto start = std::chrono::steady_clock::now();
-  flow.make_grid();
-  flow.setup_dofs();
-  flow.statistics.setup_seconds = seconds_since(start);
+  flow.set_up_once();
+  flow.bdf_alpha = 0.0;
+  flow.impose_rest_state();
   flow.newton_iteration();
+}
+
+// The start-up flow: at rest at t = 0 with the walls at their velocities and the body force on
+// from t = 0+; BDF2 with a constant step (its first step BDF1), each step's nonlinear system by
+// Newton. BDF2 rather than SUNDIALS' integrators here: the step is fixed by the comparison times
+// and L-stable second order is what the SPH comparison needs; with a constant step the matrix is
+// the same every step, so MUMPS factorises it once (twice: BDF1, then BDF2) for the whole run.
+void ChannelFlow::run_transient(double time_step, const std::vector<double>& output_times,
+                                const std::function<void(double)>& at_output) {
+  Implementation& flow = *implementation_;
+  if (!(time_step > 0.0) || !std::isfinite(time_step))
+    throw std::invalid_argument("time_step = " + std::to_string(time_step) + " s: must be > 0");
+  std::vector<long> output_steps;
+  for (double t : output_times) {
+    const double steps = t / time_step;
+    if (!(t > 0.0) || std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps) ||
+        (!output_steps.empty() && std::lround(steps) <= output_steps.back()))
+      throw std::invalid_argument("output time " + std::to_string(t) + " s: the output times must increase and be "
+                                  "multiples of time_step = " + std::to_string(time_step) + " s");
+    output_steps.push_back(std::lround(steps));
+  }
+  flow.set_up_once();
+  flow.impose_rest_state();
+  TrilinosWrappers::MPI::Vector previous(flow.owned, flow.communicator), current(flow.owned, flow.communicator),
+      history(flow.owned, flow.communicator);
+  current = flow.solution;
+  flow.bdf_history.reinit(flow.owned, flow.relevant, flow.communicator);
+  std::size_t next_output = 0;
+  for (long step = 1; next_output < output_steps.size(); ++step) {
+    if (step == 1) {  // BDF1: alpha = 1/dt, history u^n
+      flow.bdf_alpha = 1.0 / time_step;
+      history = current;
+    } else {  // BDF2: alpha = 3/(2 dt), history (4 u^n - u^{n-1}) / 3
+      flow.bdf_alpha = 1.5 / time_step;
+      history = current;
+      history *= 4.0 / 3.0;
+      history.add(-1.0 / 3.0, previous);
+    }
+    flow.bdf_history = history;
+    flow.newton_iteration();  // from u^n as the first guess
+    previous = current;
+    current = flow.solution;
+    ++flow.statistics.time_steps;
+    if (step == output_steps[next_output]) {
+      at_output(double(step) * time_step);
+      ++next_output;
+    }
+  }
 }
 
 std::vector<PointValue> ChannelFlow::evaluate(const std::vector<std::array<double, 2>>& points) const {
@@ -539,7 +608,7 @@ std::vector<PointValue> ChannelFlow::evaluate(const std::vector<std::array<doubl
   }
   std::vector<PointValue> result(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
-    result[i] = {points[i][0], points[i][1], values[i][0], values[i][1], values[i][2]};
+    result[i] = {points[i][0], points[i][1], values[i][0], values[i][1], values[i][2] - flow.mean_pressure};
   return result;
 }
 
@@ -656,7 +725,9 @@ void ChannelFlow::write_vtu(const std::string& path) const {
       cell->get_dof_indices(solver_indices);
       output_cell->get_dof_indices(output_indices);
       for (unsigned int k = 0; k < solver_indices.size(); ++k)
-        if (output_owned.is_element(output_indices[k])) output(output_indices[k]) = flow.solution(solver_indices[k]);
+        if (output_owned.is_element(output_indices[k]))
+          output(output_indices[k]) = flow.solution(solver_indices[k]) -
+                                      (flow.fe.system_to_component_index(k).first == dim ? flow.mean_pressure : 0.0);
     }
     output.update_ghost_values();
   }

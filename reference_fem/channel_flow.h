@@ -51,6 +51,7 @@ struct ChannelFlowParameters {
 struct ChannelFlowStatistics {
   unsigned long cells = 0, unknowns = 0, velocity_unknowns = 0, pressure_unknowns = 0;
   int ranks = 1, newton_iterations = 0, linear_iterations = 0, factorisations = 0;
+  long time_steps = 0;
   std::string linear_solver;
   double setup_seconds = 0.0, assembly_seconds = 0.0, solve_seconds = 0.0;
   double final_residual = 0.0;  // relative to the first
@@ -72,6 +73,12 @@ class ChannelFlow {
   ~ChannelFlow();
 
   void run();  // make the grid, set up the unknowns, solve; throws SolverFailure
+  // The start-up from rest (the walls at their velocities, the body force on from t = 0+):
+  // BDF2 with a constant time_step (s), Navier-Stokes or Stokes per step by Newton; at_output(t)
+  // is called at each output time (increasing multiples of time_step), when evaluate(),
+  // flow_rates() and write_vtu() give the state at t.
+  void run_transient(double time_step, const std::vector<double>& output_times,
+                     const std::function<void(double)>& at_output);
 
   // The FE solution (u, v, p) at the given points (exactly, in the cell holding each point);
   // the same answer on every rank. The pressure has zero mean over the channel.

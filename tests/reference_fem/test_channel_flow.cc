@@ -11,6 +11,7 @@
 #include <string>
 
 #include "reference_fem/channel_flow.h"
+#include "reference_fem/startup_flow.h"
 
 namespace {
 
@@ -136,6 +137,34 @@ TEST(ChannelFlow, RefusesBadParametersAndPointsOutsideTheMesh) {
   ChannelFlow flow(poiseuille(LinearSolver::direct, FlowEquations::stokes));
   flow.run();
   EXPECT_THROW(flow.evaluate({{{20e-6, 6e-6}}}), std::invalid_argument);  // above the upper wall
+}
+
+TEST(ChannelFlow, StartupPoiseuilleConvergesToTheSeriesAtSecondOrderInTime) {
+  // The thesis' plates (l = 1 mm, nu = 1e-6, F = 2e-4: U_max = 2.5e-5 m/s), 32 Q2 cells across:
+  // BDF2 against the series at two comparison times, for three time steps.
+  const double l = 1e-3, F = 2e-4, u_max = 2.5e-5;
+  const reference_fem::PoiseuilleSeries series({l, 1e-6}, F);
+  ChannelFlowParameters p;
+  p.channel = straight_channel(l, 0.25e-3);
+  p.body_force = F;
+  p.cells_across = 8, p.refinements = 2;
+  std::vector<std::array<double, 2>> points;
+  for (int i = 0; i <= 20; ++i) points.push_back({{0.1e-3, -0.5 * l + l * i / 20.0}});
+  std::vector<double> errors;
+  for (int steps_per_interval : {2, 4, 8}) {
+    ChannelFlow flow(p);
+    double error = 0.0;
+    flow.run_transient(0.0225 / steps_per_interval, {0.0225, 0.1125}, [&](double t) {
+      for (const PointValue& v : flow.evaluate(points))
+        error = std::max(error, std::abs(v.u - series.velocity(v.y + 0.5 * l, t)) / u_max);
+    });
+    EXPECT_EQ(flow.statistics().time_steps, 5 * steps_per_interval);
+    errors.push_back(error);
+  }
+  // Measured: 6.2e-3, 1.7e-3, 4.1e-4 of U_max (orders 1.9 and 2.0).
+  EXPECT_LT(errors[2], 1e-3);
+  EXPECT_GT(std::log2(errors[0] / errors[1]), 1.8) << errors[0] << " " << errors[1];
+  EXPECT_GT(std::log2(errors[1] / errors[2]), 1.8) << errors[1] << " " << errors[2];
 }
 
 TEST(ChannelFlow, WritesOneVtuForAllRanks) {
