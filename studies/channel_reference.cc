@@ -15,8 +15,8 @@
 #include "output_directory.h"
 #include "probe_points.h"
 #include "reference_fem/channel_flow.h"
+#include "reference_fem/convergence_table.h"
 #include "study.h"
-#include "table.h"
 #include "vtk_snapshot.h"
 
 namespace studies {
@@ -301,8 +301,7 @@ class FemConvergenceStudy : public Study {
     if (writer) h5.emplace(out.file("results.h5"));
 
     // 1. The straight channel: the exact solution is in the Taylor-Hood space.
-    Table straight({"refinements", "cells", "unknowns", "max|u-u_ex|/U_max", "rms/U_max", "Q rel. error",
-                    "assembly [s]", "solve [s]"});
+    reference_fem::ConvergenceTable straight;
     nlohmann::json straight_json = nlohmann::json::array();
     const ParameterSet sp = straight_parameters(p);
     double worst_straight = 0.0;
@@ -317,9 +316,14 @@ class FemConvergenceStudy : public Study {
                                                         0.5 * f.upper_wall_velocity * W;
       const double Q_error = std::abs(flow.mean_flow_rate() - Q_exact) / std::abs(Q_exact);
       worst_straight = std::max(worst_straight, error.max / U);
-      straight.add_row({std::to_string(r), std::to_string(s.cells), std::to_string(s.unknowns),
-                        Table::scientific(error.max / U), Table::scientific(error.rms / U), Table::scientific(Q_error),
-                        Table::fixed(s.assembly_seconds, 3), Table::fixed(s.solve_seconds, 3)});
+      straight.add_value("refinements", static_cast<unsigned long long>(r));
+      straight.add_value("cells", static_cast<unsigned long long>(s.cells));
+      straight.add_value("unknowns", static_cast<unsigned long long>(s.unknowns));
+      straight.add_value("max error/U_max", error.max / U);
+      straight.add_value("rms error/U_max", error.rms / U);
+      straight.add_value("Q rel. error", Q_error);
+      straight.add_value("assembly [s]", s.assembly_seconds, 3, false);
+      straight.add_value("solve [s]", s.solve_seconds, 3, false);
       straight_json.push_back({{"refinements", r},
                                {"max_velocity_error_over_U_max", error.max / U},
                                {"rms_velocity_error_over_U_max", error.rms / U},
@@ -364,27 +368,30 @@ class FemConvergenceStudy : public Study {
         d = std::max(d, std::hypot(level.probes[i].u - finest.probes[i].u, level.probes[i].v - finest.probes[i].v));
       return d / U_throat;
     };
-    Table contraction({"refinements", "cells", "unknowns", "Q [m^2/s]", "|Q-Q_fine|/Q_fine", "order",
-                       "max probe diff/U_throat", "order", "Q(x) spread", "Newton", "solver", "assembly [s]",
-                       "solve [s]"});
+    // deal.II ConvergenceTables: every level (flow rate, the spread of the section fluxes, cost),
+    // and every level but the finest against the finest, with the observed orders.
+    reference_fem::ConvergenceTable contraction, against_finest;
     nlohmann::json contraction_json = nlohmann::json::array();
     for (std::size_t k = 0; k < levels.size(); ++k) {
       const Level& l = levels[k];
       const double dq = std::abs(l.flow_rate - finest.flow_rate) / finest.flow_rate, dp = probe_difference(l);
-      std::string q_order = "-", p_order = "-";
-      if (k > 0 && k + 1 < levels.size()) {
-        const double dq_previous = std::abs(levels[k - 1].flow_rate - finest.flow_rate) / finest.flow_rate;
-        q_order = Table::fixed(coupling::observed_order(dq_previous, dq, 1.0, 2.0), 2);
-        p_order = Table::fixed(coupling::observed_order(probe_difference(levels[k - 1]), dp, 1.0, 2.0), 2);
-      }
       const bool direct = l.statistics.linear_solver.rfind("direct", 0) == 0;
-      contraction.add_row({std::to_string(l.refinements), std::to_string(l.statistics.cells),
-                           std::to_string(l.statistics.unknowns), Table::scientific(l.flow_rate, 10),
-                           k + 1 < levels.size() ? Table::scientific(dq) : "(reference)", q_order,
-                           k + 1 < levels.size() ? Table::scientific(dp) : "(reference)", p_order,
-                           Table::scientific(l.spread), std::to_string(l.statistics.newton_iterations),
-                           direct ? "MUMPS" : "FGMRES(" + std::to_string(l.statistics.linear_iterations) + ")",
-                           Table::fixed(l.statistics.assembly_seconds, 2), Table::fixed(l.statistics.solve_seconds, 2)});
+      contraction.add_value("refinements", static_cast<unsigned long long>(l.refinements));
+      contraction.add_value("cells", static_cast<unsigned long long>(l.statistics.cells));
+      contraction.add_value("unknowns", static_cast<unsigned long long>(l.statistics.unknowns));
+      contraction.add_value("Q [m^2/s]", l.flow_rate, 10);
+      contraction.add_value("Q(x) spread", l.spread);
+      contraction.add_value("Newton", static_cast<unsigned long long>(l.statistics.newton_iterations));
+      contraction.add_value("solver", direct ? std::string("MUMPS")
+                                             : "FGMRES(" + std::to_string(l.statistics.linear_iterations) + ")");
+      contraction.add_value("assembly [s]", l.statistics.assembly_seconds, 2, false);
+      contraction.add_value("solve [s]", l.statistics.solve_seconds, 2, false);
+      if (k + 1 < levels.size()) {
+        against_finest.add_value("refinements", static_cast<unsigned long long>(l.refinements));
+        against_finest.add_value("unknowns", static_cast<unsigned long long>(l.statistics.unknowns));
+        against_finest.add_value("dQ/Q_fine", dq);
+        against_finest.add_value("probe diff/U_throat", dp);
+      }
       contraction_json.push_back({{"refinements", l.refinements},
                                   {"mean_flow_rate_m2_per_s", l.flow_rate},
                                   {"flow_rate_difference_to_finest_relative", dq},
@@ -393,6 +400,9 @@ class FemConvergenceStudy : public Study {
                                   {"throat_centre_velocity_m_per_s", l.throat_velocity},
                                   {"solver", statistics_json(l.statistics)}});
     }
+    contraction.evaluate_rates("Q(x) spread");
+    against_finest.evaluate_rates("dQ/Q_fine");
+    against_finest.evaluate_rates("probe diff/U_throat");
     // Richardson: with the observed order q from the three finest levels, the finest level's
     // error is about |f_n - f_{n-1}| / (2^q - 1).
     const Level &a = levels[levels.size() - 3], &b = levels[levels.size() - 2];
@@ -432,18 +442,20 @@ class FemConvergenceStudy : public Study {
     if (p.text("probe_points") != "none") out.write_text("probes.csv", probe_csv(finest.probes));
     h5->close();
     write_table(out, "straight", straight, "fem-convergence: straight channel, Taylor-Hood against the exact flow");
-    write_table(out, "contraction", contraction,
-                "fem-convergence: contraction, against the finest mesh (probes and flow rate)");
+    write_table(out, "contraction", contraction, "fem-convergence: contraction, every level");
+    write_table(out, "contraction_against_finest", against_finest,
+                "fem-convergence: contraction against the finest mesh: dQ = abs(Q - Q_fine), probe diff = max over the probes of abs(u - u_fine)");
     out.write_text("summary.json", summary.dump(2) + "\n");
-    std::cout << "\n" << straight.text() << "\n" << contraction.text() << "\nflow rate: order " << q_order
+    std::cout << "\n" << straight.text() << "\n" << contraction.text() << "\n" << against_finest.text()
+              << "\nflow rate: order " << q_order
               << ", Richardson error of the finest " << q_estimate << " (relative); probes: order " << p_order
               << ", Richardson error of the finest " << p_estimate << " U_throat\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/, vtk/contraction_finest.pvd\n";
   }
 
  private:
-  static void write_table(const OutputDirectory& out, const std::string& stem, const Table& table,
-                          const std::string& caption) {
+  static void write_table(const OutputDirectory& out, const std::string& stem,
+                          const reference_fem::ConvergenceTable& table, const std::string& caption) {
     out.write_text("tables/" + stem + ".txt", table.text());
     out.write_text("tables/" + stem + ".md", table.markdown());
     out.write_text("tables/" + stem + ".tex", table.latex(caption));
