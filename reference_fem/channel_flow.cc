@@ -177,6 +177,9 @@ struct ChannelFlow::Implementation {
   double bdf_alpha = 0.0, factorised_alpha = -1.0;
   TrilinosWrappers::MPI::Vector bdf_history;  // with ghosts
   double last_reduction = 1.0;                // of the last Newton step: may J be reused?
+  // The residual Newton's tolerance is relative to: a solve's first residual, or in a transient
+  // run the largest first residual of its steps (late steps start near round-off).
+  double residual_scale = 0.0;
 
   explicit Implementation(const ChannelFlowParameters& p)
       : parameters(p), triangulation(MPI_COMM_WORLD), fe(FE_Q<dim>(p.degree), dim, FE_Q<dim>(p.degree - 1), 1),
@@ -470,13 +473,14 @@ struct ChannelFlow::Implementation {
   void newton_iteration() {
     assemble(false);
     const double first_residual = system_rhs.l2_norm();
+    residual_scale = std::max(residual_scale, first_residual);
     double residual = first_residual;
     int iteration = 0;
-    while (residual > parameters.newton_tolerance * first_residual && residual > 0.0) {
+    while (residual > parameters.newton_tolerance * residual_scale && residual > 0.0) {
       if (iteration == parameters.max_newton_iterations) {
         std::ostringstream message;
         message << "Newton's method did not converge in " << iteration << " iterations: residual "
-                << residual / first_residual << " of the first (tolerance " << parameters.newton_tolerance << ")";
+                << residual / residual_scale << " of the first (tolerance " << parameters.newton_tolerance << ")";
         throw SolverFailure(message.str());
       }
       const bool new_matrix = !use_direct_solver || !factorisation || factorised_alpha != bdf_alpha ||
@@ -498,7 +502,8 @@ struct ChannelFlow::Implementation {
       ++iteration;
     }
     statistics.newton_iterations += iteration;
-    statistics.final_residual = first_residual > 0.0 ? std::max(statistics.final_residual, residual / first_residual) : 0.0;
+    statistics.final_residual =
+        residual_scale > 0.0 ? std::max(statistics.final_residual, residual / residual_scale) : 0.0;
     compute_mean_pressure();
   }
 
@@ -539,6 +544,7 @@ void ChannelFlow::run() {
   Implementation& flow = *implementation_;
   flow.set_up_once();
   flow.bdf_alpha = 0.0;
+  flow.residual_scale = 0.0;
   flow.impose_rest_state();
   flow.newton_iteration();
 }
@@ -563,6 +569,7 @@ void ChannelFlow::run_transient(double time_step, const std::vector<double>& out
     output_steps.push_back(std::lround(steps));
   }
   flow.set_up_once();
+  flow.residual_scale = 0.0;
   flow.impose_rest_state();
   TrilinosWrappers::MPI::Vector previous(flow.owned, flow.communicator), current(flow.owned, flow.communicator),
       history(flow.owned, flow.communicator);

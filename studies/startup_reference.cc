@@ -13,6 +13,8 @@
 #include "hdf5_file.h"
 #include "input_error.h"
 #include "output_directory.h"
+#include "coupling/channel_geometry.h"
+#include "reference_fem/channel_flow.h"
 #include "reference_fem/startup_flow.h"
 #include "reference_fem/startup_integration.h"
 #include "reference_fem/startup_problem.h"
@@ -35,8 +37,10 @@ class StartupReferenceStudy : public Study {
  public:
   std::string name() const override { return "startup-reference"; }
   std::string summary() const override {
-    return "SUNDIALS (CVODE) startup flows against the series, and the pulsatile, oscillating and two-layer cases";
+    return "SUNDIALS (CVODE) startup flows against the series, the pulsatile, oscillating and two-layer cases, "
+           "and deal.II BDF2 in the 2D channel";
   }
+  bool distributed() const override { return true; }  // the deal.II cases; the 1D ones run on every rank
 
   void declare_parameters(ParameterSet& p, bool) const override {
     p.declare_real("gap", "1e-3", "m", "distance l between the plates (physics.md section 2)", 0.0, false);
@@ -55,13 +59,26 @@ class StartupReferenceStudy : public Study {
     p.declare_integer("elements", "8", "spectral elements across the gap", 1, 10000);
     p.declare_integer("degree", "12", "polynomial degree of each element", 1, 32);
     p.declare_real("relative_tolerance", "1e-11", "", "CVODE's relative tolerance", 0.0, false, 1.0, false);
+    p.declare_real("fem_time_step", "6.25e-4", "s", "deal.II BDF2 cases: time step (the times must be multiples)",
+                   0.0, false);
+    p.declare_real("fem_period", "0.25e-3", "m", "deal.II BDF2 cases: period of the 2D channel", 0.0, false);
+    p.declare_integer("fem_cells_across", "8", "deal.II BDF2 cases: coarse cells across the gap", 1, 1024);
+    p.declare_integer("fem_refinements", "2", "deal.II BDF2 cases: global refinements", 0, 8);
   }
 
   void validate(const ParameterSet& p) const override {
     if (p.real("lower_layer_fraction") >= 1.0)
       throw InputError("lower_layer_fraction = " + std::to_string(p.real("lower_layer_fraction")) +
                        ": must be < 1 (the upper layer needs a thickness)");
+    const double t_unit = p.real("gap") * p.real("gap") / p.real("kinematic_viscosity");
+    for (double t : p.real_list("times")) {
+      const double steps = t * t_unit / p.real("fem_time_step");
+      if (std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps))
+        throw InputError("fem_time_step = " + std::to_string(p.real("fem_time_step")) + " s: every comparison time must "
+                         "be a multiple of it (t = " + std::to_string(t * t_unit) + " s is not)");
+    }
     try {
+      fem_parameters(p, true).check();
       for (const Case& c : cases(p)) c.problem.check();
       IntegratedStartupFlow(StartupProblem::couette(p.real("gap"), p.real("density"), p.real("kinematic_viscosity"),
                                                     p.real("wall_velocity")),
@@ -133,10 +150,58 @@ class StartupReferenceStudy : public Study {
                          {"wall_seconds", s.wall_seconds}});
       std::cout << "startup-reference: " << c.name << " done in " << s.wall_seconds << " s\n";
     }
+    // The same start-ups in the 2D channel: Taylor-Hood Q2/Q1, BDF2, against the series.
+    nlohmann::json fem_results = nlohmann::json::array();
+    for (bool couette : {true, false}) {
+      const reference_fem::ChannelFlowParameters f = fem_parameters(p, couette);
+      const std::string case_name = couette ? "fem_couette" : "fem_poiseuille";
+      const std::shared_ptr<StartupFlow> series =
+          couette ? std::shared_ptr<StartupFlow>(std::make_shared<CouetteSeries>(PlateFlowParameters{l, nu}, f.upper_wall_velocity))
+                  : std::make_shared<PoiseuilleSeries>(PlateFlowParameters{l, nu}, f.body_force);
+      const double U = series->reference_velocity(), t_unit = l * l / nu;
+      std::vector<std::array<double, 2>> points;
+      for (double yi : y) points.push_back({{0.5 * f.channel.period, yi}});
+      std::vector<double> times_s;
+      for (double t : p.real_list("times")) times_s.push_back(t * t_unit);
+      reference_fem::ChannelFlow flow(f);
+      nlohmann::json rows = nlohmann::json::array();
+      const auto start = std::chrono::steady_clock::now();
+      flow.run_transient(p.real("fem_time_step"), times_s, [&](double t) {
+        std::vector<double> u;
+        for (const auto& value : flow.evaluate(points)) u.push_back(value.u);
+        const std::vector<double> reference = series->velocity(y, t);
+        const double difference = max_difference(u, reference) / U;
+        rows.push_back({{"time_over_viscous_time", t / t_unit}, {"reference", "series"},
+                        {"max_difference_over_U_ref", difference}});
+        const auto s = flow.statistics();
+        table.add_row({case_name, "series", Table::fixed(t / t_unit, 4), Table::scientific(difference),
+                       std::to_string(s.unknowns), std::to_string(s.time_steps), "-",
+                       Table::fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 3)});
+        if (h5) {
+          const std::string group = case_name + "/t" + std::to_string(rows.size() - 1);
+          h5->write(group, "u", u), h5->write(group, "u_reference", reference);
+          h5->attribute(group, "time_s", t);
+          h5->attribute(group, "reference", "series");
+        }
+      });
+      const auto s = flow.statistics();
+      fem_results.push_back({{"case", case_name},
+                             {"description", "deal.II Taylor-Hood Q" + std::to_string(f.degree) + "/Q" +
+                                                 std::to_string(f.degree - 1) + " in the 2D periodic channel, BDF2"},
+                             {"U_ref_m_per_s", U},
+                             {"time_step_s", p.real("fem_time_step")},
+                             {"comparisons", rows},
+                             {"unknowns", s.unknowns},
+                             {"time_steps", s.time_steps},
+                             {"factorisations", s.factorisations},
+                             {"wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}});
+      std::cout << "startup-reference: " << case_name << " done\n";
+    }
     if (!writer) return;
     h5->close();
     nlohmann::json summary = {{"study", name()},
                               {"cases", results},
+                              {"finite_element_cases", fem_results},
                               {"max_difference_to_series_over_U_ref", worst_series},
                               {"slowest_case_seconds", slowest},
                               {"gap_m", l},
@@ -158,6 +223,24 @@ class StartupReferenceStudy : public Study {
     std::shared_ptr<StartupFlow> series;  // where there is one
     bool exact_at_late_times = false;     // compare with TimePeriodicSolution
   };
+
+  // The thesis' plates as a 2D periodic channel, lower wall at y = 0 as in the series.
+  static reference_fem::ChannelFlowParameters fem_parameters(const ParameterSet& p, bool couette) {
+    reference_fem::ChannelFlowParameters f;
+    try {
+      f.channel = coupling::ChannelGeometry::straight(p.real("gap"), p.real("fem_period"), 0.0);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    f.density = p.real("density");
+    f.kinematic_viscosity = p.real("kinematic_viscosity");
+    if (couette) f.upper_wall_velocity = p.real("wall_velocity");
+    else f.body_force = p.real("body_force");
+    f.cells_across = int(p.integer("fem_cells_across"));
+    f.refinements = int(p.integer("fem_refinements"));
+    f.solver = reference_fem::LinearSolver::direct;
+    return f;
+  }
 
   static StartupIntegrationSettings settings(const ParameterSet& p) {
     StartupIntegrationSettings s;
