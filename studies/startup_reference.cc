@@ -20,6 +20,7 @@
 #include "reference_fem/startup_problem.h"
 #include "study.h"
 #include "table.h"
+#include "vtk_snapshot.h"
 
 namespace studies {
 
@@ -165,6 +166,7 @@ class StartupReferenceStudy : public Study {
       for (double t : p.real_list("times")) times_s.push_back(t * t_unit);
       reference_fem::ChannelFlow flow(f);
       nlohmann::json rows = nlohmann::json::array();
+      PvdCollection pvd;
       const auto start = std::chrono::steady_clock::now();
       flow.run_transient(p.real("fem_time_step"), times_s, [&](double t) {
         std::vector<double> u;
@@ -177,6 +179,9 @@ class StartupReferenceStudy : public Study {
         table.add_row({case_name, "series", Table::fixed(t / t_unit, 4), Table::scientific(difference),
                        std::to_string(s.unknowns), std::to_string(s.time_steps), "-",
                        Table::fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 3)});
+        const std::string snapshot = case_name + "_t" + std::to_string(rows.size() - 1) + ".vtu";
+        flow.write_vtu(out.file("vtk/" + snapshot));
+        pvd.add(t, snapshot);
         if (h5) {
           const std::string group = case_name + "/t" + std::to_string(rows.size() - 1);
           h5->write(group, "u", u), h5->write(group, "u_reference", reference);
@@ -184,6 +189,7 @@ class StartupReferenceStudy : public Study {
           h5->attribute(group, "reference", "series");
         }
       });
+      if (writer) pvd.write(out.file("vtk/" + case_name + ".pvd"));
       const auto s = flow.statistics();
       fem_results.push_back({{"case", case_name},
                              {"description", "deal.II Taylor-Hood Q" + std::to_string(f.degree) + "/Q" +
@@ -212,7 +218,7 @@ class StartupReferenceStudy : public Study {
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << "\n" << table.text() << "\nmax difference to the series: " << worst_series
               << " U_ref; slowest case " << slowest << " s\nresults in " << out.root()
-              << ": summary.json, results.h5, tables/\n";
+              << ": summary.json, results.h5, tables/, vtk/fem_couette.pvd, vtk/fem_poiseuille.pvd (ParaView)\n";
   }
 
  private:

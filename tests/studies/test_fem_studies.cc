@@ -3,6 +3,10 @@
 // probes; the quick studies reach their accuracy.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
 
 #include <array>
 #include <cmath>
@@ -141,6 +145,19 @@ TEST(FemStudies, ContractionReferenceWritesProbesSummaryAndVtu) {
   EXPECT_LT(summary["solver"]["final_newton_residual"].get<double>(), 1e-11);
   for (const char* file : {"results.h5", "vtk/solution.vtu", "vtk/solution.pvd"})
     EXPECT_TRUE(fs::exists(output + "/" + file)) << file;
+  // The FE field opens with VTK's own reader (what ParaView uses): velocity and pressure.
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  reader->SetFileName((output + "/vtk/solution.vtu").c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  ASSERT_NE(grid, nullptr);
+  EXPECT_GT(grid->GetNumberOfCells(), 0);
+  ASSERT_NE(grid->GetPointData()->GetArray("velocity"), nullptr);
+  EXPECT_EQ(grid->GetPointData()->GetArray("velocity")->GetNumberOfComponents(), 3);
+  ASSERT_NE(grid->GetPointData()->GetArray("pressure"), nullptr);
+  double range[2];
+  grid->GetPointData()->GetArray("velocity")->GetRange(range, 0);
+  EXPECT_NEAR(range[1], rows[1][2], 0.05 * rows[1][2]);  // the fastest flow is the throat centre's
   for (const auto& entry : fs::recursive_directory_iterator(output))
     EXPECT_NE(entry.path().extension(), ".part") << entry.path();
 }
@@ -200,6 +217,15 @@ TEST(FemStudies, StartupReferenceMatchesTheSeries) {
   for (const auto& c : summary["cases"])
     for (const auto& row : c["comparisons"])
       EXPECT_LT(row["max_difference_over_U_ref"].get<double>(), 1e-8) << c["case"];
+  // The deal.II start-ups in the 2D channel: BDF2 at dt = 6.25e-4 s (measured 8.4e-5 and 2.1e-5
+  // at the first time, 3e-9 and 5e-9 at t = l^2/nu).
+  ASSERT_EQ(summary["finite_element_cases"].size(), 2u);
+  for (const auto& c : summary["finite_element_cases"]) {
+    EXPECT_LT(c["comparisons"].front()["max_difference_over_U_ref"].get<double>(), 2e-4) << c["case"];
+    EXPECT_LT(c["comparisons"].back()["max_difference_over_U_ref"].get<double>(), 1e-7) << c["case"];
+  }
+  for (const char* file : {"vtk/fem_couette.pvd", "vtk/fem_couette_t4.vtu", "vtk/fem_poiseuille_t0.vtu"})
+    EXPECT_TRUE(fs::exists(output + "/" + file)) << file;
 }
 
 }  // namespace
