@@ -540,6 +540,11 @@ ChannelFlow::ChannelFlow(const ChannelFlowParameters& parameters) {
 
 ChannelFlow::~ChannelFlow() = default;
 
+bool is_whole_number_of_steps(double t, double time_step) {
+  const double steps = t / time_step;
+  return std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps);
+}
+
 void ChannelFlow::run() {
   Implementation& flow = *implementation_;
   flow.set_up_once();
@@ -561,12 +566,11 @@ void ChannelFlow::run_transient(double time_step, const std::vector<double>& out
     throw std::invalid_argument("time_step = " + std::to_string(time_step) + " s: must be > 0");
   std::vector<long> output_steps;
   for (double t : output_times) {
-    const double steps = t / time_step;
-    if (!(t > 0.0) || std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps) ||
-        (!output_steps.empty() && std::lround(steps) <= output_steps.back()))
+    if (!(t > 0.0) || !is_whole_number_of_steps(t, time_step) ||
+        (!output_steps.empty() && std::lround(t / time_step) <= output_steps.back()))
       throw std::invalid_argument("output time " + std::to_string(t) + " s: the output times must increase and be "
                                   "multiples of time_step = " + std::to_string(time_step) + " s");
-    output_steps.push_back(std::lround(steps));
+    output_steps.push_back(std::lround(t / time_step));
   }
   flow.set_up_once();
   flow.residual_scale = 0.0;

@@ -66,6 +66,10 @@ struct SolverFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Whether t is a whole number of steps of time_step (to 1e-9 of a step count): the times
+// ChannelFlow::run_transient can land on.
+bool is_whole_number_of_steps(double t, double time_step);
+
 class ChannelFlow {
  public:
   // Collective: every MPI rank constructs and calls the same methods in the same order.

@@ -441,9 +441,9 @@ class FemConvergenceStudy : public Study {
     h5->write("contraction", "probe_x", px), h5->write("contraction", "probe_y", py);
     if (p.text("probe_points") != "none") out.write_text("probes.csv", probe_csv(finest.probes));
     h5->close();
-    write_table(out, "straight", straight, "fem-convergence: straight channel, Taylor-Hood against the exact flow");
-    write_table(out, "contraction", contraction, "fem-convergence: contraction, every level");
-    write_table(out, "contraction_against_finest", against_finest,
+    out.write_table("straight", straight, "fem-convergence: straight channel, Taylor-Hood against the exact flow");
+    out.write_table("contraction", contraction, "fem-convergence: contraction, every level");
+    out.write_table("contraction_against_finest", against_finest,
                 "fem-convergence: contraction against the finest mesh: dQ = abs(Q - Q_fine), probe diff = max over the probes of abs(u - u_fine)");
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << "\n" << straight.text() << "\n" << contraction.text() << "\n" << against_finest.text()
@@ -454,13 +454,6 @@ class FemConvergenceStudy : public Study {
   }
 
  private:
-  static void write_table(const OutputDirectory& out, const std::string& stem,
-                          const reference_fem::ConvergenceTable& table, const std::string& caption) {
-    out.write_text("tables/" + stem + ".txt", table.text());
-    out.write_text("tables/" + stem + ".md", table.markdown());
-    out.write_text("tables/" + stem + ".tex", table.latex(caption));
-  }
-
   // The straight channel's parameters under the names make_flow_parameters reads.
   static ParameterSet straight_parameters(const ParameterSet& p) {
     ParameterSet s;

@@ -19,6 +19,14 @@ class OutputDirectory {
   static std::string temporary(const std::string& final_path);
   static void publish(const std::string& final_path);
   void write_text(const std::string& relative, const std::string& content) const;
+  // tables/STEM.txt, .md and .tex from any table with text(), markdown() and latex(caption)
+  // (studies::Table, reference_fem::ConvergenceTable).
+  template <class AnyTable>
+  void write_table(const std::string& stem, const AnyTable& table, const std::string& caption) const {
+    write_text("tables/" + stem + ".txt", table.text());
+    write_text("tables/" + stem + ".md", table.markdown());
+    write_text("tables/" + stem + ".tex", table.latex(caption));
+  }
 
  private:
   std::string root_;

@@ -247,13 +247,8 @@ class StartupConvergenceStudy : public Study {
 
   void write_tables(const OutputDirectory& out, const std::vector<RunResult>& runs) const {
     const Table convergence = convergence_table(runs), cost = cost_table(runs);
-    out.write_text("tables/convergence.txt", convergence.text());
-    out.write_text("tables/convergence.md", convergence.markdown());
-    out.write_text("tables/convergence.tex",
-                   convergence.latex(name() + ": errors against the series solution, relative to U_ref"));
-    out.write_text("tables/cost.txt", cost.text());
-    out.write_text("tables/cost.md", cost.markdown());
-    out.write_text("tables/cost.tex", cost.latex(name() + ": cost of each run"));
+    out.write_table("convergence", convergence, name() + ": errors against the series solution, relative to U_ref");
+    out.write_table("cost", cost, name() + ": cost of each run");
   }
 
   StartupFlowKind kind_;

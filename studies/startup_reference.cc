@@ -73,8 +73,7 @@ class StartupReferenceStudy : public Study {
                        ": must be < 1 (the upper layer needs a thickness)");
     const double t_unit = p.real("gap") * p.real("gap") / p.real("kinematic_viscosity");
     for (double t : p.real_list("times")) {
-      const double steps = t * t_unit / p.real("fem_time_step");
-      if (std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps))
+      if (!reference_fem::is_whole_number_of_steps(t * t_unit, p.real("fem_time_step")))
         throw InputError("fem_time_step = " + std::to_string(p.real("fem_time_step")) + " s: every comparison time must "
                          "be a multiple of it (t = " + std::to_string(t * t_unit) + " s is not)");
     }
@@ -105,8 +104,18 @@ class StartupReferenceStudy : public Study {
     double worst_series = 0.0, slowest = 0.0;
     for (const Case& c : cases(p)) {
       IntegratedStartupFlow integrated(c.problem, settings(p));
-      StartupIntegrationSettings tighter = settings(p);
-      tighter.relative_tolerance *= 0.1, tighter.elements *= 2;
+      // The reference of the cases without a series: their exact long-time solution, or the
+      // same integration with twice the elements and a tenfold tighter tolerance; one per case,
+      // integrated forwards through the comparison times like `integrated`.
+      std::optional<TimePeriodicSolution> exact;
+      std::optional<IntegratedStartupFlow> tighter;
+      if (c.exact_at_late_times) {
+        exact.emplace(c.problem);
+      } else if (!c.series) {
+        StartupIntegrationSettings s = settings(p);
+        s.relative_tolerance *= 0.1, s.elements *= 2;
+        tighter.emplace(c.problem, s);
+      }
       const double U = c.problem.reference_velocity(), t_unit = c.problem.viscous_time();
       nlohmann::json rows = nlohmann::json::array();
       for (double t_scaled : c.times) {
@@ -116,12 +125,11 @@ class StartupReferenceStudy : public Study {
         std::string against;
         if (c.series) {
           reference = c.series->velocity(y, t), against = "series";
-        } else if (c.exact_at_late_times) {
-          const TimePeriodicSolution exact(c.problem);
-          for (double yi : y) reference.push_back(exact.velocity(yi, t));
+        } else if (exact) {
+          for (double yi : y) reference.push_back(exact->velocity(yi, t));
           against = "exact long-time";
         } else {
-          reference = IntegratedStartupFlow(c.problem, tighter).velocity(y, t), against = "2x elements, rtol/10";
+          reference = tighter->velocity(y, t), against = "2x elements, rtol/10";
         }
         const double difference = max_difference(u, reference) / U;
         if (c.series) worst_series = std::max(worst_series, difference);
@@ -212,9 +220,7 @@ class StartupReferenceStudy : public Study {
                               {"slowest_case_seconds", slowest},
                               {"gap_m", l},
                               {"kinematic_viscosity_m2_per_s", nu}};
-    out.write_text("tables/startup_reference.txt", table.text());
-    out.write_text("tables/startup_reference.md", table.markdown());
-    out.write_text("tables/startup_reference.tex", table.latex("startup-reference: CVODE against its references"));
+    out.write_table("startup_reference", table, "startup-reference: CVODE and deal.II against their references");
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << "\n" << table.text() << "\nmax difference to the series: " << worst_series
               << " U_ref; slowest case " << slowest << " s\nresults in " << out.root()

@@ -18,37 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "rbc_study_command.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;
-};
-
-Outcome command(const std::string& line) {
-  Outcome outcome;
-  FILE* pipe = popen((line + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
-
-Outcome rbc_study(const std::string& arguments) { return command(std::string(RBC_STUDY_EXECUTABLE) + " " + arguments); }
-
-Outcome rbc_study_on_two_ranks(const std::string& arguments) {
-  return command(std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + MPIEXEC_EXECUTABLE +
-                 " -np 2 --oversubscribe " + RBC_STUDY_EXECUTABLE + " " + arguments);
-}
-
-std::string fresh_folder(const std::string& name) {
-  const fs::path path = fs::path(::testing::TempDir()) / ("rbc_fem_" + name);
-  fs::remove_all(path);
-  return path.string();
-}
+using namespace rbc_study_test;
 
 std::string write_file(const std::string& name, const std::string& content) {
   const std::string path = (fs::path(::testing::TempDir()) / name).string();
@@ -78,27 +54,10 @@ std::vector<std::array<double, 5>> read_probes(const std::string& path) {
 const std::string probes_in_contraction =
     "x,y\n0,0\n2.5e-5,0\n1e-5,2e-6\n4.5e-5,-7e-6\n1.5e-5,-2.5e-6\n";  // the last on the throat's wall
 
-struct BadInput {
-  std::string what, arguments;
-  std::vector<std::string> message_parts;
-};
-void PrintTo(const BadInput& bad, std::ostream* out) { *out << bad.what; }
-
-class RefusedFemInput : public ::testing::TestWithParam<BadInput> {};
-
-TEST_P(RefusedFemInput, ExitsWithCodeTwoSaysWhyAndWritesNothing) {
-  const BadInput& bad = GetParam();
-  const std::string output = fresh_folder("refused");
-  const Outcome o = rbc_study(bad.arguments + " --output " + output);
-  EXPECT_EQ(o.exit_code, 2) << o.output;
-  for (const auto& part : bad.message_parts) EXPECT_NE(o.output.find(part), std::string::npos) << o.output;
-  EXPECT_FALSE(fs::exists(output)) << "something was written for: " << bad.what;
-}
-
 const std::string contraction = "run contraction-reference --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue3, RefusedFemInput,
+    Issue3, RefusedInput,
     ::testing::Values(
         BadInput{"zero width", contraction + "--set wide_width=0", {"'wide_width'", "> 0"}},
         BadInput{"negative period", contraction + "--set period=-5e-5", {"'period'", "> 0"}},
@@ -123,15 +82,10 @@ INSTANTIATE_TEST_SUITE_P(
                  {"2 point(s) outside", "line 3", "(2.5e-05, 4e-06)", "line 4"}},
         BadInput{"too short a ladder", "run fem-convergence --set contraction_refinements=0,1",
                  {"contraction_refinements", "three levels"}}),
-    [](const ::testing::TestParamInfo<BadInput>& info) {
-      std::string name = info.param.what;
-      for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      return name;
-    });
+    bad_input_name);
 
 TEST(FemStudies, ContractionReferenceWritesProbesSummaryAndVtu) {
-  const std::string output = fresh_folder("contraction");
+  const std::string output = fresh_folder("fem_contraction");
   const std::string probes = write_file("probes.csv", probes_in_contraction);
   const Outcome o = rbc_study(contraction + "--set probe_points=" + probes + " --output " + output);
   ASSERT_EQ(o.exit_code, 0) << o.output;
@@ -164,7 +118,7 @@ TEST(FemStudies, ContractionReferenceWritesProbesSummaryAndVtu) {
 
 TEST(FemStudies, OneAndTwoMpiRanksGiveTheSameProbes) {
   const std::string probes = write_file("probes_ranks.csv", probes_in_contraction);
-  const std::string one = fresh_folder("one_rank"), two = fresh_folder("two_ranks");
+  const std::string one = fresh_folder("fem_one_rank"), two = fresh_folder("fem_two_ranks");
   for (const std::string solver : {"direct", "krylov"}) {
     const std::string arguments = contraction + "--set probe_points=" + probes + " --set solver=" + solver;
     const Outcome a = rbc_study(arguments + " --output " + one);
@@ -184,7 +138,7 @@ TEST(FemStudies, OneAndTwoMpiRanksGiveTheSameProbes) {
 }
 
 TEST(FemStudies, ParticleStudiesRefuseToRunOnSeveralRanks) {
-  const std::string output = fresh_folder("sph_two_ranks");
+  const std::string output = fresh_folder("fem_sph_two_ranks");
   const Outcome o = rbc_study_on_two_ranks("run poiseuille-convergence --quick --output " + output);
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("runs on one MPI rank"), std::string::npos) << o.output;
@@ -192,7 +146,7 @@ TEST(FemStudies, ParticleStudiesRefuseToRunOnSeveralRanks) {
 }
 
 TEST(FemStudies, QuickFemConvergenceHoldsTheStraightChannelExactly) {
-  const std::string output = fresh_folder("fem_convergence");
+  const std::string output = fresh_folder("fem_fem_convergence");
   const Outcome o = rbc_study("run fem-convergence --quick --output " + output);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   std::ifstream in(output + "/summary.json");
@@ -208,7 +162,7 @@ TEST(FemStudies, QuickFemConvergenceHoldsTheStraightChannelExactly) {
 }
 
 TEST(FemStudies, StartupReferenceMatchesTheSeries) {
-  const std::string output = fresh_folder("startup_reference");
+  const std::string output = fresh_folder("fem_startup_reference");
   const Outcome o = rbc_study("run startup-reference --output " + output);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   std::ifstream in(output + "/summary.json");

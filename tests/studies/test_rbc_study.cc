@@ -12,44 +12,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "rbc_study_command.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome rbc_study(const std::string& arguments) {
-  const std::string command = std::string(RBC_STUDY_EXECUTABLE) + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
-
-std::string fresh_folder(const std::string& name) {
-  const fs::path path = fs::path(::testing::TempDir()) / ("rbc_study_" + name);
-  fs::remove_all(path);
-  return path.string();
-}
-
-struct BadInput {
-  std::string what, arguments;
-  std::vector<std::string> message_parts;
-};
-
-void PrintTo(const BadInput& bad, std::ostream* out) { *out << bad.what; }
-
-class RefusedInput : public ::testing::TestWithParam<BadInput> {};
+using namespace rbc_study_test;
 
 TEST_P(RefusedInput, ExitsWithCodeTwoSaysWhyAndWritesNothing) {
   const BadInput& bad = GetParam();
-  const std::string output = fresh_folder("refused");
+  const std::string output = fresh_folder("refused_" + identifier(bad.what));
   const Outcome o = rbc_study(bad.arguments + " --output " + output);
   EXPECT_EQ(o.exit_code, 2) << o.output;
   for (const auto& part : bad.message_parts) EXPECT_NE(o.output.find(part), std::string::npos) << o.output;
@@ -82,12 +55,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"unknown kernel", run + "--set kernel=gaussian", {"'kernel'", "one of cubic_spline"}},
         BadInput{"bad thread count", run + "--threads 0", {"--threads", "1 to 1024"}},
         BadInput{"unknown option", run + "--fast", {"unknown option '--fast'"}}),
-    [](const ::testing::TestParamInfo<BadInput>& info) {
-      std::string name = info.param.what;
-      for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      return name;
-    });
+    bad_input_name);
 
 TEST(RbcStudy, RefusesAnOutputFolderThatCannotBeWritten) {
   const std::string parent = fresh_folder("read_only");

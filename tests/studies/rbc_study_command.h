@@ -1,0 +1,73 @@
+// Running the rbc-study binary from a test (on one or two MPI ranks) and the parameterised
+// check that a bad input exits with code 2, says why and writes nothing; shared by the
+// end-to-end suites of issue 2 (test_rbc_study.cc, which defines the check) and issue 3
+// (test_fem_studies.cc).
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace rbc_study_test {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+inline Outcome run_command(const std::string& line) {
+  Outcome outcome;
+  FILE* pipe = popen((line + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe)) outcome.output += buffer.data();
+  const int status = pclose(pipe);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+inline Outcome rbc_study(const std::string& arguments) {
+  return run_command(std::string(RBC_STUDY_EXECUTABLE) + " " + arguments);
+}
+
+inline Outcome rbc_study_on_two_ranks(const std::string& arguments) {
+  return run_command(std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + MPIEXEC_EXECUTABLE +
+                     " -np 2 --oversubscribe " + RBC_STUDY_EXECUTABLE + " " + arguments);
+}
+
+// A folder under the test temporary directory that does not exist (yet).
+inline std::string fresh_folder(const std::string& name) {
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / ("rbc_study_" + name);
+  std::filesystem::remove_all(path);
+  return path.string();
+}
+
+// What a bad input is, the arguments that give it, and what the message must contain.
+struct BadInput {
+  std::string what, arguments;
+  std::vector<std::string> message_parts;
+};
+
+inline void PrintTo(const BadInput& bad, std::ostream* out) { *out << bad.what; }
+
+inline std::string identifier(const std::string& text) {
+  std::string name = text;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+// Test names from the inputs' descriptions.
+inline std::string bad_input_name(const ::testing::TestParamInfo<BadInput>& info) {
+  return identifier(info.param.what);
+}
+
+class RefusedInput : public ::testing::TestWithParam<BadInput> {};
+
+}  // namespace rbc_study_test
