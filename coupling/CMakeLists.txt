@@ -1,5 +1,5 @@
-# Where particles and meshes meet: the one channel description, error norms (later: transfer,
+# Where particles and meshes meet: the one channel description, the cell's rest shape, error norms (later: transfer,
 # profiles, shape distances).
-add_library(rbc_coupling channel_geometry.cc error_norms.cc)
+add_library(rbc_coupling channel_geometry.cc error_norms.cc red_cell_shape.cc)
 target_include_directories(rbc_coupling PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rbc_coupling PUBLIC rbc_sph rbc_reference_series)

@@ -75,14 +75,24 @@ bool ChannelGeometry::is_straight() const {
 sph::StraightChannel ChannelGeometry::straight_channel(double lower_wall_velocity,
                                                        double upper_wall_velocity) const {
   if (!is_straight())
-    throw std::invalid_argument("channel '" + name + "' is not straight; the particle fill of "
-                                "profiled walls is not available yet");
+    throw std::invalid_argument("channel '" + name + "' is not straight; fill it as a profiled channel");
   sph::StraightChannel c;
   c.period = period;
   c.lower_wall_y = lower_wall(0.0);
   c.upper_wall_y = upper_wall(0.0);
   c.lower_wall_velocity = lower_wall_velocity;
   c.upper_wall_velocity = upper_wall_velocity;
+  return c;
+}
+
+sph::ProfiledChannel ChannelGeometry::profiled_channel() const {
+  sph::ProfiledChannel c;
+  c.period = period;
+  c.knot_x = knot_x;
+  for (std::size_t k = 0; k < knot_x.size(); ++k) {
+    c.lower_y.push_back(centre_y - 0.5 * knot_width[k]);
+    c.upper_y.push_back(centre_y + 0.5 * knot_width[k]);
+  }
   return c;
 }
 

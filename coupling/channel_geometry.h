@@ -37,6 +37,8 @@ struct ChannelGeometry : reference_fem::ChannelShape {
 
   // The plain data the particle solver fills (straight channels; the plates' velocities given).
   sph::StraightChannel straight_channel(double lower_wall_velocity, double upper_wall_velocity) const;
+  // The same channel as walls of any shape at rest (the contraction's tapers): its knots exactly.
+  sph::ProfiledChannel profiled_channel() const;
 };
 
 }  // namespace coupling

@@ -6,6 +6,8 @@ add_library(rbc_sph
   neighbour_list.cc
   physics.cc
   simulation.cc
-  channel_fill.cc)
+  channel_fill.cc
+  contour.cc
+  membrane.cc)
 target_include_directories(rbc_sph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rbc_sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

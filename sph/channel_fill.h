@@ -3,7 +3,11 @@
 // The channel arrives as plain data (architecture.md: its one description lives in coupling/).
 #pragma once
 
+#include <vector>
+
 #include "cell_list.h"
+#include "contour.h"
+#include "kernels.h"
 #include "particles.h"
 
 namespace sph {
@@ -36,5 +40,40 @@ ChannelParticles fill_straight_channel(const StraightChannel& channel, int parti
 
 // The number of wall rows that covers a kernel support radius at a spacing.
 int wall_rows_for_support(double support_radius, double spacing);
+
+// A channel periodic in x with walls at rest along the piecewise-linear curves y = lower_y(x) and
+// y = upper_y(x) through the knots (knot_x from 0 to period; the values at 0 and at period equal).
+struct ProfiledChannel {
+  double period = 0.0;
+  std::vector<double> knot_x, lower_y, upper_y;
+  double lower(double x) const;  // x wrapped into [0, period)
+  double upper(double x) const;
+};
+
+// Walls of any shape (physics.md section 1, "Walls"): one square lattice of spacing about
+// `spacing` (x adjusted to fit the period, rows from the lowest point of the lower wall) over the
+// whole channel; lattice points between the walls are fluid, those behind a wall line by less than
+// wall_rows x spacing are wall particles, with the unit normal into the fluid and the depth behind
+// the wall line from the nearest point of the wall curve. For straight walls this is the fill of
+// fill_straight_channel. Throws std::invalid_argument for a non-positive spacing, fewer than one
+// wall row, knots that do not span the period, or walls that touch.
+ChannelParticles fill_profiled_channel(const ProfiledChannel& channel, double spacing, int wall_rows,
+                                       const FluidProperties& fluid);
+
+// A cell in the channel (physics.md section 3): membrane particles at the vertices of `membrane`
+// (counterclockwise, unwrapped, inside the channel), ring positions 0 .. N-1 in order; the fluid
+// particles closer than half a spacing to the membrane removed, those inside become cytoplasm.
+// Throws std::invalid_argument if the membrane comes closer than one spacing to a wall.
+struct CellPhases {
+  FluidProperties cytoplasm, membrane;
+};
+void add_cell(ChannelParticles& fill, const ProfiledChannel& channel, const Contour& membrane,
+              const CellPhases& phases);
+
+// The masses of Hu & Adams 2006 for a particle arrangement that is not a lattice: every particle
+// but the walls gets m_i = rho0_i / sigma_i, sigma_i = sum_j W_ij its number density, so that every
+// phase starts exactly at its rest density.
+void set_masses_from_number_density(Particles& particles, const Domain& domain, KernelType kernel,
+                                    double smoothing_length);
 
 }  // namespace sph

@@ -15,7 +15,7 @@ void permute_array(std::vector<T>& a, const std::vector<std::uint32_t>& order, s
 // Applies f to every per-particle array of one element type.
 template <class F>
 void for_each_double_array(Particles& p, F&& f) {
-  for (auto* a : {&p.x, &p.y, &p.vx, &p.vy, &p.ax, &p.ay, &p.rho, &p.drho, &p.p, &p.m, &p.mu,
+  for (auto* a : {&p.x, &p.y, &p.vx, &p.vy, &p.ax, &p.ay, &p.rho, &p.drho, &p.p, &p.m, &p.mu, &p.rho0,
                   &p.xsph_vx, &p.xsph_vy, &p.wall_nx, &p.wall_ny, &p.wall_depth, &p.ghost_vx,
                   &p.ghost_vy, &p.strain_xx, &p.strain_xy, &p.strain_yy})
     f(*a);
@@ -30,9 +30,11 @@ std::size_t Particles::add(Kind k, double px, double py, double mass, double den
   y[index] = py;
   m[index] = mass;
   rho[index] = density;
+  rho0[index] = density;
   mu[index] = viscosity;
   kind.push_back(k);
   id.push_back(static_cast<std::int64_t>(index));
+  ring.push_back(-1);
   return index;
 }
 
@@ -40,6 +42,7 @@ void Particles::permute(const std::vector<std::uint32_t>& order, Scratch& scratc
   for_each_double_array(*this, [&](std::vector<double>& a) { permute_array(a, order, scratch.real); });
   permute_array(kind, order, scratch.kind);
   permute_array(id, order, scratch.id);
+  permute_array(ring, order, scratch.ring);
 }
 
 std::size_t Particles::count(Kind k) const {

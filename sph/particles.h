@@ -17,6 +17,9 @@ struct Particles {
   // Density (kg/m^3, 2D mass per area), its rate (continuity form), pressure (Pa per unit depth:
   // N/m^2 with the 2D mass per unit depth), mass per unit depth (kg/m), dynamic viscosity (Pa s).
   std::vector<double> rho, drho, p, m, mu;
+  // Rest density of the particle's phase (kg/m^3): what its equation of state and density check
+  // refer to when phases of different density meet (plasma, cytoplasm, membrane).
+  std::vector<double> rho0;
   // XSPH velocity correction (Monaghan 1989, thesis eq. 3.52), m/s.
   std::vector<double> xsph_vx, xsph_vy;
   // Wall particles: the wall's own velocity is vx, vy. wall_nx, wall_ny is the unit normal of the
@@ -29,10 +32,14 @@ struct Particles {
   std::vector<double> strain_xx, strain_xy, strain_yy;
   std::vector<Kind> kind;
   std::vector<std::int64_t> id;
+  // Membrane particles: the position on the membrane ring (0 .. N-1, counterclockwise); -1 for
+  // every other particle.
+  std::vector<std::int32_t> ring;
 
   std::size_t size() const { return x.size(); }
 
-  // Appends a particle at rest with the wall fields zeroed; returns its index.
+  // Appends a particle at rest with the wall fields zeroed, its rest density `density` and no
+  // ring position; returns its index.
   std::size_t add(Kind kind, double x, double y, double mass, double density, double viscosity);
   // Reorders every array so that new index k holds the particle that was at order[k]. The scratch
   // arrays keep their capacity between calls, so a reorder inside the time loop allocates nothing.
@@ -40,6 +47,7 @@ struct Particles {
     std::vector<double> real;
     std::vector<Kind> kind;
     std::vector<std::int64_t> id;
+    std::vector<std::int32_t> ring;
   };
   void permute(const std::vector<std::uint32_t>& order, Scratch& scratch);
   std::size_t count(Kind kind) const;

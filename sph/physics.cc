@@ -49,6 +49,13 @@ std::string to_string(EquationOfState e) {
   }
   return "unknown";
 }
+std::string to_string(InterfaceViscosity v) {
+  switch (v) {
+    case InterfaceViscosity::arithmetic: return "arithmetic";
+    case InterfaceViscosity::harmonic: return "harmonic";
+  }
+  return "unknown";
+}
 
 DensityForm density_form_from_string(const std::string& s) {
   const DensityForm all[] = {DensityForm::summation, DensityForm::number_density,
@@ -68,12 +75,19 @@ EquationOfState equation_of_state_from_string(const std::string& s) {
   return from_string(s, all);
 }
 
-TimeStepBounds time_step_bounds(double h, double c, double nu_max, double a_max) {
+InterfaceViscosity interface_viscosity_from_string(const std::string& s) {
+  const InterfaceViscosity all[] = {InterfaceViscosity::arithmetic, InterfaceViscosity::harmonic};
+  return from_string(s, all);
+}
+
+TimeStepBounds time_step_bounds(double h, double c, double nu_max, double a_max, double membrane_mass,
+                                double membrane_stiffness) {
   const double infinity = std::numeric_limits<double>::infinity();
   TimeStepBounds b;
   b.acoustic = c > 0.0 ? 0.25 * h / c : infinity;
   b.viscous = nu_max > 0.0 ? 0.125 * h * h / nu_max : infinity;
   b.acceleration = a_max > 0.0 ? 0.25 * std::sqrt(h / a_max) : infinity;
+  b.membrane = membrane_stiffness > 0.0 ? 0.5 * std::sqrt(membrane_mass / membrane_stiffness) : infinity;
   return b;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "kernels.h"
@@ -34,21 +35,33 @@ enum class EquationOfState {
   relative   // p = c^2 (rho - rho0) + p_b
 };
 
+// The viscosity a pair of particles of two phases shares (Hu & Adams 2006).
+enum class InterfaceViscosity {
+  arithmetic,  // (mu_i + mu_j) / 2
+  harmonic     // 2 mu_i mu_j / (mu_i + mu_j): the continuity of shear stress across the interface
+};
+
 std::string to_string(DensityForm);
 std::string to_string(ViscosityForm);
 std::string to_string(WallModel);
 std::string to_string(EquationOfState);
+std::string to_string(InterfaceViscosity);
 // Each throws std::invalid_argument whose message lists the allowed names.
 DensityForm density_form_from_string(const std::string&);
 ViscosityForm viscosity_form_from_string(const std::string&);
 WallModel wall_model_from_string(const std::string&);
 EquationOfState equation_of_state_from_string(const std::string&);
+InterfaceViscosity interface_viscosity_from_string(const std::string&);
 
-// F(t) = F0 (1 + amplitude sin(angular_frequency t)), m/s^2, on fluid particles only.
+// F(t) = F0 (1 + amplitude sin(angular_frequency t)), m/s^2, on every particle but the walls.
 struct BodyForce {
   double x = 0.0, y = 0.0;
   double amplitude = 0.0;
   double angular_frequency = 0.0;
+  // false: the acceleration F on every particle, whatever its phase (gravity-like; the thesis).
+  // true: F is a pressure gradient per reference density, a force rho0 F per unit volume, so that
+  // a particle of rest density rho0_i feels rho0 F / rho0_i (the same driving for every phase).
+  bool per_unit_volume = false;
 
   double factor(double t) const {
     return amplitude == 0.0 ? 1.0 : 1.0 + amplitude * std::sin(angular_frequency * t);
@@ -77,6 +90,11 @@ struct Physics {
   double morris_beta_max = 10.0;
   double xsph_epsilon = 0.0;  // XSPH off when 0
   BodyForce body_force;
+  // Scenes with a cell (several phases and a membrane): the pair viscosity of the Hu & Adams 2006
+  // momentum equation, and how often (in steps) the membrane is checked for leaked particles and
+  // self-crossing (exit code 3).
+  InterfaceViscosity interface_viscosity = InterfaceViscosity::harmonic;
+  int membrane_check_interval = 20;
 
   // Time step: dt = time_step_factor * (the smallest bound of TimeStepBounds); a forced time step
   // (> 0) is used as it is, and is refused if it exceeds the bound.
@@ -94,15 +112,19 @@ struct Physics {
   int reorder_interval = 4;
 };
 
-// Morris 1997 time-step bounds (physics.md section 1), each in s.
+// Morris 1997 time-step bounds (physics.md section 1), each in s; and the membrane's,
+// 0.5 sqrt(m / k_eff) with k_eff the largest stiffness of its laws (a quarter of the limit
+// omega dt < 2 of kick-drift-kick on a spring), infinite without a membrane.
 struct TimeStepBounds {
   double acoustic;      // 0.25 h / c
   double viscous;       // 0.125 h^2 / nu_max
   double acceleration;  // 0.25 sqrt(h / |a|_max)
-  double smallest() const { return std::min(acoustic, std::min(viscous, acceleration)); }
+  double membrane = std::numeric_limits<double>::infinity();
+  double smallest() const { return std::min(std::min(acoustic, viscous), std::min(acceleration, membrane)); }
 };
 
 TimeStepBounds time_step_bounds(double smoothing_length, double sound_speed,
-                                double max_kinematic_viscosity, double max_acceleration);
+                                double max_kinematic_viscosity, double max_acceleration,
+                                double membrane_mass = 0.0, double membrane_stiffness = 0.0);
 
 }  // namespace sph

@@ -58,11 +58,12 @@ inline void viscous_velocity_difference(const Particles& p, std::size_t i, std::
 
 }  // namespace
 
-Simulation::Simulation(Particles particles, const Physics& physics, const Domain& domain)
+Simulation::Simulation(Particles particles, const Physics& physics, const Domain& domain, Membrane membrane)
     : particles_(std::move(particles)),
       physics_(physics),
       domain_(domain),
-      neighbours_(domain, checked_support_radius(physics), physics.neighbour_skin * checked_support_radius(physics)) {
+      neighbours_(domain, checked_support_radius(physics), physics.neighbour_skin * checked_support_radius(physics)),
+      membrane_(std::move(membrane)) {
   require_positive("sound_speed", physics.sound_speed);
   require_positive("reference_density", physics.reference_density);
   if (physics.xsph_epsilon < 0.0 || physics.xsph_epsilon > 1.0) {
@@ -82,6 +83,13 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
     particles_.ghost_vx[i] = particles_.vx[i];
     particles_.ghost_vy[i] = particles_.vy[i];
   }
+  if (has_cell()) {
+    ring_particles(particles_, membrane_.size(), ring_);
+    membrane_mass_ = particles_.m[ring_[0]];
+    for (std::uint32_t i : ring_) membrane_mass_ = std::min(membrane_mass_, particles_.m[i]);
+  } else if (particles_.count(Kind::membrane) > 0) {
+    throw std::invalid_argument("the particles include membrane particles but no membrane was given");
+  }
   choose_step_functions();
   update_neighbours();
   (this->*rates_function_)(0.0);
@@ -97,23 +105,31 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   }
 }
 
-// The table of supported combinations: every kernel with every viscosity form and wall model.
+// The table of supported combinations: every kernel with every viscosity form and wall model,
+// with and without a cell.
 void Simulation::choose_step_functions() {
-  auto choose_wall = [this](auto kernel_tag, auto viscosity_tag) {
+  auto choose_cell = [this](auto kernel_tag, auto viscosity_tag, auto wall_tag) {
     using Kernel = decltype(kernel_tag);
     constexpr ViscosityForm viscosity = decltype(viscosity_tag)::value;
+    constexpr WallModel wall = decltype(wall_tag)::value;
+    if (has_cell()) {
+      step_function_ = &Simulation::step<Kernel, viscosity, wall, true>;
+      rates_function_ = &Simulation::compute_rates<Kernel, viscosity, wall, true>;
+    } else {
+      step_function_ = &Simulation::step<Kernel, viscosity, wall, false>;
+      rates_function_ = &Simulation::compute_rates<Kernel, viscosity, wall, false>;
+    }
+  };
+  auto choose_wall = [&](auto kernel_tag, auto viscosity_tag) {
     switch (physics_.wall_model) {
       case WallModel::dummy:
-        step_function_ = &Simulation::step<Kernel, viscosity, WallModel::dummy>;
-        rates_function_ = &Simulation::compute_rates<Kernel, viscosity, WallModel::dummy>;
+        choose_cell(kernel_tag, viscosity_tag, std::integral_constant<WallModel, WallModel::dummy>{});
         break;
       case WallModel::morris:
-        step_function_ = &Simulation::step<Kernel, viscosity, WallModel::morris>;
-        rates_function_ = &Simulation::compute_rates<Kernel, viscosity, WallModel::morris>;
+        choose_cell(kernel_tag, viscosity_tag, std::integral_constant<WallModel, WallModel::morris>{});
         break;
       case WallModel::adami:
-        step_function_ = &Simulation::step<Kernel, viscosity, WallModel::adami>;
-        rates_function_ = &Simulation::compute_rates<Kernel, viscosity, WallModel::adami>;
+        choose_cell(kernel_tag, viscosity_tag, std::integral_constant<WallModel, WallModel::adami>{});
         break;
     }
   };
@@ -133,7 +149,7 @@ void Simulation::choose_step_functions() {
 
 TimeStepBounds Simulation::time_step_bounds_now() const {
   return time_step_bounds(physics_.smoothing_length, physics_.sound_speed, max_kinematic_viscosity_,
-                          max_acceleration_);
+                          max_acceleration_, membrane_mass_, membrane_stiffness_);
 }
 
 double Simulation::next_time_step() const {
@@ -152,27 +168,30 @@ void Simulation::advance_to(double t_end, const std::function<void(const Simulat
     time_ = remaining == dt ? t_end : time_ + dt;
     ++steps_;
     check_stability();
+    if (has_cell() && physics_.membrane_check_interval > 0 && steps_ % physics_.membrane_check_interval == 0)
+      check_membrane();
     if (after_step) after_step(*this);
   }
 }
 
-template <class Kernel, ViscosityForm viscosity, WallModel wall>
+template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
 void Simulation::step(double dt) {
   kick(0.5 * dt);
   drift(dt);
   update_neighbours();
   rates_time_ = time_ + dt;
-  compute_rates<Kernel, viscosity, wall>(dt);
+  compute_rates<Kernel, viscosity, wall, cell>(dt);
   kick(0.5 * dt);
 }
 
-template <class Kernel, ViscosityForm viscosity, WallModel wall>
+template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
 void Simulation::compute_rates(double dt) {
   density_pass<Kernel>(dt);
   equation_of_state();
   if constexpr (wall == WallModel::adami) adami_wall_states<Kernel>();
   if constexpr (viscosity == ViscosityForm::strain_rate) strain_rate_pass<Kernel, wall>();
-  momentum_pass<Kernel, viscosity, wall>();
+  momentum_pass<Kernel, viscosity, wall, cell>();
+  if constexpr (cell) membrane_pass();
 }
 
 void Simulation::kick(double half_dt) {
@@ -205,6 +224,7 @@ void Simulation::update_neighbours() {
   if (physics_.reorder_interval > 0 && neighbours_.builds() % physics_.reorder_interval == 0) {
     particles_.permute(neighbours_.cell_order(), scratch_);
     neighbours_.bin(particles_.x, particles_.y);
+    if (has_cell()) ring_particles(particles_, membrane_.size(), ring_);
   }
   neighbours_.build(particles_.x, particles_.y);
 }
@@ -268,7 +288,10 @@ void Simulation::density_pass(double dt) {
   }
 }
 
-// Equation of state (thesis eq. 3.51): p = c^2 rho, or p = c^2 (rho - rho0) + p_b.
+// Equation of state (thesis eq. 3.51): p = c^2 rho, or p = c^2 (rho - rho0) + p_b. Where phases of
+// different rest density rho0_i meet, each phase has its own sound speed, c_i^2 = c^2 rho0 / rho0_i,
+// so that every phase is at the same pressure at its own rest density: p = c^2 rho0 (rho / rho0_i),
+// or p = c^2 rho0 (rho - rho0_i) / rho0_i + p_b (identical to the above for a single phase).
 void Simulation::equation_of_state() {
   Particles& p = particles_;
   const double c2 = physics_.sound_speed * physics_.sound_speed;
@@ -279,7 +302,8 @@ void Simulation::equation_of_state() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (skip_walls && is_wall(p.kind[i])) continue;
-    p.p[i] = absolute ? c2 * p.rho[i] : c2 * (p.rho[i] - rho0) + pb;
+    const double c2_i = c2 * (rho0 / p.rho0[i]);
+    p.p[i] = absolute ? c2_i * p.rho[i] : c2_i * (p.rho[i] - p.rho0[i]) + pb;
   }
 }
 
@@ -354,10 +378,16 @@ void Simulation::strain_rate_pass() {
   }
 }
 
-// Momentum (thesis eq. 3.47; Morris 1997) for the fluid particles:
+// Momentum (thesis eq. 3.47; Morris 1997) for every particle but the walls:
 // dv_i/dt = - sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_i W_ij + viscous_i + F(t);
 // with XSPH (thesis eq. 3.52, with v_ij: the thesis' x_ij is a typo) alongside.
-template <class Kernel, ViscosityForm viscosity, WallModel wall>
+// With a cell, the multiphase form of Hu & Adams 2006 (eq. 8 there), V_i = m_i / rho_i:
+// dv_i/dt = 1/m_i sum_j (V_i^2 + V_j^2) [-p~_ij grad_i W_ij + mu~_ij (x_ij . grad_i W_ij)
+//           / (r^2 + eta^2) v_ij], p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j),
+// mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
+// pressure exerts no force across a density jump. Membrane particles also repel every particle
+// within r0 that is not their ring neighbour (membrane.h).
+template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
 void Simulation::momentum_pass() {
   Particles& p = particles_;
   const Kernel kernel(physics_.smoothing_length);
@@ -366,6 +396,11 @@ void Simulation::momentum_pass() {
   const double xsph = physics_.xsph_epsilon;
   const double force_factor = physics_.body_force.factor(rates_time_);
   const double fx = physics_.body_force.x * force_factor, fy = physics_.body_force.y * force_factor;
+  const bool per_unit_volume = physics_.body_force.per_unit_volume;
+  const double rho0 = physics_.reference_density;
+  const bool harmonic = physics_.interface_viscosity == InterfaceViscosity::harmonic;
+  const double repulsion = membrane_.laws.repulsion_strength, r0 = membrane_.laws.repulsion_range;
+  const std::int32_t ring_size = static_cast<std::int32_t>(membrane_.size());
   const std::size_t n = p.size();
   std::uint64_t pairs = 0;
   double max_a2 = 0.0;
@@ -373,6 +408,8 @@ void Simulation::momentum_pass() {
   for (std::size_t i = 0; i < n; ++i) {
     if (is_wall(p.kind[i])) continue;
     const double pi_over_rho2 = p.p[i] / (p.rho[i] * p.rho[i]);
+    const double v_i = p.m[i] / p.rho[i], inv_m_i = 1.0 / p.m[i];
+    const bool membrane_i = cell && p.kind[i] == Kind::membrane;
     double ax = 0.0, ay = 0.0, xsph_x = 0.0, xsph_y = 0.0;
     std::uint64_t my_pairs = 0;
     neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
@@ -380,15 +417,43 @@ void Simulation::momentum_pass() {
       const double r = std::sqrt(r2);
       const double dw = kernel.derivative(r);
       const double f = dw / r;  // grad_i W_ij = (dx, dy) f
-      const double pressure = -p.m[j] * (pi_over_rho2 + p.p[j] / (p.rho[j] * p.rho[j])) * f;
-      ax += pressure * dx;
-      ay += pressure * dy;
+      double volumes = 0.0;     // (V_i^2 + V_j^2) / m_i, the multiphase weight
+      if constexpr (cell) {
+        const double v_j = p.m[j] / p.rho[j];
+        volumes = (v_i * v_i + v_j * v_j) * inv_m_i;
+        const double p_ij = (p.rho[j] * p.p[i] + p.rho[i] * p.p[j]) / (p.rho[i] + p.rho[j]);
+        ax -= volumes * p_ij * f * dx;
+        ay -= volumes * p_ij * f * dy;
+        // Membrane repulsion, F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 (thesis eq. 3.53).
+        if ((membrane_i || p.kind[j] == Kind::membrane) && r < r0) {
+          bool neighbours_on_ring = false;
+          if (membrane_i && p.kind[j] == Kind::membrane) {
+            const std::int32_t d = std::abs(p.ring[i] - p.ring[j]);
+            neighbours_on_ring = d == 1 || d == ring_size - 1;
+          }
+          if (!neighbours_on_ring) {
+            const double s2 = r0 * r0 / r2, s4 = s2 * s2;
+            const double push = repulsion * (s4 * s4 * s4 - s4) / r2 * inv_m_i;
+            ax += push * dx;
+            ay += push * dy;
+          }
+        }
+      } else {
+        const double pressure = -p.m[j] * (pi_over_rho2 + p.p[j] / (p.rho[j] * p.rho[j])) * f;
+        ax += pressure * dx;
+        ay += pressure * dy;
+      }
       if constexpr (viscosity == ViscosityForm::morris) {
         // Morris 1997: m_j (mu_i + mu_j) x_ij . grad_i W_ij / (rho_i rho_j (r^2 + eta^2)) v_ij
         double vx, vy;
         viscous_velocity_difference<wall>(p, i, j, dx, dy, beta_max, vx, vy);
-        const double coefficient =
-            p.m[j] * (p.mu[i] + p.mu[j]) * r * dw / (p.rho[i] * p.rho[j] * (r2 + eta2));
+        double coefficient;
+        if constexpr (cell) {
+          const double mu_ij = harmonic ? 2.0 * p.mu[i] * p.mu[j] / (p.mu[i] + p.mu[j]) : 0.5 * (p.mu[i] + p.mu[j]);
+          coefficient = volumes * mu_ij * r * dw / (r2 + eta2);
+        } else {
+          coefficient = p.m[j] * (p.mu[i] + p.mu[j]) * r * dw / (p.rho[i] * p.rho[j] * (r2 + eta2));
+        }
         ax += coefficient * vx;
         ay += coefficient * vy;
       } else {
@@ -406,8 +471,10 @@ void Simulation::momentum_pass() {
         xsph_y -= w * (p.vy[i] - p.vy[j]);
       }
     });
-    ax += fx;
-    ay += fy;
+    // The body force: the same acceleration for every phase, or the same force per unit volume.
+    const double force_scale = cell && per_unit_volume ? rho0 / p.rho0[i] : 1.0;
+    ax += fx * force_scale;
+    ay += fy * force_scale;
     p.ax[i] = ax;
     p.ay[i] = ay;
     p.xsph_vx[i] = xsph * xsph_x;
@@ -419,11 +486,24 @@ void Simulation::momentum_pass() {
   max_acceleration_ = std::max(std::sqrt(max_a2), physics_.body_force.magnitude_bound());
 }
 
+// The membrane laws (membrane.h) on the ring particles, after the fluid forces; their stiffness
+// bounds the next time step.
+void Simulation::membrane_pass() {
+  membrane_stiffness_ = add_membrane_forces(particles_, ring_, membrane_, domain_);
+  double max_a2 = 0.0;
+  for (std::uint32_t i : ring_)
+    max_a2 = std::max(max_a2, particles_.ax[i] * particles_.ax[i] + particles_.ay[i] * particles_.ay[i]);
+  max_acceleration_ = std::max(max_acceleration_, std::sqrt(max_a2));
+}
+
+Contour Simulation::membrane_contour() const {
+  return has_cell() ? sph::membrane_contour(particles_, ring_, domain_) : Contour{};
+}
+
 // Run-time checks (architecture.md, exit code 3): every fluid particle finite, slower than the
 // speed limit, within the density deviation limit, and inside the domain.
 void Simulation::check_stability() const {
   const Particles& p = particles_;
-  const double rho0 = physics_.reference_density;
   const double limit2 = physics_.speed_limit * physics_.speed_limit;
   const std::size_t n = p.size();
   std::size_t first_bad = n;
@@ -433,7 +513,7 @@ void Simulation::check_stability() const {
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
     const bool ok = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(v2) &&
                     std::isfinite(p.rho[i]) && v2 <= limit2 &&
-                    std::abs(p.rho[i] / rho0 - 1.0) <= physics_.density_deviation_limit &&
+                    std::abs(p.rho[i] / p.rho0[i] - 1.0) <= physics_.density_deviation_limit &&
                     (domain_.periodic_y || (p.y[i] >= domain_.y_min && p.y[i] <= domain_.y_max));
     if (!ok) first_bad = std::min(first_bad, i);
   }
@@ -450,15 +530,43 @@ void Simulation::check_stability() const {
     std::ostringstream s;
     s << "speed " << speed << " m/s above the limit " << physics_.speed_limit << " m/s";
     check = s.str();
-  } else if (std::abs(p.rho[i] / rho0 - 1.0) > physics_.density_deviation_limit) {
+  } else if (std::abs(p.rho[i] / p.rho0[i] - 1.0) > physics_.density_deviation_limit) {
     std::ostringstream s;
-    s << "density " << p.rho[i] << " kg/m^3 deviates from rho0 = " << rho0 << " by more than "
+    s << "density " << p.rho[i] << " kg/m^3 deviates from its phase's rest density " << p.rho0[i] << " by more than "
       << 100.0 * physics_.density_deviation_limit << "%";
     check = s.str();
   } else {
     check = "particle outside the domain (through a wall)";
   }
   throw InstabilityError("unstable: " + check + where.str());
+}
+
+}  // namespace sph
+
+namespace sph {
+
+// The membrane checks (physics.md section 3; exit code 3): the ring must not cross itself and no
+// particle may be on the wrong side of it.
+void Simulation::check_membrane() const {
+  const Contour contour = membrane_contour();
+  std::ostringstream where;
+  where << " at t = " << time_ << " s (step " << steps_ << ")";
+  std::size_t a = 0, b = 0;
+  if (contour.self_intersects(&a, &b)) {
+    std::ostringstream message;
+    message << "unstable: the membrane crosses itself (edges from ring positions " << a << " and " << b
+            << ", near (x, y) = (" << particles_.x[ring_[a]] << ", " << particles_.y[ring_[a]] << ") m)"
+            << where.str();
+    throw InstabilityError(message.str());
+  }
+  const LeakCount leaks = leaked_particles(particles_, contour, domain_);
+  if (leaks.count > 0) {
+    std::ostringstream message;
+    message << "unstable: " << leaks.count << " particle(s) leaked through the membrane, the first id "
+            << leaks.first_id << " at (x, y) = (" << leaks.first_x << ", " << leaks.first_y << ") m"
+            << where.str();
+    throw InstabilityError(message.str());
+  }
 }
 
 }  // namespace sph

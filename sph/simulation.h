@@ -8,8 +8,11 @@
 //   a^{n+1}   = momentum equation (thesis eq. 3.47) at x^{n+1}, v^{n+1/2}
 //   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}                (kick)
 //
-// The kernel, the viscosity form and the wall model are template parameters of the step, chosen
-// once in the constructor from Physics; the other options are whole passes that run or not.
+// The kernel, the viscosity form, the wall model and whether the scene has a cell are template
+// parameters of the step, chosen once in the constructor; the other options are whole passes that
+// run or not. A scene with a cell (a membrane ring between plasma and cytoplasm, physics.md
+// section 3) takes the multiphase momentum equation of Hu & Adams 2006, the membrane repulsion
+// in the pair loop, and the membrane-law forces after it; a scene without pays for none of it.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +21,7 @@
 #include <string>
 
 #include "cell_list.h"
+#include "membrane.h"
 #include "neighbour_list.h"
 #include "particles.h"
 #include "physics.h"
@@ -32,10 +36,12 @@ class InstabilityError : public std::runtime_error {
 
 class Simulation {
  public:
-  // Takes the particles of a scene; computes the initial density, pressure and accelerations.
-  // Throws std::invalid_argument for inconsistent physics (a forced time step above the bound,
-  // a periodic length below twice the support, a non-positive h, c or rho0).
-  Simulation(Particles particles, const Physics& physics, const Domain& domain);
+  // Takes the particles of a scene and, for a scene with a cell, its membrane (the ring positions
+  // in Particles::ring); computes the initial density, pressure and accelerations. Throws
+  // std::invalid_argument for inconsistent physics (a forced time step above the bound, a
+  // periodic length below twice the support, a non-positive h, c or rho0, a ring that does not
+  // match the membrane).
+  Simulation(Particles particles, const Physics& physics, const Domain& domain, Membrane membrane = {});
 
   // Steps until time() == t_end exactly (the last step is shortened). Calls after_step after every
   // step. Throws InstabilityError when a stability check fails.
@@ -48,26 +54,32 @@ class Simulation {
   const Particles& particles() const { return particles_; }
   const Physics& physics() const { return physics_; }
   const Domain& domain() const { return domain_; }
+  bool has_cell() const { return !membrane_.empty(); }
+  const Membrane& membrane() const { return membrane_; }
+  // The membrane as a contour, unwrapped from ring position 0 (empty without a cell).
+  Contour membrane_contour() const;
   // The bounds at the current state, and the step the next step takes (before shortening).
   TimeStepBounds time_step_bounds_now() const;
   double next_time_step() const;
 
  private:
-  template <class Kernel, ViscosityForm viscosity, WallModel wall>
+  template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
   void step(double dt);
-  template <class Kernel, ViscosityForm viscosity, WallModel wall>
+  template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
   void compute_rates(double dt);
 
   template <class Kernel> void density_pass(double dt);
   void equation_of_state();
   template <class Kernel> void adami_wall_states();
   template <class Kernel, WallModel wall> void strain_rate_pass();
-  template <class Kernel, ViscosityForm viscosity, WallModel wall> void momentum_pass();
+  template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell> void momentum_pass();
+  void membrane_pass();
 
   void kick(double half_dt);
   void drift(double dt);
   void update_neighbours();
   void check_stability() const;
+  void check_membrane() const;
 
   using StepFunction = void (Simulation::*)(double);
   using RatesFunction = void (Simulation::*)(double);
@@ -78,6 +90,9 @@ class Simulation {
   Domain domain_;
   NeighbourList neighbours_;
   Particles::Scratch scratch_;
+  Membrane membrane_;
+  std::vector<std::uint32_t> ring_;  // particle index of each ring position
+  double membrane_stiffness_ = 0.0, membrane_mass_ = 0.0;
   StepFunction step_function_ = nullptr;
   RatesFunction rates_function_ = nullptr;
 

@@ -10,12 +10,13 @@ endfunction()
 
 rbc_test(test_sph
   SOURCES sph/test_kernels.cc sph/test_cell_list.cc sph/test_neighbour_list.cc sph/test_simulation.cc
+          sph/test_contour.cc sph/test_membrane.cc sph/test_channel_fill.cc
   LIBRARIES rbc_sph)
 rbc_test(test_reference_fem
   SOURCES reference_fem/test_startup_flow.cc reference_fem/test_startup_integration.cc
   LIBRARIES rbc_reference_series)
 rbc_test(test_coupling
-  SOURCES coupling/test_channel_geometry.cc coupling/test_error_norms.cc
+  SOURCES coupling/test_channel_geometry.cc coupling/test_error_norms.cc coupling/test_red_cell_shape.cc
   LIBRARIES rbc_coupling)
 rbc_test(test_studies
   SOURCES studies/test_parameters.cc studies/test_table.cc studies/test_startup_scene.cc
