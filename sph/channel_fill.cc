@@ -233,6 +233,7 @@ void add_cell(ChannelParticles& fill, const ProfiledChannel& channel, const Cont
   ring_x.push_back(membrane.x.front());
   ring_y.push_back(membrane.y.front());
 
+  const double clearance = std::max(0.5 * spacing, phases.clearance);
   const Particles& old = fill.particles;
   Particles p;
   const double area = fill.spacing_x * fill.spacing_y;
@@ -243,7 +244,7 @@ void add_cell(ChannelParticles& fill, const ProfiledChannel& channel, const Cont
     }
     const double x = x_mid + std::remainder(old.x[i] - x_mid, channel.period), y = old.y[i];
     double cx, cy;
-    if (nearest_point(ring_x, ring_y, 0.0, x, y, cx, cy) < 0.25 * spacing * spacing) continue;
+    if (nearest_point(ring_x, ring_y, 0.0, x, y, cx, cy) < clearance * clearance) continue;
     if (!membrane.contains(x, y)) {
       copy_particle(old, i, p);
       continue;

@@ -62,10 +62,12 @@ ChannelParticles fill_profiled_channel(const ProfiledChannel& channel, double sp
 
 // A cell in the channel (physics.md section 3): membrane particles at the vertices of `membrane`
 // (counterclockwise, unwrapped, inside the channel), ring positions 0 .. N-1 in order; the fluid
-// particles closer than half a spacing to the membrane removed, those inside become cytoplasm.
-// Throws std::invalid_argument if the membrane comes closer than one spacing to a wall.
+// particles closer than `clearance` (at least half a spacing) to the membrane removed, those
+// inside become cytoplasm. A clearance of the membrane repulsion's range makes the rest state an
+// equilibrium. Throws std::invalid_argument if the membrane comes closer than one spacing to a wall.
 struct CellPhases {
   FluidProperties cytoplasm, membrane;
+  double clearance = 0.0;  // m
 };
 void add_cell(ChannelParticles& fill, const ProfiledChannel& channel, const Contour& membrane,
               const CellPhases& phases);

@@ -12,6 +12,10 @@ add_library(rbc_studies
   startup_reference.cc
   probe_points.cc
   channel_reference.cc
+  cell_scene.cc
+  cell_run.cc
+  parachute.cc
+  parachute_sweep.cc
   study_registry.cc)
 target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(rbc_studies

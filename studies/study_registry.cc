@@ -12,6 +12,10 @@ const std::vector<std::unique_ptr<Study>>& all_studies() {
     list.push_back(make_fem_convergence_study());
     list.push_back(make_channel_reference_study());
     list.push_back(make_contraction_reference_study());
+    list.push_back(make_parachute_study());
+    list.push_back(make_parachute_stiffness_study());
+    list.push_back(make_parachute_density_ratio_study());
+    list.push_back(make_parachute_viscosity_ratio_study());
     return list;
   }();
   return studies;

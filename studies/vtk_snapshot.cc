@@ -19,6 +19,24 @@
 
 namespace studies {
 
+namespace {
+void write_poly_data(const std::string& path, vtkPolyData* data, double time) {
+  vtkNew<vtkDoubleArray> time_array;
+  time_array->SetName("TIME");
+  time_array->SetNumberOfTuples(1);
+  time_array->SetValue(0, time);
+  data->GetFieldData()->AddArray(time_array);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  const std::string temporary = OutputDirectory::temporary(path);
+  writer->SetFileName(temporary.c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToBinary();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error("VTK: cannot write '" + path + "'");
+  OutputDirectory::publish(path);
+}
+}  // namespace
+
 void write_particle_snapshot(const std::string& path, const sph::Particles& particles, double time) {
   const vtkIdType n = static_cast<vtkIdType>(particles.size());
   vtkNew<vtkPoints> points;
@@ -56,20 +74,23 @@ void write_particle_snapshot(const std::string& path, const sph::Particles& part
   data->GetPointData()->AddArray(pressure);
   data->GetPointData()->AddArray(kind);
   data->GetPointData()->AddArray(id);
-  vtkNew<vtkDoubleArray> time_array;
-  time_array->SetName("TIME");
-  time_array->SetNumberOfTuples(1);
-  time_array->SetValue(0, time);
-  data->GetFieldData()->AddArray(time_array);
+  write_poly_data(path, data, time);
+}
 
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  const std::string temporary = OutputDirectory::temporary(path);
-  writer->SetFileName(temporary.c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("VTK: cannot write '" + path + "'");
-  OutputDirectory::publish(path);
+
+void write_contour_snapshot(const std::string& path, const sph::Contour& contour, double time) {
+  const vtkIdType n = static_cast<vtkIdType>(contour.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i) points->SetPoint(i, contour.x[i], contour.y[i], 0.0);
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(n + 1);
+  for (vtkIdType i = 0; i <= n; ++i) lines->InsertCellPoint(i % n);  // closed: back to the first point
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  write_poly_data(path, data, time);
 }
 
 void PvdCollection::write(const std::string& path) const {

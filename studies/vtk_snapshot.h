@@ -7,11 +7,14 @@
 #include <utility>
 #include <vector>
 
+#include "sph/contour.h"
 #include "sph/particles.h"
 
 namespace studies {
 
 void write_particle_snapshot(const std::string& path, const sph::Particles& particles, double time);
+// A cell's membrane as one closed polyline (VTK XML PolyData), field data `TIME`.
+void write_contour_snapshot(const std::string& path, const sph::Contour& contour, double time);
 
 // A ParaView data collection: (time, file relative to the .pvd).
 class PvdCollection {

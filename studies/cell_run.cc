@@ -1,0 +1,275 @@
+#include "cell_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "input_error.h"
+#include "table.h"
+#include "vtk_snapshot.h"
+
+namespace studies {
+
+double estimated_work(const CellScene& scene, double end_time) {
+  const sph::Simulation probe(scene.fill.particles, scene.physics, scene.fill.domain, scene.membrane);
+  return double(probe.particles().size()) * std::ceil(end_time / probe.next_time_step());
+}
+
+CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
+                             Progress& progress) {
+  CellRunResult run;
+  run.tag = options.tag;
+  run.set = scene.set;
+  run.groups = scene.groups;
+  run.membrane_modulus = scene.membrane_modulus;
+  run.spring_constant = scene.spring_constant;
+  run.channel_velocity = scene.channel_velocity;
+  sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
+  run.particles = simulation.particles().size();
+  run.membrane_particles = simulation.membrane().size();
+  run.first_time_step = simulation.next_time_step();
+
+  // The times to stop at: every diagnostics interval and every snapshot time, in order.
+  std::vector<double> stops;
+  const double interval = options.diagnostics_interval;
+  for (long k = 1; k * interval < options.end_time * (1.0 - 1e-12); ++k) stops.push_back(k * interval);
+  stops.insert(stops.end(), options.snapshot_times.begin(), options.snapshot_times.end());
+  stops.push_back(options.end_time);
+  std::sort(stops.begin(), stops.end());
+  stops.erase(std::unique(stops.begin(), stops.end(),
+                          [&](double a, double b) { return std::abs(a - b) <= 1e-12 * options.end_time; }),
+              stops.end());
+
+  PvdCollection particles_pvd, membrane_pvd;
+  std::size_t snapshot = 0;
+  auto write_snapshot = [&](const std::string& suffix) {
+    const std::string stem = options.tag + "_" + suffix;
+    write_particle_snapshot(out.file("vtk/" + stem + ".vtp"), simulation.particles(), simulation.time());
+    write_contour_snapshot(out.file("vtk/" + stem + "_membrane.vtp"), simulation.membrane_contour(),
+                           simulation.time());
+    particles_pvd.add(simulation.time(), stem + ".vtp");
+    membrane_pvd.add(simulation.time(), stem + "_membrane.vtp");
+    // Rewritten every time, so that a run stopped part-way leaves a valid collection.
+    particles_pvd.write(out.file("vtk/" + options.tag + ".pvd"));
+    membrane_pvd.write(out.file("vtk/" + options.tag + "_membrane.pvd"));
+  };
+  auto record = [&](const CellDiagnostics& d) {
+    run.max_area_drift = std::max(run.max_area_drift, std::abs(d.area_drift));
+    run.max_perimeter_drift = std::max(run.max_perimeter_drift, std::abs(d.perimeter_drift));
+    run.max_leaked = std::max(run.max_leaked, d.leaked);
+  };
+
+  CellDiagnostics last = diagnose_cell(simulation, scene, std::numeric_limits<double>::quiet_NaN());
+  run.history.push_back(last);
+  record(last);
+  if (options.snapshots) write_snapshot("initial");
+  const std::string what = options.tag;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    for (double stop : stops) {
+      simulation.advance_to(stop, [&](const sph::Simulation& s) { progress.advance(double(s.particles().size()), what); });
+      last = diagnose_cell(simulation, scene, last.centroid_x);
+      record(last);
+      const bool is_snapshot = std::any_of(options.snapshot_times.begin(), options.snapshot_times.end(),
+                                           [&](double t) { return std::abs(t - stop) <= 1e-12 * options.end_time; });
+      const bool on_interval = std::abs(stop / interval - std::round(stop / interval)) < 1e-9 ||
+                               std::abs(stop - options.end_time) <= 1e-12 * options.end_time;
+      if (on_interval) run.history.push_back(last);
+      if (is_snapshot) {
+        run.at_snapshots.push_back(last);
+        run.contours.push_back(simulation.membrane_contour());
+        if (options.snapshots) write_snapshot("t" + std::to_string(snapshot));
+        ++snapshot;
+      }
+    }
+  } catch (const sph::InstabilityError&) {
+    write_particle_snapshot(out.file("vtk/" + options.tag + "_unstable.vtp"), simulation.particles(),
+                            simulation.time());
+    throw;
+  }
+  run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.steps = simulation.steps();
+  run.pair_interactions = simulation.pair_interactions();
+
+  // Steady state: the cell velocity at the end against its value at 4/5 of the run.
+  const double t_check = 0.8 * options.end_time;
+  const CellDiagnostics* earlier = &run.history.front();
+  for (const CellDiagnostics& d : run.history)
+    if (d.time <= t_check * (1.0 + 1e-12)) earlier = &d;
+  run.steady_change = std::abs(last.u_cell - earlier->u_cell) / std::abs(last.u_cell);
+  run.parachute = is_parachute(last);
+  return run;
+}
+
+void write_cell_run(Hdf5File& h5, const CellRunResult& run) {
+  const std::string g = run.tag;
+  h5.attribute(g, "parameter_set", run.set);
+  h5.attribute(g, "capillary_number", run.groups.capillary_number);
+  h5.attribute(g, "confinement", run.groups.confinement);
+  h5.attribute(g, "viscosity_ratio", run.groups.viscosity_ratio);
+  h5.attribute(g, "density_ratio", run.groups.density_ratio);
+  h5.attribute(g, "reduced_area", run.groups.reduced_area);
+  h5.attribute(g, "reynolds_number", run.groups.reynolds_number);
+  h5.attribute(g, "membrane_modulus_N_per_m", run.membrane_modulus);
+  h5.attribute(g, "spring_constant_N_per_m2", run.spring_constant);
+  auto series = [&](const std::string& group, const std::vector<CellDiagnostics>& history) {
+    auto column = [&](const std::string& name, auto field) {
+      std::vector<double> values;
+      for (const CellDiagnostics& d : history) values.push_back(field(d));
+      h5.write(group, name, values);
+    };
+    column("time", [](const CellDiagnostics& d) { return d.time; });
+    column("centroid_x", [](const CellDiagnostics& d) { return d.centroid_x; });
+    column("centroid_y", [](const CellDiagnostics& d) { return d.centroid_y; });
+    column("u_cell", [](const CellDiagnostics& d) { return d.u_cell; });
+    column("v_cell", [](const CellDiagnostics& d) { return d.v_cell; });
+    column("u_mean", [](const CellDiagnostics& d) { return d.u_mean; });
+    column("velocity_ratio", [](const CellDiagnostics& d) { return d.velocity_ratio(); });
+    column("area", [](const CellDiagnostics& d) { return d.area; });
+    column("perimeter", [](const CellDiagnostics& d) { return d.perimeter; });
+    column("area_drift", [](const CellDiagnostics& d) { return d.area_drift; });
+    column("perimeter_drift", [](const CellDiagnostics& d) { return d.perimeter_drift; });
+    column("di_extents", [](const CellDiagnostics& d) { return d.di_extents; });
+    column("di_axes", [](const CellDiagnostics& d) { return d.di_axes; });
+    column("rear_dimple", [](const CellDiagnostics& d) { return d.rear_dimple; });
+    column("front_dimple", [](const CellDiagnostics& d) { return d.front_dimple; });
+    column("leaked", [](const CellDiagnostics& d) { return double(d.leaked); });
+  };
+  series(g + "/diagnostics", run.history);
+  series(g + "/snapshots", run.at_snapshots);
+  for (std::size_t k = 0; k < run.contours.size(); ++k) {
+    const std::string c = g + "/contours/t" + std::to_string(k);
+    h5.attribute(c, "time_s", run.at_snapshots[k].time);
+    h5.write(c, "x", run.contours[k].x);
+    h5.write(c, "y", run.contours[k].y);
+  }
+}
+
+nlohmann::json cell_run_json(const CellRunResult& run) {
+  nlohmann::json j;
+  j["tag"] = run.tag;
+  j["parameter_set"] = run.set;
+  j["groups"] = {{"capillary_number", run.groups.capillary_number},
+                 {"confinement", run.groups.confinement},
+                 {"viscosity_ratio", run.groups.viscosity_ratio},
+                 {"density_ratio", run.groups.density_ratio},
+                 {"reduced_area", run.groups.reduced_area},
+                 {"reynolds_number", run.groups.reynolds_number},
+                 {"bending_number", run.groups.bending_number}};
+  j["membrane_modulus_N_per_m"] = run.membrane_modulus;
+  j["spring_constant_N_per_m2"] = run.spring_constant;
+  j["channel_velocity_m_per_s"] = run.channel_velocity;
+  const CellDiagnostics& end = run.history.back();
+  j["final"] = {{"time_s", end.time},
+                {"centroid_x_m", end.centroid_x},
+                {"centroid_y_m", end.centroid_y},
+                {"u_cell_m_per_s", end.u_cell},
+                {"u_mean_m_per_s", end.u_mean},
+                {"velocity_ratio", end.velocity_ratio()},
+                {"di_extents", end.di_extents},
+                {"di_axes", end.di_axes},
+                {"rear_dimple_m", end.rear_dimple},
+                {"front_dimple_m", end.front_dimple},
+                {"area_drift", end.area_drift},
+                {"perimeter_drift", end.perimeter_drift}};
+  for (const CellDiagnostics& d : run.at_snapshots)
+    j["snapshots"].push_back({{"time_s", d.time},
+                              {"centroid_x_m", d.centroid_x},
+                              {"u_cell_m_per_s", d.u_cell},
+                              {"velocity_ratio", d.velocity_ratio()},
+                              {"di_extents", d.di_extents},
+                              {"di_axes", d.di_axes},
+                              {"parachute", is_parachute(d)}});
+  j["max_abs_area_drift"] = run.max_area_drift;
+  j["max_abs_perimeter_drift"] = run.max_perimeter_drift;
+  j["max_leaked_particles"] = run.max_leaked;
+  j["steady_change"] = run.steady_change;
+  j["steady"] = run.steady_change < 0.01;
+  j["parachute"] = run.parachute;
+  j["particles"] = run.particles;
+  j["membrane_particles"] = run.membrane_particles;
+  j["steps"] = run.steps;
+  j["first_time_step_s"] = run.first_time_step;
+  j["wall_time_s"] = run.wall_time;
+  j["pair_interactions"] = run.pair_interactions;
+  j["pair_interactions_per_s"] = double(run.pair_interactions) / run.wall_time;
+  j["particle_steps_per_s"] = run.particle_steps_per_second();
+  return j;
+}
+
+void declare_cell_run_parameters(ParameterSet& p, const std::string& end_time, const std::string& snapshot_times,
+                                 const std::string& diagnostics_interval) {
+  p.declare_real("end_time", end_time, "s", "physical time the run ends at", 0.0, false);
+  p.declare_real_list("snapshot_times", snapshot_times, "s",
+                      "times of the particle and membrane snapshots (the thesis's figures)", 0.0, false);
+  p.declare_real("diagnostics_interval", diagnostics_interval, "s", "interval of the diagnostics time series", 0.0,
+                 false);
+  p.declare_flag("snapshots", true, "write VTK particle and membrane snapshots at the snapshot times");
+}
+
+CellRunOptions cell_run_options(const ParameterSet& p, const std::string& tag) {
+  CellRunOptions o;
+  o.end_time = p.real("end_time");
+  o.snapshot_times = p.real_list("snapshot_times");
+  o.diagnostics_interval = p.real("diagnostics_interval");
+  o.snapshots = p.flag("snapshots");
+  o.tag = tag;
+  if (o.snapshot_times.back() > o.end_time * (1.0 + 1e-12)) {
+    std::ostringstream m;
+    m << "parameter 'snapshot_times': the last, " << o.snapshot_times.back() << " s, is after end_time = " << o.end_time
+      << " s; allowed: times <= end_time";
+    throw InputError(m.str());
+  }
+  if (o.diagnostics_interval > o.end_time) {
+    std::ostringstream m;
+    m << "parameter 'diagnostics_interval' = " << o.diagnostics_interval << " s is longer than end_time = "
+      << o.end_time << " s; allowed: <= end_time";
+    throw InputError(m.str());
+  }
+  return o;
+}
+
+std::vector<std::string> chosen_parameter_sets(const ParameterSet& p) {
+  std::vector<std::string> sets;
+  std::stringstream list(p.text("parameter_sets"));
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    const auto& known = cell_parameter_sets();
+    if (std::find(known.begin(), known.end(), name) == known.end() ||
+        std::find(sets.begin(), sets.end(), name) != sets.end())
+      throw InputError("parameter 'parameter_sets' = '" + p.text("parameter_sets") + "': '" + name +
+                       "' is unknown or repeated; allowed: a comma-separated list of thesis, physiological");
+    sets.push_back(name);
+  }
+  if (sets.empty()) throw InputError("parameter 'parameter_sets' is empty; allowed: thesis, physiological");
+  return sets;
+}
+
+Table cell_groups_table(const std::vector<CellRunResult>& runs) {
+  Table t({"run", "E_s [N/m]", "k [N/m^2]", "U_max [mm/s]", "Ca", "2R0/W", "lambda", "rho_in/rho_out",
+           "reduced area", "Re", "kb/(E_s R0^2)"});
+  for (const CellRunResult& r : runs)
+    t.add_row({r.tag, Table::scientific(r.membrane_modulus, 2), Table::scientific(r.spring_constant, 2),
+               Table::fixed(r.channel_velocity * 1e3, 3), Table::scientific(r.groups.capillary_number, 2),
+               Table::fixed(r.groups.confinement, 3), Table::fixed(r.groups.viscosity_ratio, 2),
+               Table::fixed(r.groups.density_ratio, 3), Table::fixed(r.groups.reduced_area, 3),
+               Table::scientific(r.groups.reynolds_number, 2), Table::scientific(r.groups.bending_number, 2)});
+  return t;
+}
+
+Table cell_outcome_table(const std::vector<CellRunResult>& runs) {
+  Table t({"run", "max |area drift|", "max |perimeter drift|", "leaked", "steady change", "parachute",
+           "particles", "steps", "wall time [s]", "particle-steps/s"});
+  for (const CellRunResult& r : runs)
+    t.add_row({r.tag, Table::scientific(r.max_area_drift, 2), Table::scientific(r.max_perimeter_drift, 2),
+               std::to_string(r.max_leaked), Table::scientific(r.steady_change, 2), r.parachute ? "yes" : "no",
+               std::to_string(r.particles), std::to_string(r.steps), Table::fixed(r.wall_time, 1),
+               Table::scientific(r.particle_steps_per_second(), 2)});
+  return t;
+}
+
+}  // namespace studies

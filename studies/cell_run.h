@@ -1,0 +1,70 @@
+// One run of a cell scene (studies/cell_scene.h) with its outputs, shared by the studies of
+// issue 4: diagnostics at a fixed interval, particle snapshots and membrane contours at the
+// snapshot times (VTK .vtp + .pvd; the membrane as a closed polyline), the time series and
+// contours in results.h5, and the run's figures as JSON for summary.json.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cell_scene.h"
+#include "hdf5_file.h"
+#include "output_directory.h"
+#include "progress.h"
+
+namespace studies {
+
+struct CellRunOptions {
+  double end_time = 0.0;
+  std::vector<double> snapshot_times;  // within (0, end_time]
+  double diagnostics_interval = 0.0;
+  bool snapshots = true;
+  std::string tag;  // names the run's files: vtk/TAG_*.vtp, results.h5 group TAG
+};
+
+struct CellRunResult {
+  std::string tag, set;
+  DimensionlessGroups groups;
+  double membrane_modulus = 0.0, spring_constant = 0.0, channel_velocity = 0.0;
+  std::vector<CellDiagnostics> history;       // at t = 0 and every diagnostics interval
+  std::vector<CellDiagnostics> at_snapshots;  // at the snapshot times
+  std::vector<sph::Contour> contours;         // at the snapshot times
+  std::size_t particles = 0, membrane_particles = 0;
+  std::uint64_t steps = 0, pair_interactions = 0;
+  double wall_time = 0.0, first_time_step = 0.0;
+  // Over the whole run.
+  double max_area_drift = 0.0, max_perimeter_drift = 0.0;  // largest |drift|
+  std::size_t max_leaked = 0;
+  // |U_cell(end) - U_cell(0.8 end)| / |U_cell(end)|: the steady-state criterion of issue 4.
+  double steady_change = 0.0;
+  bool parachute = false;  // of the final shape (is_parachute)
+  double particle_steps_per_second() const { return double(particles) * double(steps) / wall_time; }
+};
+
+// Work of a run in particle-steps (for the progress bar), estimated from its first time step.
+double estimated_work(const CellScene& scene, double end_time);
+
+// Runs the scene to the end time. Throws sph::InstabilityError after writing the failing state
+// to vtk/TAG_unstable.vtp (the snapshots before it are kept).
+CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
+                             Progress& progress);
+
+void write_cell_run(Hdf5File& h5, const CellRunResult& run);
+// One row per run: the parameters and dimensionless groups; the drifts, leaks, steady state,
+// shape and cost.
+class Table;
+Table cell_groups_table(const std::vector<CellRunResult>& runs);
+Table cell_outcome_table(const std::vector<CellRunResult>& runs);
+nlohmann::json cell_run_json(const CellRunResult& run);
+
+// Declares end_time, snapshot_times, diagnostics_interval and snapshots with these defaults.
+void declare_cell_run_parameters(ParameterSet& p, const std::string& end_time, const std::string& snapshot_times,
+                                 const std::string& diagnostics_interval);
+// Reads them back, refusing snapshot times after the end time; tag and snapshots filled in.
+CellRunOptions cell_run_options(const ParameterSet& p, const std::string& tag);
+// The parameter sets named by `parameter_sets`, refusing unknown names.
+std::vector<std::string> chosen_parameter_sets(const ParameterSet& p);
+
+}  // namespace studies

@@ -1,0 +1,107 @@
+// Study `parachute` (issue 4; thesis section 4.2.1, figs. 4-8 and 4-9; physics.md section 3): the
+// red blood cell, its long axis across a 10 um channel, carried by pressure-driven flow until it
+// takes its steady parachute shape; for each parameter set the shape at the thesis's times
+// 0.001 ... 0.025 s, the steady shape, its deformation indices, the cell velocity against the
+// mean flow, and the area and perimeter drift, leaks and cost of the run.
+#include <omp.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cell_run.h"
+#include "cell_scene.h"
+#include "input_error.h"
+#include "study.h"
+#include "table.h"
+
+namespace studies {
+
+namespace {
+
+class ParachuteStudy : public Study {
+ public:
+  std::string name() const override { return "parachute"; }
+  std::string summary() const override {
+    return "the red blood cell in a 10 um channel to its parachute shape (thesis fig. 4-8), thesis and "
+           "physiological parameters: shapes, DI, U_cell/U_mean, drifts, leaks, cost";
+  }
+
+  void declare_parameters(ParameterSet& p, bool quick) const override {
+    declare_cell_scene_parameters(p, CellSceneKind::parachute, quick);
+    declare_cell_run_parameters(p, quick ? "0.003" : "0.025", quick ? "0.001,0.002,0.003" : "0.001,0.005,0.01,0.015,0.02,0.025",
+                                quick ? "1e-4" : "2.5e-4");
+  }
+
+  void validate(const ParameterSet& p) const override {
+    cell_run_options(p, "check");
+    for (const std::string& set : chosen_parameter_sets(p)) {
+      CellScene scene = make_cell_scene(CellSceneKind::parachute, set, p);
+      try {
+        sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(std::string(e.what()) + " (" + set + " parameter set)");
+      }
+    }
+  }
+
+  void run(const ParameterSet& p, const RunContext& context) const override {
+    OutputDirectory out(context.output_directory);
+    const std::vector<std::string> sets = chosen_parameter_sets(p);
+    std::vector<CellScene> scenes;
+    double work = 0.0;
+    for (const std::string& set : sets) {
+      scenes.push_back(make_cell_scene(CellSceneKind::parachute, set, p));
+      work += estimated_work(scenes.back(), p.real("end_time"));
+    }
+    Progress progress(work, name());
+    std::vector<CellRunResult> runs;
+    for (std::size_t k = 0; k < sets.size(); ++k)
+      runs.push_back(run_cell_scene(std::move(scenes[k]), cell_run_options(p, sets[k]), out, progress));
+    progress.finish();
+
+    Hdf5File h5(out.file("results.h5"));
+    for (const CellRunResult& r : runs) write_cell_run(h5, r);
+    h5.close();
+
+    nlohmann::json summary;
+    summary["study"] = name();
+    summary["quick"] = context.quick;
+    summary["threads"] = omp_get_max_threads();
+    for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
+    for (const CellRunResult& r : runs) summary["runs"].push_back(cell_run_json(r));
+    summary["criteria"] = {{"area_drift", "max |A/A0 - 1| over the run <= 0.005"},
+                           {"perimeter_drift", "max |L/L0 - 1| over the run <= 0.01"},
+                           {"steady", "|U_cell(end) - U_cell(0.8 end)| / U_cell(end) < 0.01"},
+                           {"parachute", "rear dimple > 0.1 x length along the flow, front dimple < 0.02 x it"}};
+    summary["units"] = {{"time_s", "s"}, {"u_cell_m_per_s", "m/s"}, {"drift", "1 (relative)"}};
+    out.write_text("summary.json", summary.dump(2) + "\n");
+
+    const Table shapes = shape_table(runs), groups = cell_groups_table(runs), outcome = cell_outcome_table(runs);
+    out.write_table("shapes", shapes, "parachute: the cell at the snapshot times (thesis fig. 4-8)");
+    out.write_table("groups", groups, "parachute: parameters and dimensionless groups of each set");
+    out.write_table("outcome", outcome, "parachute: drifts, leaks, steady state, shape and cost of each run");
+    std::cout << groups.text() << "\n" << shapes.text() << "\n" << outcome.text() << "\n"
+              << "results in " << out.root() << ": summary.json, results.h5, tables/"
+              << (p.flag("snapshots") ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
+  }
+
+ private:
+  static Table shape_table(const std::vector<CellRunResult>& runs) {
+    Table t({"set", "t [s]", "x_c [um]", "U_cell [mm/s]", "U_cell/U_mean", "DI (extents)", "DI (axes)",
+             "rear dimple [um]", "front dimple [um]", "parachute"});
+    for (const CellRunResult& r : runs)
+      for (const CellDiagnostics& d : r.at_snapshots)
+        t.add_row({r.set, Table::fixed(d.time, 4), Table::fixed(d.centroid_x * 1e6, 2), Table::fixed(d.u_cell * 1e3, 4),
+                   Table::fixed(d.velocity_ratio(), 3), Table::fixed(d.di_extents, 3), Table::fixed(d.di_axes, 3),
+                   Table::fixed(d.rear_dimple * 1e6, 3), Table::fixed(d.front_dimple * 1e6, 3),
+                   is_parachute(d) ? "yes" : "no"});
+    return t;
+  }
+
+};
+
+}  // namespace
+
+std::unique_ptr<Study> make_parachute_study() { return std::make_unique<ParachuteStudy>(); }
+
+}  // namespace studies

@@ -1,0 +1,74 @@
+// The cell studies end to end (issue 4): the quick parachute run, both parameter sets, leaks no
+// particle and keeps its area within 0.5% and its perimeter within 1%, writes its summary,
+// results.h5 series and VTK snapshots with the membrane; every bad input of issue 4 gets exit
+// code 2, a message that names it, and nothing written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "rbc_study_command.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using namespace rbc_study_test;
+
+TEST(ParachuteStudy, QuickRunLeaksNothingKeepsAreaAndPerimeterAndWritesItsResults) {
+  const std::string output = fresh_folder("parachute_quick");
+  const Outcome o = rbc_study("run parachute --quick --output " + output);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::ifstream in(output + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  ASSERT_EQ(summary["runs"].size(), 2u);
+  for (const auto& run : summary["runs"]) {
+    const std::string set = run["parameter_set"];
+    EXPECT_EQ(run["max_leaked_particles"].get<int>(), 0) << set;
+    EXPECT_LE(run["max_abs_area_drift"].get<double>(), 0.005) << set;
+    EXPECT_LE(run["max_abs_perimeter_drift"].get<double>(), 0.01) << set;
+    // Carried downstream, at about the mean flow speed (1 mm/s centreline without the cell).
+    const double ratio = run["final"]["velocity_ratio"].get<double>();
+    EXPECT_GT(ratio, 0.8) << set;
+    EXPECT_LT(ratio, 1.5) << set;
+    EXPECT_GT(run["final"]["centroid_x_m"].get<double>(), 6e-6) << set;
+    EXPECT_GT(run["particle_steps_per_s"].get<double>(), 0.0) << set;
+  }
+  for (const std::string file : {"results.h5", "tables/shapes.md", "tables/outcome.txt", "tables/groups.tex",
+                                 "vtk/thesis.pvd", "vtk/thesis_membrane.pvd", "vtk/physiological_t2.vtp",
+                                 "vtk/physiological_t2_membrane.vtp"})
+    EXPECT_TRUE(fs::exists(output + "/" + file)) << file;
+}
+
+const std::string parachute = "run parachute --quick ";
+
+INSTANTIATE_TEST_SUITE_P(
+    Issue4, RefusedInput,
+    ::testing::Values(
+        BadInput{"cell wider than the channel", parachute + "--set channel_width=8e-6",
+                 {"'cell_y_offset'", "does not fit the channel", "overlaps a wall"}},
+        BadInput{"cell on a wall", parachute + "--set cell_y_offset=3e-6", {"overlaps a wall"}},
+        BadInput{"fewer than 16 membrane particles", parachute + "--set membrane_particles=12",
+                 {"'membrane_particles'", "12 particles", "at least 16"}},
+        BadInput{"spacing too coarse for 16", parachute + "--set spacing=2e-6 --set channel_width=10e-6",
+                 {"'spacing'", "at least 16"}},
+        BadInput{"negative modulus", parachute + "--set thesis.membrane_modulus=-4e-3",
+                 {"'thesis.membrane_modulus'", "-4e-3", "> 0"}},
+        BadInput{"negative bending modulus", parachute + "--set physiological.bending_modulus=-1",
+                 {"'physiological.bending_modulus'", ">= 0"}},
+        BadInput{"zero density ratio", parachute + "--set thesis.density_ratio=0", {"'thesis.density_ratio'", "> 0"}},
+        BadInput{"zero viscosity ratio", parachute + "--set physiological.viscosity_ratio=0",
+                 {"'physiological.viscosity_ratio'", "> 0"}},
+        BadInput{"negative viscosity ratio", parachute + "--set thesis.viscosity_ratio=-2",
+                 {"'thesis.viscosity_ratio'", "> 0"}},
+        BadInput{"cell outside the period", parachute + "--set cell_x=40e-6", {"'cell_x'", "outside the period"}},
+        BadInput{"unknown parameter set", parachute + "--set parameter_sets=thesis,healthy",
+                 {"'parameter_sets'", "healthy", "thesis, physiological"}},
+        BadInput{"snapshot after the end", parachute + "--set snapshot_times=0.001,0.01",
+                 {"'snapshot_times'", "after end_time"}},
+        BadInput{"spacing not dividing the width", parachute + "--set spacing=0.3e-6",
+                 {"'spacing'", "does not divide"}}),
+    bad_input_name);
+
+}  // namespace
