@@ -16,6 +16,7 @@ add_library(rbc_studies
   cell_run.cc
   parachute.cc
   parachute_sweep.cc
+  contraction.cc
   study_registry.cc)
 target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(rbc_studies

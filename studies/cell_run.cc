@@ -12,6 +12,15 @@
 
 namespace studies {
 
+double crossing_time(const std::vector<CellDiagnostics>& history, double x) {
+  for (std::size_t k = 1; k < history.size(); ++k)
+    if (history[k - 1].centroid_x < x && history[k].centroid_x >= x) {
+      const CellDiagnostics &a = history[k - 1], &b = history[k];
+      return a.time + (x - a.centroid_x) / (b.centroid_x - a.centroid_x) * (b.time - a.time);
+    }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 double estimated_work(const CellScene& scene, double end_time) {
   const sph::Simulation probe(scene.fill.particles, scene.physics, scene.fill.domain, scene.membrane);
   return double(probe.particles().size()) * std::ceil(end_time / probe.next_time_step());
@@ -83,6 +92,11 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
         if (options.snapshots) write_snapshot("t" + std::to_string(snapshot));
         ++snapshot;
       }
+      if (options.stop_when && options.stop_when(last)) {
+        if (!on_interval) run.history.push_back(last);
+        run.stopped_early = stop < options.end_time * (1.0 - 1e-12);
+        break;
+      }
     }
   } catch (const sph::InstabilityError&) {
     write_particle_snapshot(out.file("vtk/" + options.tag + "_unstable.vtp"), simulation.particles(),
@@ -94,7 +108,7 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
   run.pair_interactions = simulation.pair_interactions();
 
   // Steady state: the cell velocity at the end against its value at 4/5 of the run.
-  const double t_check = 0.8 * options.end_time;
+  const double t_check = 0.8 * last.time;
   const CellDiagnostics* earlier = &run.history.front();
   for (const CellDiagnostics& d : run.history)
     if (d.time <= t_check * (1.0 + 1e-12)) earlier = &d;

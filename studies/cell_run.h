@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct CellRunOptions {
   double diagnostics_interval = 0.0;
   bool snapshots = true;
   std::string tag;  // names the run's files: vtk/TAG_*.vtp, results.h5 group TAG
+  // Ends the run early when it returns true for the diagnostics at a stop (the contraction:
+  // once the cell has left the throat).
+  std::function<bool(const CellDiagnostics&)> stop_when;
 };
 
 struct CellRunResult {
@@ -29,6 +33,7 @@ struct CellRunResult {
   DimensionlessGroups groups;
   double membrane_modulus = 0.0, spring_constant = 0.0, channel_velocity = 0.0;
   std::vector<CellDiagnostics> history;       // at t = 0 and every diagnostics interval
+  bool stopped_early = false;                 // by stop_when
   std::vector<CellDiagnostics> at_snapshots;  // at the snapshot times
   std::vector<sph::Contour> contours;         // at the snapshot times
   std::size_t particles = 0, membrane_particles = 0;
@@ -42,6 +47,9 @@ struct CellRunResult {
   bool parachute = false;  // of the final shape (is_parachute)
   double particle_steps_per_second() const { return double(particles) * double(steps) / wall_time; }
 };
+
+// The time the centroid first crosses x (linear between diagnostics); NaN if it never does.
+double crossing_time(const std::vector<CellDiagnostics>& history, double x);
 
 // Work of a run in particle-steps (for the progress bar), estimated from its first time step.
 double estimated_work(const CellScene& scene, double end_time);

@@ -38,15 +38,15 @@ const SetDefault set_defaults[] = {
      "2D elastic modulus E_s = k l0 of the membrane springs (thesis: k = 8e3 N/m^2 at l0 = 0.5 um; "
      "physiological shear modulus about 5e-6 N/m, Lim et al. 2008)"},
     {"bending_modulus", "2e-19", "2e-19", "J", "bending modulus kb (0: off; the thesis has none)"},
-    {"area_modulus", "2.5e3", "2.5e3", "N/m^2",
+    {"area_modulus", "2e4", "2e4", "N/m^2",
      "area penalty kA, E_A = kA (A - A0)^2 / (2 A0): the pressure jump per relative area change (0: off; "
      "the thesis has none)"},
     {"perimeter_modulus", "0", "3e-4", "N/m",
      "perimeter penalty kL, E_L = kL (L - L0)^2 / (2 L0) (0: off; physiologically the bilayer keeps its "
      "length: 60 E_s holds the drift well below 1% at Ca 0.25)"},
     {"body_force", "80", "96", "m/s^2",
-     "body force along x driving the flow (not given by the thesis; both sets: F W^2 / (8 nu) = 1 mm/s in "
-     "the 10 um channel)"},
+     "body force along x driving the flow (not given by the thesis; parachute: F W^2 / (8 nu) = 1 mm/s in the "
+     "10 um channel for both sets; contraction: see README)"},
 };
 
 std::string set_name(const std::string& set, const std::string& name) { return set + "." + name; }
@@ -130,6 +130,17 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
                  "same acceleration (gravity-like, as the thesis) [thesis set]");
   p.declare_flag("physiological.force_per_unit_volume", true,
                  "body force as a pressure gradient, the same force per unit volume for every phase [physiological set]");
+  if (!parachute) {
+    // Driven harder than the parachute (the thesis again gives no value): about 1.5 cm/s (thesis)
+    // and 4 mm/s (physiological, Ca about 1) on the throat's centreline without the cell, so that
+    // the cell crosses the throat within a few milliseconds, as in thesis fig. 4-18.
+    p.set_default("thesis.body_force", "2400");
+    p.set_default("physiological.body_force", "600");
+    // The throat holds back the flow: the pressure rises by about rho F L / 2 = 60 Pa along the wide
+    // end and tapers, which c = 3 m/s keeps within 1% of density (still no shorter a time step
+    // than the viscous one at 0.5 um).
+    p.set_default("sound_speed", "3");
+  }
 }
 
 CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const ParameterSet& p) {
@@ -140,7 +151,7 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   const double spacing = p.real("spacing");
 
   // The channel: the one description (coupling::ChannelGeometry), filled on a lattice.
-  double width_at_cell = 0.0, narrowest = 0.0;
+  double narrowest = 0.0;
   try {
     if (kind == CellSceneKind::parachute) {
       scene.channel = coupling::ChannelGeometry::straight(p.real("channel_width"), p.real("channel_length"));
@@ -163,7 +174,6 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
     m << "= " << cell_x << " m places the cell outside the period; allowed: 0 <= cell_x < " << channel.period << " m";
     refuse("cell_x", m.str());
   }
-  width_at_cell = channel.width(cell_x);
   narrowest = *std::min_element(channel.knot_width.begin(), channel.knot_width.end());
   for (double w : channel.knot_width) {
     const double n = w / spacing;
@@ -242,9 +252,17 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   laws.repulsion_range = p.real("repulsion_range") * spacing;
   scene.membrane = sph::make_membrane(contour, laws);
 
-  // Dimensionless groups (physics.md section 3).
+  // Dimensionless groups (physics.md section 3), with the centreline velocity at the narrowest
+  // section by lubrication theory: the body force balances the wall friction along the period,
+  // F L = 12 nu Q int W^-3 dx, and U = 1.5 Q / W_min (exact for the straight channel, F W^2/(8 nu)).
   const double nu_p = mu_p / rho_p;
-  scene.channel_velocity = physics.body_force.x * width_at_cell * width_at_cell / (8.0 * nu_p);
+  double resistance = 0.0;  // int_0^L W^-3 dx
+  for (std::size_t k = 0; k + 1 < channel.knot_x.size(); ++k) {
+    const double a = channel.knot_width[k], b = channel.knot_width[k + 1], l = channel.knot_x[k + 1] - channel.knot_x[k];
+    resistance += a == b ? l / (a * a * a) : l * (1.0 / (a * a) - 1.0 / (b * b)) / (2.0 * (b - a));
+  }
+  const double flow_rate = physics.body_force.x * channel.period / (12.0 * nu_p * resistance);
+  scene.channel_velocity = 1.5 * flow_rate / narrowest;
   physics.speed_limit = 20.0 * scene.channel_velocity;
   DimensionlessGroups& g = scene.groups;
   const double r0 = scene.membrane.rest_perimeter / (2.0 * M_PI);
@@ -253,7 +271,7 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   g.viscosity_ratio = mu_c / mu_p;
   g.density_ratio = rho_c / rho_p;
   g.reduced_area = 4.0 * M_PI * scene.membrane.rest_area / (scene.membrane.rest_perimeter * scene.membrane.rest_perimeter);
-  g.reynolds_number = rho_p * scene.channel_velocity * width_at_cell / mu_p;
+  g.reynolds_number = rho_p * scene.channel_velocity * narrowest / mu_p;
   g.bending_number = laws.bending_modulus / (scene.membrane_modulus * r0 * r0);
   return scene;
 }

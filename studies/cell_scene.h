@@ -35,7 +35,7 @@ struct DimensionlessGroups {
   double viscosity_ratio = 0.0;      // lambda = mu_in / mu_out
   double density_ratio = 0.0;        // rho_in / rho_out
   double reduced_area = 0.0;         // 4 pi A0 / L0^2 of the discrete membrane
-  double reynolds_number = 0.0;      // rho_out U_max W / mu_out
+  double reynolds_number = 0.0;      // rho_out U_max W / mu_out (W the narrowest width)
   double bending_number = 0.0;       // kb / (E_s R0^2)
 };
 
@@ -51,7 +51,8 @@ struct CellScene {
   double spring_constant = 0.0;   // k = E_s / l0, N/m^2
   double plasma_viscosity = 0.0;  // Pa s
   double plasma_density = 0.0;    // kg/m^3
-  // Centreline velocity of the channel without the cell, F W^2 / (8 nu) at the narrowest width.
+  // Centreline velocity without the cell at the narrowest section, by lubrication theory (exact,
+  // F W^2 / (8 nu), for the straight channel).
   double channel_velocity = 0.0;
   double initial_centroid_x = 0.0, initial_centroid_y = 0.0;
 };

@@ -91,7 +91,7 @@ std::string ParameterSet::Parameter::allowed() const {
       return s;
     }
     case Type::flag: return "true or false";
-    case Type::text: return "a non-empty text (a file name)";
+    case Type::text: return "a non-empty text";
   }
   return "";
 }
