@@ -41,9 +41,9 @@ const SetDefault set_defaults[] = {
     {"area_modulus", "2e4", "2e4", "N/m^2",
      "area penalty kA, E_A = kA (A - A0)^2 / (2 A0): the pressure jump per relative area change (0: off; "
      "the thesis has none)"},
-    {"perimeter_modulus", "0", "3e-4", "N/m",
-     "perimeter penalty kL, E_L = kL (L - L0)^2 / (2 L0) (0: off; physiologically the bilayer keeps its "
-     "length: 60 E_s holds the drift well below 1% at Ca 0.25)"},
+    {"perimeter_modulus", "0", "3e-3", "N/m",
+     "perimeter penalty kL, E_L = kL (L - L0)^2 / (2 L0) (0: off, as in the thesis; physiologically the "
+     "bilayer keeps its length: 600 E_s holds the drift below 1% in the parachute and the contraction)"},
     {"body_force", "80", "96", "m/s^2",
      "body force along x driving the flow (not given by the thesis; parachute: F W^2 / (8 nu) = 1 mm/s in the "
      "10 um channel for both sets; contraction: see README)"},

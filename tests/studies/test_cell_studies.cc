@@ -1,7 +1,8 @@
 // The cell studies end to end (issue 4): the quick parachute run, both parameter sets, leaks no
 // particle and keeps its area within 0.5% and its perimeter within 1%, writes its summary,
-// results.h5 series and VTK snapshots with the membrane; every bad input of issue 4 gets exit
-// code 2, a message that names it, and nothing written.
+// results.h5 series and VTK snapshots with the membrane; the quick contraction run (thesis set)
+// crosses the throat, with a transit time, no leak and its area kept; every bad input of issue 4
+// gets exit code 2, a message that names it, and nothing written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -41,6 +42,27 @@ TEST(ParachuteStudy, QuickRunLeaksNothingKeepsAreaAndPerimeterAndWritesItsResult
     EXPECT_TRUE(fs::exists(output + "/" + file)) << file;
 }
 
+TEST(ContractionStudy, QuickThesisRunCrossesTheThroatWithoutLeaksAndKeepsItsArea) {
+  const std::string output = fresh_folder("contraction_quick");
+  const Outcome o = rbc_study("run contraction --quick --set parameter_sets=thesis --output " + output);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::ifstream in(output + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  ASSERT_EQ(summary["runs"].size(), 1u);
+  const auto& run = summary["runs"][0];
+  ASSERT_FALSE(run["transit_time_s"].is_null()) << "the cell did not cross the throat in the quick run";
+  const double entry = run["entry_time_s"], exit = run["exit_time_s"], transit = run["transit_time_s"];
+  EXPECT_GT(entry, 0.0);
+  EXPECT_NEAR(transit, exit - entry, 1e-15);
+  // The throat is 20 um long: the cell crosses it at about the throat's mean flow speed.
+  EXPECT_GT(20e-6 / transit, 2e-3);
+  EXPECT_LT(20e-6 / transit, 3e-2);
+  EXPECT_DOUBLE_EQ(run["transit_ratio_to_reference"].get<double>(), 1.0);
+  EXPECT_EQ(run["max_leaked_particles"].get<int>(), 0);
+  EXPECT_LE(run["max_abs_area_drift"].get<double>(), 0.005);
+  EXPECT_TRUE(fs::exists(output + "/tables/transit.md"));
+}
+
 const std::string parachute = "run parachute --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
@@ -68,7 +90,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"snapshot after the end", parachute + "--set snapshot_times=0.001,0.01",
                  {"'snapshot_times'", "after end_time"}},
         BadInput{"spacing not dividing the width", parachute + "--set spacing=0.3e-6",
-                 {"'spacing'", "does not divide"}}),
+                 {"'spacing'", "does not divide"}},
+        BadInput{"cell in the taper", "run contraction --quick --set cell_x=12e-6", {"'cell_x'", "does not fit"}},
+        BadInput{"malformed variant", "run contraction --quick --set thesis.variants=reference,lambda",
+                 {"'thesis.variants'", "'lambda'", "NAME=VALUE"}},
+        BadInput{"variant of an unknown parameter", "run contraction --quick --set thesis.variants=stiffness=2",
+                 {"'thesis.variants'", "stiffness"}},
+        BadInput{"contraction negative modulus", "run contraction --quick --set physiological.moduli=-5e-6",
+                 {"'physiological.moduli'", "-5e-6"}}),
     bad_input_name);
 
 }  // namespace
