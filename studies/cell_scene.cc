@@ -52,7 +52,7 @@ const SetDefault set_defaults[] = {
 std::string set_name(const std::string& set, const std::string& name) { return set + "." + name; }
 
 void refuse(const std::string& parameter, const std::string& what) {
-  throw InputError("parameter '" + parameter + "': " + what);
+  throw InputError("parameter '" + parameter + (what.rfind("=", 0) == 0 ? "' " : "': ") + what);
 }
 
 }  // namespace
