@@ -12,6 +12,7 @@ add_library(rbc_studies
   startup_reference.cc
   probe_points.cc
   channel_reference.cc
+  channel_parameters.cc
   cell_scene.cc
   cell_run.cc
   parachute.cc

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "channel_parameters.h"
 #include "input_error.h"
 #include "sph/kernels.h"
 
@@ -67,11 +68,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
     p.declare_real("channel_length", "40e-6", "m", "periodic length L of the channel", 0.0, false);
     p.declare_real("cell_x", "5e-6", "m", "initial centroid's distance from the inlet x = 0", 0.0, true);
   } else {
-    p.declare_real("period", "50e-6", "m", "periodic length of the contraction", 0.0, false);
-    p.declare_real("wide_width", "15e-6", "m", "width of the wide ends", 0.0, false);
-    p.declare_real("throat_width", "5e-6", "m", "width of the throat", 0.0, false);
-    p.declare_real("wide_length", "5e-6", "m", "length of each wide end", 0.0, true);
-    p.declare_real("taper_length", "10e-6", "m", "length of each linear taper", 0.0, false);
+    declare_contraction_lengths(p);
     p.declare_real("cell_x", "2.5e-6", "m", "initial centroid's distance from the inlet x = 0", 0.0, true);
   }
   p.declare_real_unbounded("cell_y_offset", "0", "m", "initial centroid's offset from the channel's centreline");
@@ -156,13 +153,7 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
     if (kind == CellSceneKind::parachute) {
       scene.channel = coupling::ChannelGeometry::straight(p.real("channel_width"), p.real("channel_length"));
     } else {
-      coupling::ContractionLengths lengths;
-      lengths.period = p.real("period");
-      lengths.wide_width = p.real("wide_width");
-      lengths.throat_width = p.real("throat_width");
-      lengths.wide_length = p.real("wide_length");
-      lengths.taper_length = p.real("taper_length");
-      scene.channel = coupling::ChannelGeometry::contraction(lengths);
+      scene.channel = contraction_geometry(p);
     }
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("channel geometry: ") + e.what());

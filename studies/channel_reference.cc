@@ -11,6 +11,7 @@
 #include "coupling/channel_geometry.h"
 #include "coupling/error_norms.h"
 #include "hdf5_file.h"
+#include "channel_parameters.h"
 #include "input_error.h"
 #include "output_directory.h"
 #include "probe_points.h"
@@ -32,11 +33,7 @@ void declare_channel_parameters(ParameterSet& p, ChannelKind kind) {
     p.declare_real("body_force", "80", "m/s^2", "driving body force along x (80: U_max = 1 mm/s)", 0.0, true);
     p.declare_real_unbounded("upper_wall_velocity", "0", "m/s", "velocity of the upper wall along x (Couette)");
   } else {  // physics.md section 3, thesis section 4.2.2
-    p.declare_real("period", "50e-6", "m", "period of the contraction in x", 0.0, false);
-    p.declare_real("wide_width", "15e-6", "m", "width of the wide ends", 0.0, false);
-    p.declare_real("throat_width", "5e-6", "m", "width of the throat (<= wide_width)", 0.0, false);
-    p.declare_real("wide_length", "5e-6", "m", "length of each wide end", 0.0, true);
-    p.declare_real("taper_length", "10e-6", "m", "length of each linear taper", 0.0, false);
+    declare_contraction_lengths(p);
     p.declare_real("body_force", "100", "m/s^2", "driving body force along x", 0.0, true);
   }
   p.declare_real("kinematic_viscosity", "1e-6", "m^2/s", "nu of the fluid (plasma)", 0.0, false);
@@ -64,13 +61,7 @@ coupling::ChannelGeometry make_geometry(const ParameterSet& p, ChannelKind kind)
       const double w = p.real("channel_width");
       return coupling::ChannelGeometry::straight(w, p.real("channel_length"), -0.5 * w);
     }
-    coupling::ContractionLengths lengths;
-    lengths.period = p.real("period");
-    lengths.wide_width = p.real("wide_width");
-    lengths.throat_width = p.real("throat_width");
-    lengths.wide_length = p.real("wide_length");
-    lengths.taper_length = p.real("taper_length");
-    return coupling::ChannelGeometry::contraction(lengths);
+    return contraction_geometry(p);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }

@@ -1,0 +1,16 @@
+// The contraction's lengths as study parameters (physics.md section 3): declared once, with the
+// defaults of coupling::ContractionLengths, for every study that builds the contraction (the
+// deal.II references and the cell scene), and read back into the one channel description.
+#pragma once
+
+#include "coupling/channel_geometry.h"
+#include "parameters.h"
+
+namespace studies {
+
+// period, wide_width, throat_width, wide_length, taper_length (m).
+void declare_contraction_lengths(ParameterSet& parameters);
+// Throws InputError naming the length that makes no contraction.
+coupling::ChannelGeometry contraction_geometry(const ParameterSet& parameters, double centre_y = 0.0);
+
+}  // namespace studies
