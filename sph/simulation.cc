@@ -83,6 +83,11 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
     particles_.ghost_vx[i] = particles_.vx[i];
     particles_.ghost_vy[i] = particles_.vy[i];
   }
+  // The fastest phase's sound speed bounds the step: c_i^2 = c^2 rho0 / rho0_i (equation_of_state).
+  double lightest = physics.reference_density;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (!is_wall(particles_.kind[i])) lightest = std::min(lightest, particles_.rho0[i]);
+  max_sound_speed_ = physics.sound_speed * std::sqrt(physics.reference_density / lightest);
   if (has_cell()) {
     ring_particles(particles_, membrane_.size(), ring_);
     membrane_mass_ = particles_.m[ring_[0]];
@@ -148,7 +153,7 @@ void Simulation::choose_step_functions() {
 }
 
 TimeStepBounds Simulation::time_step_bounds_now() const {
-  return time_step_bounds(physics_.smoothing_length, physics_.sound_speed, max_kinematic_viscosity_,
+  return time_step_bounds(physics_.smoothing_length, max_sound_speed_, max_kinematic_viscosity_,
                           max_acceleration_, membrane_mass_, membrane_stiffness_);
 }
 

@@ -93,6 +93,7 @@ class Simulation {
   Membrane membrane_;
   std::vector<std::uint32_t> ring_;  // particle index of each ring position
   double membrane_stiffness_ = 0.0, membrane_mass_ = 0.0;
+  double max_sound_speed_ = 0.0;  // of the lightest phase
   StepFunction step_function_ = nullptr;
   RatesFunction rates_function_ = nullptr;
 

@@ -158,3 +158,22 @@ TEST(TimeStepBounds, AreMorrisBounds) {
 }
 
 }  // namespace
+
+namespace {
+
+// A phase lighter than the reference density has a faster sound speed, c_i^2 = c^2 rho0 / rho0_i,
+// and the acoustic bound follows it; a single phase keeps 0.25 h / c exactly.
+TEST(TimeStepBounds, AcousticBoundFollowsTheLightestPhase) {
+  Box b = periodic_box(sph::ViscosityForm::morris, sph::DensityForm::number_density);
+  const double h = b.physics.smoothing_length, c = b.physics.sound_speed;
+  EXPECT_DOUBLE_EQ(sph::Simulation(b.particles, b.physics, b.domain).time_step_bounds_now().acoustic, 0.25 * h / c);
+  for (std::size_t i = 0; i < b.particles.size(); i += 2) {
+    b.particles.rho0[i] = 0.5 * b.physics.reference_density;
+    b.particles.m[i] *= 0.5;
+    b.particles.rho[i] *= 0.5;
+  }
+  EXPECT_DOUBLE_EQ(sph::Simulation(b.particles, b.physics, b.domain).time_step_bounds_now().acoustic,
+                   0.25 * h / (c * std::sqrt(2.0)));
+}
+
+}  // namespace
