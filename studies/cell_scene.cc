@@ -129,7 +129,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
                  "body force as a pressure gradient, the same force per unit volume for every phase [physiological set]");
   if (!parachute) {
     // Driven harder than the parachute (the thesis again gives no value): about 1.5 cm/s (thesis)
-    // and 4 mm/s (physiological, Ca about 1) on the throat's centreline without the cell, so that
+    // and 3 mm/s (physiological, Ca about 1) on the throat's centreline without the cell, so that
     // the cell crosses the throat within a few milliseconds, as in thesis fig. 4-18.
     p.set_default("thesis.body_force", "2400");
     p.set_default("physiological.body_force", "600");
