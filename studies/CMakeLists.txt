@@ -7,6 +7,7 @@ add_library(rbc_studies
   vtk_snapshot.cc
   table.cc
   progress.cc
+  sph_numerics.cc
   startup_scene.cc
   startup_convergence.cc
   startup_reference.cc

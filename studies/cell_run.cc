@@ -21,9 +21,13 @@ double crossing_time(const std::vector<CellDiagnostics>& history, double x) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-double estimated_work(const CellScene& scene, double end_time) {
-  const sph::Simulation probe(scene.fill.particles, scene.physics, scene.fill.domain, scene.membrane);
-  return double(probe.particles().size()) * std::ceil(end_time / probe.next_time_step());
+double estimated_work(const CellScene& scene, double end_time, const std::string& where) {
+  try {
+    const sph::Simulation probe(scene.fill.particles, scene.physics, scene.fill.domain, scene.membrane);
+    return double(probe.particles().size()) * std::ceil(end_time / probe.next_time_step());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string(e.what()) + " (" + where + ")");
+  }
 }
 
 CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
@@ -247,11 +251,7 @@ CellRunOptions cell_run_options(const ParameterSet& p, const std::string& tag) {
 
 std::vector<std::string> chosen_parameter_sets(const ParameterSet& p) {
   std::vector<std::string> sets;
-  std::stringstream list(p.text("parameter_sets"));
-  std::string name;
-  while (std::getline(list, name, ',')) {
-    name.erase(0, name.find_first_not_of(" \t"));
-    name.erase(name.find_last_not_of(" \t") + 1);
+  for (const std::string& name : p.text_list("parameter_sets")) {
     const auto& known = cell_parameter_sets();
     if (std::find(known.begin(), known.end(), name) == known.end() ||
         std::find(sets.begin(), sets.end(), name) != sets.end())

@@ -51,8 +51,10 @@ struct CellRunResult {
 // The time the centroid first crosses x (linear between diagnostics); NaN if it never does.
 double crossing_time(const std::vector<CellDiagnostics>& history, double x);
 
-// Work of a run in particle-steps (for the progress bar), estimated from its first time step.
-double estimated_work(const CellScene& scene, double end_time);
+// Work of a run in particle-steps (for the progress bar), estimated from its first time step; the
+// scene is set up as the run will set it up, so that what the solver refuses (a period below two
+// supports, say) is refused here, as an InputError that ends with " (WHERE)".
+double estimated_work(const CellScene& scene, double end_time, const std::string& where);
 
 // Runs the scene to the end time. Throws sph::InstabilityError after writing the failing state
 // to vtk/TAG_unstable.vtp (the snapshots before it are kept).

@@ -7,6 +7,7 @@
 
 #include "channel_parameters.h"
 #include "input_error.h"
+#include "sph_numerics.h"
 #include "sph/kernels.h"
 
 namespace studies {
@@ -182,17 +183,9 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   scene.plasma_density = rho_p;
   scene.plasma_viscosity = mu_p;
   sph::Physics& physics = scene.physics;
-  physics.kernel = sph::kernel_type_from_string(p.choice("kernel"));
-  physics.smoothing_length = p.real("smoothing_ratio") * spacing;
-  physics.density = sph::density_form_from_string(p.choice("density_form"));
-  physics.viscosity = sph::viscosity_form_from_string(p.choice("viscosity_form"));
-  physics.wall_model = sph::wall_model_from_string(p.choice("wall_model"));
+  read_sph_numerics(p, spacing, physics);
   physics.interface_viscosity = sph::interface_viscosity_from_string(p.choice("interface_viscosity"));
-  physics.equation_of_state = sph::equation_of_state_from_string(p.choice("equation_of_state"));
-  physics.background_pressure = p.real("background_pressure");
-  physics.sound_speed = p.real("sound_speed");
   physics.reference_density = rho_p;
-  physics.time_step_factor = p.real("time_step_factor");
   physics.membrane_check_interval = static_cast<int>(p.integer("membrane_check_interval"));
   physics.body_force.x = real("body_force");
   physics.body_force.per_unit_volume = p.flag(set_name(set, "force_per_unit_volume"));

@@ -61,12 +61,8 @@ class ContractionStudy : public Study {
       const std::vector<double> moduli = p.real_list(set + ".moduli");
       for (const Variant& v : variants(p, set))
         for (double modulus : moduli) {
-          CellScene scene = make_cell_scene(CellSceneKind::contraction, set, with(p, set, v, modulus));
-          try {
-            sph::Simulation s(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
-          } catch (const std::invalid_argument& e) {
-            throw InputError(std::string(e.what()) + " (" + set + " set, " + v.name + ")");
-          }
+          estimated_work(make_cell_scene(CellSceneKind::contraction, set, with(p, set, v, modulus)),
+                         p.real("end_time"), tag(set, v, modulus));
         }
     }
   }
@@ -87,7 +83,7 @@ class ContractionStudy : public Study {
       for (const Variant& v : variants(p, set))
         for (double modulus : p.real_list(set + ".moduli")) {
           CellScene scene = make_cell_scene(CellSceneKind::contraction, set, with(p, set, v, modulus));
-          work += estimated_work(scene, p.real("end_time"));
+          work += estimated_work(scene, p.real("end_time"), tag(set, v, modulus));
           CellRunOptions options = cell_run_options(p, tag(set, v, modulus));
           options.stop_when = [exit](const CellDiagnostics& d) { return d.centroid_x >= exit; };
           plan.push_back({set, v.name, modulus, std::move(options), std::move(scene)});
@@ -160,11 +156,7 @@ class ContractionStudy : public Study {
  private:
   static std::vector<Variant> variants(const ParameterSet& p, const std::string& set) {
     std::vector<Variant> list;
-    std::stringstream text(p.text(set + ".variants"));
-    std::string item;
-    while (std::getline(text, item, ',')) {
-      item.erase(0, item.find_first_not_of(" \t"));
-      item.erase(item.find_last_not_of(" \t") + 1);
+    for (const std::string& item : p.text_list(set + ".variants")) {
       Variant v{item, "", ""};
       if (item != "reference") {
         const std::size_t eq = item.find('=');

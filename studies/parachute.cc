@@ -35,12 +35,7 @@ class ParachuteStudy : public Study {
   void validate(const ParameterSet& p) const override {
     cell_run_options(p, "check");
     for (const std::string& set : chosen_parameter_sets(p)) {
-      CellScene scene = make_cell_scene(CellSceneKind::parachute, set, p);
-      try {
-        sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
-      } catch (const std::invalid_argument& e) {
-        throw InputError(std::string(e.what()) + " (" + set + " parameter set)");
-      }
+      estimated_work(make_cell_scene(CellSceneKind::parachute, set, p), p.real("end_time"), set + " parameter set");
     }
   }
 
@@ -51,7 +46,7 @@ class ParachuteStudy : public Study {
     double work = 0.0;
     for (const std::string& set : sets) {
       scenes.push_back(make_cell_scene(CellSceneKind::parachute, set, p));
-      work += estimated_work(scenes.back(), p.real("end_time"));
+      work += estimated_work(scenes.back(), p.real("end_time"), set + " parameter set");
     }
     Progress progress(work, name());
     std::vector<CellRunResult> runs;

@@ -59,12 +59,8 @@ class ParachuteSweepStudy : public Study {
         throw InputError("parameter '" + set + ".sweep_reference' = " + number(p.real(set + ".sweep_reference")) +
                          ": not one of " + set + ".sweep; allowed: one of its values");
       for (double v : values) {
-        CellScene scene = make_cell_scene(CellSceneKind::parachute, set, with_value(p, set, v));
-        try {
-          sph::Simulation s(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
-        } catch (const std::invalid_argument& e) {
-          throw InputError(std::string(e.what()) + " (" + set + " set, " + d_.parameter + " = " + number(v) + ")");
-        }
+        estimated_work(make_cell_scene(CellSceneKind::parachute, set, with_value(p, set, v)), p.real("end_time"),
+                       where(set, v));
       }
     }
   }
@@ -81,7 +77,7 @@ class ParachuteSweepStudy : public Study {
     for (const std::string& set : chosen_parameter_sets(p))
       for (double v : p.real_list(set + ".sweep")) {
         CellScene scene = make_cell_scene(CellSceneKind::parachute, set, with_value(p, set, v));
-        work += estimated_work(scene, p.real("end_time"));
+        work += estimated_work(scene, p.real("end_time"), where(set, v));
         plan.push_back({set, set + "_" + d_.parameter + "_" + number(v), v, std::move(scene)});
       }
     Progress progress(work, name());
@@ -138,6 +134,9 @@ class ParachuteSweepStudy : public Study {
     std::ostringstream s;
     s << v;
     return s.str();
+  }
+  std::string where(const std::string& set, double value) const {
+    return set + " set, " + d_.parameter + " = " + number(value);
   }
   ParameterSet with_value(const ParameterSet& p, const std::string& set, double value) const {
     ParameterSet q = p;

@@ -314,6 +314,8 @@ bool ParameterSet::flag(const std::string& name) const { return trim(find(name).
 
 std::string ParameterSet::text(const std::string& name) const { return trim(find(name).value); }
 
+std::vector<std::string> ParameterSet::text_list(const std::string& name) const { return split_list(text(name)); }
+
 void ParameterSet::print_table(std::ostream& out) const {
   for (const auto& p : parameters_) {
     out << p.name << " = " << p.default_value << (p.unit.empty() ? "" : " " + p.unit) << "\n"

@@ -62,6 +62,9 @@ class ParameterSet {
   std::string choice(const std::string& name) const;
   bool flag(const std::string& name) const;
   std::string text(const std::string& name) const;
+  // A text parameter as a comma-separated list, each item trimmed (a trailing comma gives an
+  // empty last item).
+  std::vector<std::string> text_list(const std::string& name) const;
 
   const std::vector<Parameter>& all() const { return parameters_; }
   void print_table(std::ostream&) const;

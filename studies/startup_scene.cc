@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "input_error.h"
+#include "sph_numerics.h"
 #include "sph/kernels.h"
 
 namespace studies {
@@ -63,19 +64,13 @@ StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, cons
   const double wall_velocity = couette ? p.real("wall_velocity") : 0.0;
 
   sph::Physics& physics = scene.physics;
-  physics.kernel = sph::kernel_type_from_string(p.choice("kernel"));
-  physics.density = sph::density_form_from_string(p.choice("density_form"));
-  physics.viscosity = sph::viscosity_form_from_string(p.choice("viscosity_form"));
-  physics.wall_model = sph::wall_model_from_string(p.choice("wall_model"));
-  physics.equation_of_state = sph::equation_of_state_from_string(p.choice("equation_of_state"));
-  physics.sound_speed = p.real("sound_speed");
+  const double spacing = gap / particles_across;
+  read_sph_numerics(p, spacing, physics);
   physics.reference_density = rho0;
-  physics.background_pressure = p.real("background_pressure");
   physics.viscous_regularisation = p.real("viscous_regularisation");
   physics.morris_beta_max = p.real("morris_beta_max");
   physics.xsph_epsilon = p.real("xsph_epsilon");
   physics.forced_time_step = p.real("time_step");
-  physics.time_step_factor = p.real("time_step_factor");
 
   const reference_fem::PlateFlowParameters plates{gap, nu};
   if (couette) scene.exact = std::make_unique<reference_fem::CouetteSeries>(plates, wall_velocity);
@@ -86,8 +81,6 @@ StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, cons
   // The expected maximum speed is U_ref; ten times that means the run has gone wrong.
   physics.speed_limit = 10.0 * scene.exact->reference_velocity();
 
-  const double spacing = gap / particles_across;
-  physics.smoothing_length = p.real("smoothing_ratio") * spacing;
   const double support = sph::support_factor(physics.kernel) * physics.smoothing_length;
   if (p.real("channel_length") < 2.0 * support * (1.0 - 1e-9)) {
     std::ostringstream message;
