@@ -6,6 +6,7 @@ add_library(rbc_sph
   neighbour_list.cc
   physics.cc
   simulation.cc
+  implicit_viscosity.cc
   channel_fill.cc
   contour.cc
   membrane.cc)

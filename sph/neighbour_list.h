@@ -40,6 +40,25 @@ class NeighbourList {
     }
   }
 
+  // Every entry k of particle i's list, the skin included: f(k, j, dx, dy, r2) for k = entries_begin(i)
+  // .. entries_end(i) - 1 in ascending j. What a per-pair array (one value per entry, such as the
+  // weights of the implicit viscous operator) is indexed by; it is valid until the next build().
+  template <class F>
+  void for_each_entry(std::size_t i, const std::vector<double>& x, const std::vector<double>& y, F&& f) const {
+    const double xi = x[i], yi = y[i];
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      const std::uint32_t j = neighbours_[k];
+      const double dx = domain_.minimum_image_dx(xi - x[j]);
+      const double dy = domain_.minimum_image_dy(yi - y[j]);
+      f(k, j, dx, dy, dx * dx + dy * dy);
+    }
+  }
+  std::uint32_t entries_begin(std::size_t i) const { return start_[i]; }
+  std::uint32_t entries_end(std::size_t i) const { return start_[i + 1]; }
+  std::uint32_t entry(std::uint32_t k) const { return neighbours_[k]; }
+  std::size_t entries() const { return neighbours_.size(); }
+
+  double radius_squared() const { return radius2_; }  // what for_each_neighbour counts as within the support
   double skin() const { return skin_; }
   std::uint64_t builds() const { return builds_; }
   const CellList& cells() const { return cells_; }

@@ -75,6 +75,21 @@ EquationOfState equation_of_state_from_string(const std::string& s) {
   return from_string(s, all);
 }
 
+std::string to_string(ViscousIntegration v) {
+  switch (v) {
+    case ViscousIntegration::explicit_step: return "explicit";
+    case ViscousIntegration::crank_nicolson: return "crank_nicolson";
+    case ViscousIntegration::backward_euler: return "backward_euler";
+  }
+  return "unknown";
+}
+
+ViscousIntegration viscous_integration_from_string(const std::string& s) {
+  const ViscousIntegration all[] = {ViscousIntegration::explicit_step, ViscousIntegration::crank_nicolson,
+                                    ViscousIntegration::backward_euler};
+  return from_string(s, all);
+}
+
 InterfaceViscosity interface_viscosity_from_string(const std::string& s) {
   const InterfaceViscosity all[] = {InterfaceViscosity::arithmetic, InterfaceViscosity::harmonic};
   return from_string(s, all);

@@ -35,6 +35,14 @@ enum class EquationOfState {
   relative   // p = c^2 (rho - rho0) + p_b
 };
 
+// How the viscous term is integrated in time. Explicit: in the kick-drift-kick step, which then
+// obeys the viscous bound 0.125 h^2 / nu. Implicit (Morris viscosity only): each kick takes the
+// viscous term by a theta scheme on the SPH viscous operator, with the other accelerations as a
+// source, solved by conjugate gradients (implicit_viscosity.h), so that the step is no longer
+// bound by h^2 / nu. Crank-Nicolson (theta = 1/2, after four backward-Euler half steps) is second
+// order in time; backward Euler (theta = 1) first order but damps every mode (L-stable).
+enum class ViscousIntegration { explicit_step, crank_nicolson, backward_euler };
+
 // The viscosity a pair of particles of two phases shares (Hu & Adams 2006).
 enum class InterfaceViscosity {
   arithmetic,  // (mu_i + mu_j) / 2
@@ -46,12 +54,14 @@ std::string to_string(ViscosityForm);
 std::string to_string(WallModel);
 std::string to_string(EquationOfState);
 std::string to_string(InterfaceViscosity);
+std::string to_string(ViscousIntegration);  // explicit, crank_nicolson, backward_euler
 // Each throws std::invalid_argument whose message lists the allowed names.
 DensityForm density_form_from_string(const std::string&);
 ViscosityForm viscosity_form_from_string(const std::string&);
 WallModel wall_model_from_string(const std::string&);
 EquationOfState equation_of_state_from_string(const std::string&);
 InterfaceViscosity interface_viscosity_from_string(const std::string&);
+ViscousIntegration viscous_integration_from_string(const std::string&);
 
 // F(t) = F0 (1 + amplitude sin(angular_frequency t)), m/s^2, on every particle but the walls.
 struct BodyForce {
@@ -89,6 +99,12 @@ struct Physics {
   // wall slip by O(dx); 10 keeps it exact for fluid particles at least dx/2 from the wall line.
   double morris_beta_max = 10.0;
   double xsph_epsilon = 0.0;  // XSPH off when 0
+  // Implicit viscosity: the integration, and the conjugate-gradient stop, |residual| <=
+  // tolerance |right-hand side| (the right-hand side is the velocity increment's, so the
+  // tolerance is relative to the change a sub-step makes) within max_iterations.
+  ViscousIntegration viscous_integration = ViscousIntegration::explicit_step;
+  double implicit_viscosity_tolerance = 1e-6;
+  int implicit_viscosity_max_iterations = 1000;
   BodyForce body_force;
   // Scenes with a cell (several phases and a membrane): the pair viscosity of the Hu & Adams 2006
   // momentum equation, and how often (in steps) the membrane is checked for leaked particles and
@@ -99,6 +115,10 @@ struct Physics {
   // Time step: dt = time_step_factor * (the smallest bound of TimeStepBounds); a forced time step
   // (> 0) is used as it is, and is refused if it exceeds the bound.
   double time_step_factor = 1.0;
+  // The membrane's bound 0.5 sqrt(m / k_eff) times this, at most 4 (kick-drift-kick's limit
+  // omega dt < 2 on an undamped spring). Above 1 only with implicit viscosity, whose damping of the
+  // membrane's fastest modes in the same kick keeps the step stable (README, issue 6).
+  double membrane_time_step_factor = 1.0;
   double forced_time_step = 0.0;
 
   // Run-time stability checks (exit code 3 in the driver): the largest allowed speed (m/s) and
@@ -117,7 +137,7 @@ struct Physics {
 // omega dt < 2 of kick-drift-kick on a spring), infinite without a membrane.
 struct TimeStepBounds {
   double acoustic;      // 0.25 h / c
-  double viscous;       // 0.125 h^2 / nu_max
+  double viscous;       // 0.125 h^2 / nu_max (infinite with implicit viscosity)
   double acceleration;  // 0.25 sqrt(h / |a|_max)
   double membrane = std::numeric_limits<double>::infinity();
   double smallest() const { return std::min(std::min(acoustic, viscous), std::min(acceleration, membrane)); }

@@ -22,6 +22,15 @@ double checked_support_radius(const Physics& physics) {
   return support_factor(physics.kernel) * physics.smoothing_length;
 }
 
+// Morris 1997 (section 3.2): the factor beta = min(beta_max, 1 + d_B / d_A) by which the velocity
+// difference to wall particle B is extrapolated, d_B the depth of B behind the wall line, d_A the
+// distance of fluid particle A in front of it along B's normal; (dx, dy) = x_A - x_B.
+inline double morris_wall_factor(const Particles& p, std::size_t b, double dx, double dy, double beta_max) {
+  const double d_b = p.wall_depth[b];
+  const double d_a = dx * p.wall_nx[b] + dy * p.wall_ny[b] - d_b;
+  return d_a > 0.0 ? std::min(beta_max, 1.0 + d_b / d_a) : beta_max;
+}
+
 // The velocity difference v_ij = v_i - v_j a pair sees in the viscous term, with the wall model's
 // velocity for a wall particle (physics.md section 1, "Walls").
 template <WallModel wall>
@@ -34,14 +43,10 @@ inline void viscous_velocity_difference(const Particles& p, std::size_t i, std::
     return;
   }
   if constexpr (wall == WallModel::morris) {
-    // Morris 1997 (section 3.2): v_A - v_B = beta (v_A - v_w), beta = min(beta_max, 1 + d_B / d_A),
-    // d_B the depth of wall particle B behind the wall line, d_A the distance of fluid particle A
-    // in front of it (measured along B's normal).
+    // v_A - v_B = beta (v_A - v_w), A the fluid particle, B the wall particle.
     const std::size_t a = wall_i ? j : i, b = wall_i ? i : j;
     const double sign = wall_i ? -1.0 : 1.0;  // (dx, dy) = x_i - x_j; x_A - x_B = sign (dx, dy)
-    const double d_b = p.wall_depth[b];
-    const double d_a = sign * (dx * p.wall_nx[b] + dy * p.wall_ny[b]) - d_b;
-    const double beta = d_a > 0.0 ? std::min(beta_max, 1.0 + d_b / d_a) : beta_max;
+    const double beta = morris_wall_factor(p, b, sign * dx, sign * dy, beta_max);
     vx = sign * beta * (p.vx[a] - p.vx[b]);
     vy = sign * beta * (p.vy[a] - p.vy[b]);
   } else {
@@ -53,6 +58,23 @@ inline void viscous_velocity_difference(const Particles& p, std::size_t i, std::
       vx = p.ghost_vx[i] - p.vx[j];
       vy = p.ghost_vy[i] - p.vy[j];
     }
+  }
+}
+
+// The Morris viscous pair coefficient c_ij of a_i = sum_j c_ij v_ij (c_ij <= 0): Morris 1997,
+// m_j (mu_i + mu_j) r W'(r) / (rho_i rho_j (r^2 + eta^2)); with a cell Hu & Adams 2006,
+// (V_i^2 + V_j^2) / m_i mu~_ij r W'(r) / (r^2 + eta^2), `volumes` = (V_i^2 + V_j^2) / m_i.
+// m_i c_ij is symmetric in i and j in both forms.
+template <bool cell>
+inline double viscous_pair_coefficient(const Particles& p, std::size_t i, std::size_t j, double r, double r2,
+                                       double dw, double eta2, bool harmonic, double volumes) {
+  if constexpr (cell) {
+    const double mu_ij = harmonic ? 2.0 * p.mu[i] * p.mu[j] / (p.mu[i] + p.mu[j]) : 0.5 * (p.mu[i] + p.mu[j]);
+    return volumes * mu_ij * r * dw / (r2 + eta2);
+  } else {
+    (void)harmonic;
+    (void)volumes;
+    return p.m[j] * (p.mu[i] + p.mu[j]) * r * dw / (p.rho[i] * p.rho[j] * (r2 + eta2));
   }
 }
 
@@ -72,6 +94,13 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
     throw std::invalid_argument(message.str());
   }
   require_positive("time_step_factor", physics.time_step_factor);
+  const double membrane_factor_limit = physics.viscous_integration == ViscousIntegration::explicit_step ? 1.0 : 4.0;
+  if (!(physics.membrane_time_step_factor > 0.0 && physics.membrane_time_step_factor <= membrane_factor_limit)) {
+    std::ostringstream message;
+    message << "membrane_time_step_factor = " << physics.membrane_time_step_factor << " is not allowed with "
+            << to_string(physics.viscous_integration) << " viscosity; allowed: 0 < factor <= " << membrane_factor_limit;
+    throw std::invalid_argument(message.str());
+  }
   if (physics_.speed_limit <= 0.0) physics_.speed_limit = 0.5 * physics.sound_speed;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     if (is_wall(particles_.kind[i])) continue;
@@ -95,6 +124,14 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   } else if (particles_.count(Kind::membrane) > 0) {
     throw std::invalid_argument("the particles include membrane particles but no membrane was given");
   }
+  if (physics.viscous_integration != ViscousIntegration::explicit_step) {
+    if (physics.viscosity != ViscosityForm::morris)
+      throw std::invalid_argument("viscous_integration = " + to_string(physics.viscous_integration) +
+                                  " needs viscosity_form = morris; allowed with strain_rate: explicit");
+    const double theta = physics.viscous_integration == ViscousIntegration::crank_nicolson ? 0.5 : 1.0;
+    implicit_viscosity_ = std::make_unique<ImplicitViscosity>(
+        theta, physics.implicit_viscosity_tolerance, physics.implicit_viscosity_max_iterations);
+  }
   choose_step_functions();
   update_neighbours();
   (this->*rates_function_)(0.0);
@@ -110,39 +147,41 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   }
 }
 
-// The table of supported combinations: every kernel with every viscosity form and wall model,
-// with and without a cell.
+// The table of supported combinations: every kernel with every viscous term (Morris explicit or
+// implicit, strain rate) and wall model, with and without a cell.
 void Simulation::choose_step_functions() {
-  auto choose_cell = [this](auto kernel_tag, auto viscosity_tag, auto wall_tag) {
+  auto choose_cell = [this](auto kernel_tag, auto viscous_tag, auto wall_tag) {
     using Kernel = decltype(kernel_tag);
-    constexpr ViscosityForm viscosity = decltype(viscosity_tag)::value;
+    constexpr ViscousTerm viscous = decltype(viscous_tag)::value;
     constexpr WallModel wall = decltype(wall_tag)::value;
     if (has_cell()) {
-      step_function_ = &Simulation::step<Kernel, viscosity, wall, true>;
-      rates_function_ = &Simulation::compute_rates<Kernel, viscosity, wall, true>;
+      step_function_ = &Simulation::step<Kernel, viscous, wall, true>;
+      rates_function_ = &Simulation::compute_rates<Kernel, viscous, wall, true>;
     } else {
-      step_function_ = &Simulation::step<Kernel, viscosity, wall, false>;
-      rates_function_ = &Simulation::compute_rates<Kernel, viscosity, wall, false>;
+      step_function_ = &Simulation::step<Kernel, viscous, wall, false>;
+      rates_function_ = &Simulation::compute_rates<Kernel, viscous, wall, false>;
     }
   };
-  auto choose_wall = [&](auto kernel_tag, auto viscosity_tag) {
+  auto choose_wall = [&](auto kernel_tag, auto viscous_tag) {
     switch (physics_.wall_model) {
       case WallModel::dummy:
-        choose_cell(kernel_tag, viscosity_tag, std::integral_constant<WallModel, WallModel::dummy>{});
+        choose_cell(kernel_tag, viscous_tag, std::integral_constant<WallModel, WallModel::dummy>{});
         break;
       case WallModel::morris:
-        choose_cell(kernel_tag, viscosity_tag, std::integral_constant<WallModel, WallModel::morris>{});
+        choose_cell(kernel_tag, viscous_tag, std::integral_constant<WallModel, WallModel::morris>{});
         break;
       case WallModel::adami:
-        choose_cell(kernel_tag, viscosity_tag, std::integral_constant<WallModel, WallModel::adami>{});
+        choose_cell(kernel_tag, viscous_tag, std::integral_constant<WallModel, WallModel::adami>{});
         break;
     }
   };
   auto choose_viscosity = [&](auto kernel_tag) {
-    if (physics_.viscosity == ViscosityForm::morris)
-      choose_wall(kernel_tag, std::integral_constant<ViscosityForm, ViscosityForm::morris>{});
+    if (physics_.viscosity == ViscosityForm::strain_rate)
+      choose_wall(kernel_tag, std::integral_constant<ViscousTerm, ViscousTerm::strain_rate>{});
+    else if (implicit_viscosity_)
+      choose_wall(kernel_tag, std::integral_constant<ViscousTerm, ViscousTerm::implicit_morris>{});
     else
-      choose_wall(kernel_tag, std::integral_constant<ViscosityForm, ViscosityForm::strain_rate>{});
+      choose_wall(kernel_tag, std::integral_constant<ViscousTerm, ViscousTerm::morris>{});
   };
   const double h = physics_.smoothing_length;
   switch (physics_.kernel) {
@@ -153,8 +192,12 @@ void Simulation::choose_step_functions() {
 }
 
 TimeStepBounds Simulation::time_step_bounds_now() const {
-  return time_step_bounds(physics_.smoothing_length, max_sound_speed_, max_kinematic_viscosity_,
-                          max_acceleration_, membrane_mass_, membrane_stiffness_);
+  // With implicit viscosity the viscous bound does not apply.
+  TimeStepBounds bounds = time_step_bounds(physics_.smoothing_length, max_sound_speed_,
+                                           implicit_viscosity_ ? 0.0 : max_kinematic_viscosity_,
+                                           max_acceleration_, membrane_mass_, membrane_stiffness_);
+  bounds.membrane *= physics_.membrane_time_step_factor;
+  return bounds;
 }
 
 double Simulation::next_time_step() const {
@@ -179,24 +222,39 @@ void Simulation::advance_to(double t_end, const std::function<void(const Simulat
   }
 }
 
-template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
+// Kick-drift-kick; with implicit viscosity each kick is a theta step of the viscous term with the
+// other accelerations as a source (implicit_viscosity.h), at the positions of its end of the step.
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
 void Simulation::step(double dt) {
-  kick(0.5 * dt);
+  constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
+  implicit ? implicit_kick(0.5 * dt) : kick(0.5 * dt);
   drift(dt);
   update_neighbours();
   rates_time_ = time_ + dt;
-  compute_rates<Kernel, viscosity, wall, cell>(dt);
-  kick(0.5 * dt);
+  compute_rates<Kernel, viscous, wall, cell>(dt);
+  implicit ? implicit_kick(0.5 * dt) : kick(0.5 * dt);
 }
 
-template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
 void Simulation::compute_rates(double dt) {
   density_pass<Kernel>(dt);
   equation_of_state();
   if constexpr (wall == WallModel::adami) adami_wall_states<Kernel>();
-  if constexpr (viscosity == ViscosityForm::strain_rate) strain_rate_pass<Kernel, wall>();
-  momentum_pass<Kernel, viscosity, wall, cell>();
+  if constexpr (viscous == ViscousTerm::strain_rate) strain_rate_pass<Kernel, wall>();
+  momentum_pass<Kernel, viscous, wall, cell>();
   if constexpr (cell) membrane_pass();
+}
+
+// A kick with implicit viscosity: the theta scheme of implicit_viscosity.h over tau.
+void Simulation::implicit_kick(double tau) {
+  if (!implicit_viscosity_->kick(particles_, neighbours_, viscous_operator_, tau)) {
+    std::ostringstream message;
+    message << "implicit viscosity: the conjugate gradients did not reach the tolerance "
+            << physics_.implicit_viscosity_tolerance << " in " << physics_.implicit_viscosity_max_iterations
+            << " iterations at t = " << time_ << " s (relative residual " << implicit_viscosity_->last_error()
+            << ")";
+    throw InstabilityError(message.str());
+  }
 }
 
 void Simulation::kick(double half_dt) {
@@ -392,7 +450,7 @@ void Simulation::strain_rate_pass() {
 // mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
 // pressure exerts no force across a density jump. Membrane particles also repel every particle
 // within r0 that is not their ring neighbour (membrane.h).
-template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
 void Simulation::momentum_pass() {
   Particles& p = particles_;
   const Kernel kernel(physics_.smoothing_length);
@@ -407,6 +465,10 @@ void Simulation::momentum_pass() {
   const double repulsion = membrane_.laws.repulsion_strength, r0 = membrane_.laws.repulsion_range;
   const std::int32_t ring_size = static_cast<std::int32_t>(membrane_.size());
   const std::size_t n = p.size();
+  constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
+  ViscousOperator& op = viscous_operator_;
+  if constexpr (implicit) op.resize(n, neighbours_.entries());
+  const double radius2 = neighbours_.radius_squared();
   std::uint64_t pairs = 0;
   double max_a2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : pairs) reduction(max : max_a2)
@@ -416,8 +478,9 @@ void Simulation::momentum_pass() {
     const double v_i = p.m[i] / p.rho[i], inv_m_i = 1.0 / p.m[i];
     const bool membrane_i = cell && p.kind[i] == Kind::membrane;
     double ax = 0.0, ay = 0.0, xsph_x = 0.0, xsph_y = 0.0;
+    double wall_diagonal = 0.0, wall_source_x = 0.0, wall_source_y = 0.0;  // implicit viscosity
     std::uint64_t my_pairs = 0;
-    neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
+    auto pair = [&](std::uint32_t k, std::uint32_t j, double dx, double dy, double r2) {
       ++my_pairs;
       const double r = std::sqrt(r2);
       const double dw = kernel.derivative(r);
@@ -448,20 +511,14 @@ void Simulation::momentum_pass() {
         ax += pressure * dx;
         ay += pressure * dy;
       }
-      if constexpr (viscosity == ViscosityForm::morris) {
+      if constexpr (viscous == ViscousTerm::morris) {
         // Morris 1997: m_j (mu_i + mu_j) x_ij . grad_i W_ij / (rho_i rho_j (r^2 + eta^2)) v_ij
         double vx, vy;
         viscous_velocity_difference<wall>(p, i, j, dx, dy, beta_max, vx, vy);
-        double coefficient;
-        if constexpr (cell) {
-          const double mu_ij = harmonic ? 2.0 * p.mu[i] * p.mu[j] / (p.mu[i] + p.mu[j]) : 0.5 * (p.mu[i] + p.mu[j]);
-          coefficient = volumes * mu_ij * r * dw / (r2 + eta2);
-        } else {
-          coefficient = p.m[j] * (p.mu[i] + p.mu[j]) * r * dw / (p.rho[i] * p.rho[j] * (r2 + eta2));
-        }
+        const double coefficient = viscous_pair_coefficient<cell>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
         ax += coefficient * vx;
         ay += coefficient * vy;
-      } else {
+      } else if constexpr (viscous == ViscousTerm::strain_rate) {
         // Thesis eq. 3.47-3.48: sum_j m_j (mu_i eps_i / rho_i^2 + mu_j eps_j / rho_j^2) . grad_i W_ij
         const double si = p.mu[i] / (p.rho[i] * p.rho[i]), sj = p.mu[j] / (p.rho[j] * p.rho[j]);
         const double sxx = si * p.strain_xx[i] + sj * p.strain_xx[j];
@@ -469,13 +526,48 @@ void Simulation::momentum_pass() {
         const double syy = si * p.strain_yy[i] + sj * p.strain_yy[j];
         ax += p.m[j] * (sxx * dx + sxy * dy) * f;
         ay += p.m[j] * (sxy * dx + syy * dy) * f;
+      } else {
+        // Implicit: not in the sum, but the pair's part of the viscous operator (implicit_viscosity.h)
+        // at these positions: w_ij = -m_i c_ij for a neighbour that is not a wall; a wall neighbour
+        // adds -m_i c_ij (beta_ij v_i - g_ij) with beta = 1, g = v_j (dummy walls), beta = 1,
+        // g = 2 v_w - v~ (Adami: v~ of this step, so the extrapolation lags the solve by a half
+        // step), or Morris 1997's beta and g = beta v_w (Morris walls).
+        const double w = -p.m[i] * viscous_pair_coefficient<cell>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
+        if (!is_wall(p.kind[j])) {
+          op.weight[k] = w;
+        } else if constexpr (wall == WallModel::morris) {
+          const double beta = morris_wall_factor(p, j, dx, dy, beta_max);
+          wall_diagonal += w * beta;
+          wall_source_x += w * beta * p.vx[j];
+          wall_source_y += w * beta * p.vy[j];
+        } else {
+          const double gx = wall == WallModel::adami ? p.ghost_vx[j] : p.vx[j];
+          const double gy = wall == WallModel::adami ? p.ghost_vy[j] : p.vy[j];
+          wall_diagonal += w;
+          wall_source_x += w * gx;
+          wall_source_y += w * gy;
+        }
       }
       if (xsph > 0.0) {
         const double w = p.m[j] / p.rho[j] * kernel.value(r);
         xsph_x -= w * (p.vx[i] - p.vx[j]);
         xsph_y -= w * (p.vy[i] - p.vy[j]);
       }
-    });
+    };
+    if constexpr (implicit) {
+      // Every list entry, so that the operator's weights are indexed like the list.
+      neighbours_.for_each_entry(i, p.x, p.y, [&](std::uint32_t k, std::uint32_t j, double dx, double dy, double r2) {
+        op.weight[k] = 0.0;
+        if (r2 < radius2) pair(k, j, dx, dy, r2);
+      });
+      op.wall_diagonal[i] = wall_diagonal;
+      op.wall_source_x[i] = wall_source_x;
+      op.wall_source_y[i] = wall_source_y;
+    } else {
+      (void)radius2;
+      neighbours_.for_each_neighbour(i, p.x, p.y,
+                                     [&](std::uint32_t j, double dx, double dy, double r2) { pair(0, j, dx, dy, r2); });
+    }
     // The body force: the same acceleration for every phase, or the same force per unit volume.
     const double force_scale = cell && per_unit_volume ? rho0 / p.rho0[i] : 1.0;
     ax += fx * force_scale;

@@ -17,10 +17,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "cell_list.h"
+#include "implicit_viscosity.h"
 #include "membrane.h"
 #include "neighbour_list.h"
 #include "particles.h"
@@ -33,6 +35,10 @@ class InstabilityError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The viscous term a step evaluates in its pair loop: Morris 1997, the strain-rate form, or none
+// (Morris, integrated implicitly after the pair loop).
+enum class ViscousTerm { morris, strain_rate, implicit_morris };
 
 class Simulation {
  public:
@@ -51,6 +57,10 @@ class Simulation {
   std::uint64_t steps() const { return steps_; }
   // Ordered pairs (i, j) within the support evaluated by the momentum pass, summed over steps.
   std::uint64_t pair_interactions() const { return pair_interactions_; }
+  // Implicit viscosity: the conjugate-gradient solves (one per velocity component and half step)
+  // and their iterations so far; 0 with explicit viscosity.
+  std::uint64_t viscous_solves() const { return implicit_viscosity_ ? implicit_viscosity_->solves() : 0; }
+  std::uint64_t viscous_iterations() const { return implicit_viscosity_ ? implicit_viscosity_->iterations() : 0; }
   const Particles& particles() const { return particles_; }
   const Physics& physics() const { return physics_; }
   const Domain& domain() const { return domain_; }
@@ -63,17 +73,18 @@ class Simulation {
   double next_time_step() const;
 
  private:
-  template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
+  template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
   void step(double dt);
-  template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell>
+  template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
   void compute_rates(double dt);
 
   template <class Kernel> void density_pass(double dt);
   void equation_of_state();
   template <class Kernel> void adami_wall_states();
   template <class Kernel, WallModel wall> void strain_rate_pass();
-  template <class Kernel, ViscosityForm viscosity, WallModel wall, bool cell> void momentum_pass();
+  template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell> void momentum_pass();
   void membrane_pass();
+  void implicit_kick(double tau);
 
   void kick(double half_dt);
   void drift(double dt);
@@ -91,6 +102,8 @@ class Simulation {
   NeighbourList neighbours_;
   Particles::Scratch scratch_;
   Membrane membrane_;
+  std::unique_ptr<ImplicitViscosity> implicit_viscosity_;  // null with explicit viscosity
+  ViscousOperator viscous_operator_;
   std::vector<std::uint32_t> ring_;  // particle index of each ring position
   double membrane_stiffness_ = 0.0, membrane_mass_ = 0.0;
   double max_sound_speed_ = 0.0;  // of the lightest phase

@@ -110,6 +110,8 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
   run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.steps = simulation.steps();
   run.pair_interactions = simulation.pair_interactions();
+  run.viscous_solves = simulation.viscous_solves();
+  run.viscous_iterations = simulation.viscous_iterations();
 
   // Steady state: the cell velocity at the end against its value at 4/5 of the run.
   const double t_check = 0.8 * last.time;
@@ -212,6 +214,8 @@ nlohmann::json cell_run_json(const CellRunResult& run) {
   j["first_time_step_s"] = run.first_time_step;
   j["wall_time_s"] = run.wall_time;
   j["pair_interactions"] = run.pair_interactions;
+  j["viscous_solves"] = run.viscous_solves;
+  j["viscous_iterations"] = run.viscous_iterations;
   j["pair_interactions_per_s"] = double(run.pair_interactions) / run.wall_time;
   j["particle_steps_per_s"] = run.particle_steps_per_second();
   return j;

@@ -107,6 +107,11 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
                  "membrane repulsion range r0 over the spacing (the fluid starts at least r0 from the membrane)", 0.0,
                  false, 2.0, true);
   p.declare_real("time_step_factor", "1", "", "time step as a fraction of the stability bound", 0.0, false, 10.0, true);
+  declare_viscous_integration_parameters(p);
+  p.declare_real("membrane_time_step_factor", "1", "",
+                 "the membrane's time-step bound 0.5 sqrt(m/k_eff) times this: at most 1 with explicit viscosity, "
+                 "at most 4 with implicit viscosity (its damping keeps the membrane stable; README, issue 6)",
+                 0.0, false, 4.0, true);
   p.declare_integer("membrane_check_interval", "20", "steps between the leak and self-crossing checks (0: off)", 0,
                     1000000);
   // Parameter sets.
@@ -187,6 +192,7 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   physics.interface_viscosity = sph::interface_viscosity_from_string(p.choice("interface_viscosity"));
   physics.reference_density = rho_p;
   physics.membrane_check_interval = static_cast<int>(p.integer("membrane_check_interval"));
+  physics.membrane_time_step_factor = p.real("membrane_time_step_factor");
   physics.body_force.x = real("body_force");
   physics.body_force.per_unit_volume = p.flag(set_name(set, "force_per_unit_volume"));
   const double support = sph::support_factor(physics.kernel) * physics.smoothing_length;

@@ -9,7 +9,12 @@
 
 namespace studies {
 
-// h = smoothing_ratio x spacing.
+// The viscous time integration (explicit in the step, or implicit: Crank-Nicolson or backward
+// Euler) and the implicit solver's tolerance; the same defaults in every scene.
+void declare_viscous_integration_parameters(ParameterSet& parameters);
+
+// h = smoothing_ratio x spacing. Throws InputError for an implicit viscous integration with the
+// strain-rate viscosity form.
 void read_sph_numerics(const ParameterSet& parameters, double spacing, sph::Physics& physics);
 
 }  // namespace studies

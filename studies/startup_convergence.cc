@@ -33,6 +33,7 @@ struct RunResult {
   std::size_t particles = 0, fluid_particles = 0;
   double spacing = 0.0, smoothing_length = 0.0, time_step = 0.0;
   std::uint64_t steps = 0, pair_interactions = 0;
+  std::uint64_t viscous_solves = 0, viscous_iterations = 0;  // implicit viscosity
   double wall_time = 0.0;
   std::vector<ComparisonAtTime> comparisons;
 };
@@ -133,6 +134,8 @@ class StartupConvergenceStudy : public Study {
       if (snapshots) pvd.write(out.file("vtk/" + tag + ".pvd"));
       run.steps = simulation.steps();
       run.pair_interactions = simulation.pair_interactions();
+      run.viscous_solves = simulation.viscous_solves();
+      run.viscous_iterations = simulation.viscous_iterations();
       write_run_to_hdf5(h5, scene_name, run);
       runs.push_back(std::move(run));
     }
@@ -197,6 +200,8 @@ class StartupConvergenceStudy : public Study {
       r["pair_interactions"] = run.pair_interactions;
       r["pair_interactions_per_s"] = double(run.pair_interactions) / run.wall_time;
       r["particle_steps_per_s"] = double(run.particles) * double(run.steps) / run.wall_time;
+      r["viscous_solves"] = run.viscous_solves;
+      r["viscous_iterations"] = run.viscous_iterations;
       for (const auto& c : run.comparisons)
         r["errors"].push_back({{"time", c.time}, {"L2", c.errors.l2}, {"Linf", c.errors.linf}});
       j["runs"].push_back(r);

@@ -53,6 +53,7 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
   p.declare_real("time_step", "0", "s", "forced time step (0: from the stability bounds)", 0.0, true);
   p.declare_real("time_step_factor", "1", "", "time step as a fraction of the stability bound", 0.0, false,
                  10.0, true);
+  declare_viscous_integration_parameters(p);
 }
 
 StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, const ParameterSet& p) {

@@ -2,6 +2,10 @@
 // whose error against the series stays under a bound and falls at second order.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "coupling/error_norms.h"
 #include "sph/simulation.h"
 #include "studies/input_error.h"
@@ -37,15 +41,21 @@ TEST(StartupScene, RefusesAPeriodShorterThanTwoSupportsNamingIt) {
   }
 }
 
-// L2 error of a Poiseuille run at `across` particles, at t = 0.225 s (a quarter of the viscous time).
-double poiseuille_error(int across) {
-  const auto p = scene_parameters(studies::StartupFlowKind::poiseuille);
+// L2 error of a Poiseuille run at `across` particles, at t = 0.225 s (a quarter of the viscous time),
+// with the scene's parameters changed by `changes`; and the steps it took.
+struct PoiseuilleRun {
+  double l2 = 0.0;
+  std::uint64_t steps = 0;
+};
+PoiseuilleRun poiseuille_run(int across, const std::vector<std::pair<std::string, std::string>>& changes = {}) {
+  auto p = scene_parameters(studies::StartupFlowKind::poiseuille);
+  for (const auto& [name, value] : changes) p.set(name, value);
   auto scene = studies::make_startup_scene(studies::StartupFlowKind::poiseuille, across, p);
   sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
   simulation.advance_to(0.225);
-  const auto comparison = studies::compare_with_series(simulation, scene);
-  return comparison.errors.l2;
+  return {studies::compare_with_series(simulation, scene).errors.l2, simulation.steps()};
 }
+double poiseuille_error(int across) { return poiseuille_run(across).l2; }
 
 TEST(StartupScene, CoarsePoiseuilleRunIsUnderItsErrorBoundAndConvergesAtSecondOrder) {
   // Measured: 1.04e-2 at 10 across and 2.44e-3 at 20 across (README, poiseuille-convergence).
@@ -53,6 +63,35 @@ TEST(StartupScene, CoarsePoiseuilleRunIsUnderItsErrorBoundAndConvergesAtSecondOr
   EXPECT_LT(coarse, 1.2e-2);
   EXPECT_LT(fine, 3.0e-3);
   EXPECT_GT(coupling::observed_order(coarse, fine, 10, 20), 1.8);
+}
+
+TEST(StartupScene, CrankNicolsonViscosityReachesTheExplicitErrorInAQuarterOfTheSteps) {
+  // At 20 across the explicit step is the viscous bound, 1/40 of the acoustic one; implicit
+  // viscosity at a tenth of the acoustic bound takes 4x longer steps. Measured at 40 across
+  // (README, issue 6): 3.9e-4 against the explicit 4.4e-4 at 32x longer steps.
+  const PoiseuilleRun explicit_run = poiseuille_run(20);
+  for (const char* integration : {"crank_nicolson", "backward_euler"}) {
+    const PoiseuilleRun implicit_run =
+        poiseuille_run(20, {{"viscous_integration", integration}, {"time_step_factor", "0.1"}});
+    EXPECT_LE(4 * implicit_run.steps, explicit_run.steps + 4) << integration;
+    if (std::string(integration) == "crank_nicolson")
+      EXPECT_LT(implicit_run.l2, 1.1 * explicit_run.l2) << implicit_run.l2 << " vs " << explicit_run.l2;
+    else  // first order in time: the same bound as the explicit run, not its error
+      EXPECT_LT(implicit_run.l2, 3.0e-3) << implicit_run.l2;
+  }
+}
+
+TEST(StartupScene, RefusesImplicitViscosityWithTheStrainRateFormNamingBoth) {
+  auto p = scene_parameters(studies::StartupFlowKind::poiseuille);
+  p.set("viscous_integration", "crank_nicolson");
+  p.set("viscosity_form", "strain_rate");
+  try {
+    studies::make_startup_scene(studies::StartupFlowKind::poiseuille, 20, p);
+    FAIL() << "not refused";
+  } catch (const studies::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'viscous_integration'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("strain_rate"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,235 @@
+#include "implicit_viscosity.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sph {
+
+ImplicitViscosity::ImplicitViscosity(double theta, double tolerance, int max_iterations)
+    : theta_(theta), tolerance_(tolerance), max_iterations_(max_iterations) {
+  if (!(theta >= 0.5 && theta <= 1.0)) throw std::invalid_argument("implicit viscosity: theta must be in [1/2, 1]");
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+    throw std::invalid_argument("implicit_viscosity_tolerance must be in (0, 1)");
+  if (max_iterations < 1) throw std::invalid_argument("implicit_viscosity_max_iterations must be >= 1");
+}
+
+// Row u of the matrix (the particle i = particle_[u]): the diagonal and one value per neighbour
+// of i that is not a wall, in ascending column (the lists are in ascending j, and the unknowns
+// number the particles in order).
+void ImplicitViscosity::build_pattern(const Particles& p, const NeighbourList& list) {
+  const std::size_t n = p.size();
+  unknown_.assign(n, -1);
+  particle_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!is_wall(p.kind[i])) {
+      unknown_[i] = static_cast<std::int32_t>(particle_.size());
+      particle_.push_back(static_cast<std::uint32_t>(i));
+    }
+  const std::int32_t unknowns = static_cast<std::int32_t>(particle_.size());
+  row_start_.assign(unknowns + 1, 0);
+  for (std::int32_t u = 0; u < unknowns; ++u) {
+    const std::size_t i = particle_[u];
+    std::int32_t count = 1;
+    for (std::uint32_t k = list.entries_begin(i); k < list.entries_end(i); ++k)
+      if (unknown_[list.entry(k)] >= 0) ++count;
+    row_start_[u + 1] = row_start_[u] + count;
+  }
+  column_.resize(row_start_[unknowns]);
+  value_.resize(row_start_[unknowns]);
+  slot_.assign(list.entries(), -1);
+  diagonal_slot_.resize(unknowns);
+  for (std::int32_t u = 0; u < unknowns; ++u) {
+    const std::size_t i = particle_[u];
+    std::int32_t s = row_start_[u];
+    bool diagonal_placed = false;
+    for (std::uint32_t k = list.entries_begin(i); k < list.entries_end(i); ++k) {
+      const std::int32_t c = unknown_[list.entry(k)];
+      if (c < 0) continue;
+      if (!diagonal_placed && c > u) {
+        diagonal_slot_[u] = s;
+        column_[s++] = u;
+        diagonal_placed = true;
+      }
+      slot_[k] = s;
+      column_[s++] = c;
+    }
+    if (!diagonal_placed) {
+      diagonal_slot_[u] = s;
+      column_[s++] = u;
+    }
+  }
+  inverse_diagonal_.resize(unknowns);
+  for (int c = 0; c < 2; ++c) {
+    rhs_[c].resize(unknowns);
+    increment_[c].assign(unknowns, 0.0);  // the unknowns are renumbered: no guess carries over
+    residual_[c].resize(unknowns);
+    preconditioned_[c].resize(unknowns);
+    direction_[c].resize(unknowns);
+    product_[c].resize(unknowns);
+  }
+  pattern_builds_ = list.builds();
+  pattern_particles_ = n;
+}
+
+bool ImplicitViscosity::kick(Particles& p, const NeighbourList& list, const ViscousOperator& op, double tau) {
+  if (pattern_builds_ != list.builds() || pattern_particles_ != p.size()) build_pattern(p, list);
+  const std::int32_t unknowns = static_cast<std::int32_t>(particle_.size());
+  if (unknowns == 0 || tau <= 0.0) return true;
+  // Rannacher's start (1984): the first half steps by backward Euler, which damps the grid-scale
+  // modes of a sudden start (a body force switched on, a plate set moving) that Crank-Nicolson
+  // would carry on as a slowly decaying zigzag.
+  const double theta = half_steps_ < damped_start_half_steps ? 1.0 : theta_;
+  ++half_steps_;
+  const double implicit = tau * theta;
+  // A = M + tau theta K, rhs = tau (b - K v + M a), row by row.
+#pragma omp parallel for schedule(static)
+  for (std::int32_t u = 0; u < unknowns; ++u) {
+    const std::size_t i = particle_[u];
+    double diagonal = op.wall_diagonal[i];
+    double kv_x = op.wall_diagonal[i] * p.vx[i], kv_y = op.wall_diagonal[i] * p.vy[i];
+    for (std::uint32_t k = list.entries_begin(i); k < list.entries_end(i); ++k) {
+      if (slot_[k] < 0) continue;
+      const double w = op.weight[k];
+      const std::uint32_t j = list.entry(k);
+      value_[slot_[k]] = -implicit * w;
+      diagonal += w;
+      kv_x += w * (p.vx[i] - p.vx[j]);
+      kv_y += w * (p.vy[i] - p.vy[j]);
+    }
+    value_[diagonal_slot_[u]] = p.m[i] + implicit * diagonal;
+    inverse_diagonal_[u] = 1.0 / value_[diagonal_slot_[u]];
+    rhs_[0][u] = tau * (op.wall_source_x[i] - kv_x + p.m[i] * p.ax[i]);
+    rhs_[1][u] = tau * (op.wall_source_y[i] - kv_y + p.m[i] * p.ay[i]);
+  }
+  if (!solve()) return false;
+#pragma omp parallel for schedule(static)
+  for (std::int32_t u = 0; u < unknowns; ++u) {
+    const std::size_t i = particle_[u];
+    p.vx[i] += increment_[0][u];
+    p.vy[i] += increment_[1][u];
+  }
+  return true;
+}
+
+// Preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003, algorithm 9.1) with
+// M^-1 = diag(A)^-1, for the two components side by side; a component stops updating once
+// |r| <= tolerance |rhs|. The last increment is the first guess: consecutive kicks change the
+// velocities alike.
+bool ImplicitViscosity::solve() {
+  const std::int32_t n = static_cast<std::int32_t>(particle_.size());
+  const std::int32_t* row = row_start_.data();
+  const std::int32_t* col = column_.data();
+  const double* a = value_.data();
+  const double* d = inverse_diagonal_.data();
+  double* x[2] = {increment_[0].data(), increment_[1].data()};
+  double* r[2] = {residual_[0].data(), residual_[1].data()};
+  double* z[2] = {preconditioned_[0].data(), preconditioned_[1].data()};
+  double* s[2] = {direction_[0].data(), direction_[1].data()};
+  double* q[2] = {product_[0].data(), product_[1].data()};
+  const double* b[2] = {rhs_[0].data(), rhs_[1].data()};
+
+  // Shared by the team; each reduction's variables are reset by one thread before the loop.
+  double bb0 = 0, bb1 = 0, rr0 = 0, rr1 = 0, rz0 = 0, rz1 = 0, sq0 = 0, sq1 = 0;
+  int iterations = 0;
+  bool converged = false;
+  const double tol2 = tolerance_ * tolerance_;
+#pragma omp parallel
+  {
+    // r = b - A x, z = D^-1 r, s = z.
+#pragma omp for schedule(static) reduction(+ : bb0, bb1, rr0, rr1, rz0, rz1)
+    for (std::int32_t u = 0; u < n; ++u) {
+      double ax0 = 0.0, ax1 = 0.0;
+      for (std::int32_t k = row[u]; k < row[u + 1]; ++k) {
+        ax0 += a[k] * x[0][col[k]];
+        ax1 += a[k] * x[1][col[k]];
+      }
+      r[0][u] = b[0][u] - ax0;
+      r[1][u] = b[1][u] - ax1;
+      z[0][u] = d[u] * r[0][u];
+      z[1][u] = d[u] * r[1][u];
+      s[0][u] = z[0][u];
+      s[1][u] = z[1][u];
+      bb0 += b[0][u] * b[0][u];
+      bb1 += b[1][u] * b[1][u];
+      rr0 += r[0][u] * r[0][u];
+      rr1 += r[1][u] * r[1][u];
+      rz0 += r[0][u] * z[0][u];
+      rz1 += r[1][u] * z[1][u];
+    }
+    // A zero right-hand side has the solution 0, whatever the guess.
+    if (bb0 == 0.0 || bb1 == 0.0) {
+      const bool zero0 = bb0 == 0.0, zero1 = bb1 == 0.0;
+#pragma omp for schedule(static)
+      for (std::int32_t u = 0; u < n; ++u) {
+        if (zero0) x[0][u] = r[0][u] = 0.0;
+        if (zero1) x[1][u] = r[1][u] = 0.0;
+      }
+#pragma omp single
+      {
+        if (zero0) rr0 = 0.0;
+        if (zero1) rr1 = 0.0;
+      }
+    }
+    for (;;) {
+      // Every thread sees the same reductions here and takes the same decisions.
+      const bool done0 = rr0 <= tol2 * bb0, done1 = rr1 <= tol2 * bb1;
+      if ((done0 && done1) || iterations >= max_iterations_) break;
+      // q = A s, and s . q
+#pragma omp single
+      {
+        sq0 = 0.0;
+        sq1 = 0.0;
+      }
+#pragma omp for schedule(static) reduction(+ : sq0, sq1)
+      for (std::int32_t u = 0; u < n; ++u) {
+        double as0 = 0.0, as1 = 0.0;
+        for (std::int32_t k = row[u]; k < row[u + 1]; ++k) {
+          as0 += a[k] * s[0][col[k]];
+          as1 += a[k] * s[1][col[k]];
+        }
+        q[0][u] = as0;
+        q[1][u] = as1;
+        sq0 += s[0][u] * as0;
+        sq1 += s[1][u] * as1;
+      }
+      const double alpha0 = done0 ? 0.0 : rz0 / sq0, alpha1 = done1 ? 0.0 : rz1 / sq1;
+      const double rz0_old = rz0, rz1_old = rz1;
+#pragma omp barrier
+#pragma omp single
+      {
+        rr0 = rr1 = rz0 = rz1 = 0.0;
+        ++iterations;
+      }
+      // x += alpha s, r -= alpha q, z = D^-1 r.
+#pragma omp for schedule(static) reduction(+ : rr0, rr1, rz0, rz1)
+      for (std::int32_t u = 0; u < n; ++u) {
+        x[0][u] += alpha0 * s[0][u];
+        x[1][u] += alpha1 * s[1][u];
+        r[0][u] -= alpha0 * q[0][u];
+        r[1][u] -= alpha1 * q[1][u];
+        z[0][u] = d[u] * r[0][u];
+        z[1][u] = d[u] * r[1][u];
+        rr0 += r[0][u] * r[0][u];
+        rr1 += r[1][u] * r[1][u];
+        rz0 += r[0][u] * z[0][u];
+        rz1 += r[1][u] * z[1][u];
+      }
+      // s = z + beta s (a finished component keeps its s; its alpha is 0 from now on).
+      const double beta0 = done0 ? 0.0 : rz0 / rz0_old, beta1 = done1 ? 0.0 : rz1 / rz1_old;
+#pragma omp for schedule(static)
+      for (std::int32_t u = 0; u < n; ++u) {
+        s[0][u] = z[0][u] + beta0 * s[0][u];
+        s[1][u] = z[1][u] + beta1 * s[1][u];
+      }
+    }
+#pragma omp single
+    converged = rr0 <= tol2 * bb0 && rr1 <= tol2 * bb1;
+  }
+  ++solves_;
+  iterations_ += static_cast<std::uint64_t>(iterations);
+  last_error_ = std::max(bb0 > 0.0 ? std::sqrt(rr0 / bb0) : 0.0, bb1 > 0.0 ? std::sqrt(rr1 / bb1) : 0.0);
+  return converged;
+}
+
+}  // namespace sph
