@@ -154,12 +154,15 @@ void Simulation::choose_step_functions() {
     using Kernel = decltype(kernel_tag);
     constexpr ViscousTerm viscous = decltype(viscous_tag)::value;
     constexpr WallModel wall = decltype(wall_tag)::value;
+    density_passes_function_ = &Simulation::density_passes<Kernel, wall>;
     if (has_cell()) {
       step_function_ = &Simulation::step<Kernel, viscous, wall, true>;
       rates_function_ = &Simulation::compute_rates<Kernel, viscous, wall, true>;
+      force_passes_function_ = &Simulation::force_passes<Kernel, viscous, wall, true>;
     } else {
       step_function_ = &Simulation::step<Kernel, viscous, wall, false>;
       rates_function_ = &Simulation::compute_rates<Kernel, viscous, wall, false>;
+      force_passes_function_ = &Simulation::force_passes<Kernel, viscous, wall, false>;
     }
   };
   auto choose_wall = [&](auto kernel_tag, auto viscous_tag) {
@@ -237,13 +240,32 @@ void Simulation::step(double dt) {
 
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
 void Simulation::compute_rates(double dt) {
+  density_passes<Kernel, wall>(dt);
+  force_passes<Kernel, viscous, wall, cell>();
+}
+
+// Density, pressure, and the walls' states from them.
+template <class Kernel, WallModel wall>
+void Simulation::density_passes(double dt) {
   density_pass<Kernel>(dt);
   equation_of_state();
   if constexpr (wall == WallModel::adami) adami_wall_states<Kernel>();
+}
+
+// Accelerations: strain rates first for that viscosity form, the pair loop, the membrane laws.
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
+void Simulation::force_passes() {
   if constexpr (viscous == ViscousTerm::strain_rate) strain_rate_pass<Kernel, wall>();
   momentum_pass<Kernel, viscous, wall, cell>();
   if constexpr (cell) membrane_pass();
 }
+
+void Simulation::run_neighbour_search() {
+  neighbours_.bin(particles_.x, particles_.y);
+  neighbours_.build(particles_.x, particles_.y);
+}
+void Simulation::run_density_passes() { (this->*density_passes_function_)(0.0); }
+void Simulation::run_force_passes() { (this->*force_passes_function_)(); }
 
 // A kick with implicit viscosity: the theta scheme of implicit_viscosity.h over tau.
 void Simulation::implicit_kick(double tau) {

@@ -72,12 +72,22 @@ class Simulation {
   TimeStepBounds time_step_bounds_now() const;
   double next_time_step() const;
 
+  // For benchmarks (tests/benchmarks): the passes of a step on the present state, as a step runs
+  // them. A neighbour search (binning and list build, due or not; no reorder); the density passes
+  // (density, equation of state, the Adami wall states; a continuity density is not advanced); the
+  // force passes (strain rates, the pair loop, the membrane laws).
+  void run_neighbour_search();
+  void run_density_passes();
+  void run_force_passes();
+
  private:
   template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
   void step(double dt);
   template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
   void compute_rates(double dt);
 
+  template <class Kernel, WallModel wall> void density_passes(double dt);
+  template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell> void force_passes();
   template <class Kernel> void density_pass(double dt);
   void equation_of_state();
   template <class Kernel> void adami_wall_states();
@@ -109,6 +119,8 @@ class Simulation {
   double max_sound_speed_ = 0.0;  // of the lightest phase
   StepFunction step_function_ = nullptr;
   RatesFunction rates_function_ = nullptr;
+  void (Simulation::*density_passes_function_)(double) = nullptr;
+  void (Simulation::*force_passes_function_)() = nullptr;
 
   double time_ = 0.0;
   double rates_time_ = 0.0;  // the time the accelerations are computed for (body force F(t))

@@ -19,6 +19,7 @@ add_library(rbc_studies
   parachute.cc
   parachute_sweep.cc
   contraction.cc
+  bench.cc
   study_registry.cc)
 target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(rbc_studies

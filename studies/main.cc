@@ -2,6 +2,7 @@
 //   rbc-study list
 //   rbc-study params STUDY [--quick] [--prm]
 //   rbc-study run STUDY [--set name=value ...] [--prm FILE] [--output DIR] [--threads N] [--quick]
+//   rbc-study bench [options of run]     (the same as: rbc-study run bench ...)
 // Exit codes: 0 success; 2 bad input (nothing written); 3 the run became unstable; 1 anything else.
 #include <omp.h>
 
@@ -28,6 +29,7 @@ void print_usage(std::ostream& out) {
          "                                       every parameter: default, unit, meaning, allowed values\n"
          "                                       (--prm: as a parameter file to edit and pass back)\n"
          "  rbc-study run STUDY [options]        run a study\n"
+         "  rbc-study bench [options]            throughput of the SPH step (the study 'bench')\n"
          "options of run:\n"
          "  --set name=value    override a parameter (repeatable; also --set \"a=1\" --set \"b=2\")\n"
          "  --prm FILE          read parameters from a file of 'set name = value' lines\n"
@@ -47,16 +49,19 @@ struct Command {
 Command parse(int argc, char** argv) {
   Command c;
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) throw studies::InputError("no command given; allowed: list, params, run (see --help)");
+  if (args.empty()) throw studies::InputError("no command given; allowed: list, params, run, bench (see --help)");
   c.verb = args[0];
   std::size_t k = 1;
-  if (c.verb == "params" || c.verb == "run") {
+  if (c.verb == "bench") {  // rbc-study bench [options] = rbc-study run bench [options]
+    c.verb = "run";
+    c.study = "bench";
+  } else if (c.verb == "params" || c.verb == "run") {
     if (args.size() < 2 || args[1].rfind("--", 0) == 0)
       throw studies::InputError("'" + c.verb + "' needs a study name; see 'rbc-study list'");
     c.study = args[1];
     k = 2;
   } else if (c.verb != "list") {
-    throw studies::InputError("unknown command '" + c.verb + "'; allowed: list, params, run");
+    throw studies::InputError("unknown command '" + c.verb + "'; allowed: list, params, run, bench");
   }
   auto value = [&](const std::string& option) -> std::string {
     if (k + 1 >= args.size()) throw studies::InputError("option " + option + " needs a value");

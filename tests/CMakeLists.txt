@@ -42,3 +42,9 @@ add_test(NAME test_channel_flow_on_two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_channel_flow>)
 set_tests_properties(test_channel_flow_on_two_ranks PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+
+# Micro-benchmarks of the SPH passes (Google Benchmark): build/bin/sph-benchmarks. Not a test:
+# timings come from benchmarks, never from the test suite.
+find_package(benchmark REQUIRED)
+add_executable(sph-benchmarks benchmarks/bench_sph.cc)
+target_link_libraries(sph-benchmarks PRIVATE rbc_sph benchmark::benchmark)

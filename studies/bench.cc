@@ -1,0 +1,240 @@
+// Study `bench` (issue 6), also `rbc-study bench`: the throughput of the SPH step, in particle-steps
+// and pair interactions per second of wall time, for the scenes of the studies at their default
+// physics: the fluid-only channel (the Poiseuille scene, square, from 1e3 to 1e6 particles), and the
+// thesis's parachute cell (0.5 um, 2065 particles, two phases and a membrane) with explicit and with
+// implicit viscosity; each on every thread count asked for. Every figure is the median of repeated
+// measurements taken in this one run, so that ratios between them (2 threads over 1, 1e6 particles
+// over 1e3) are measured under the same load on a shared machine. The steps measured are those of
+// a long run: the Verlet list is rebuilt only when particles have moved half its skin, which at
+// these speeds is every few thousand steps, and the stepping between rebuilds is what is timed.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <nlohmann/json.hpp>
+
+#include "cell_scene.h"
+#include "input_error.h"
+#include "output_directory.h"
+#include "progress.h"
+#include "startup_scene.h"
+#include "study.h"
+#include "table.h"
+
+namespace studies {
+
+namespace {
+
+struct Measurement {
+  std::string scene;
+  std::size_t particles = 0;
+  int threads = 0;
+  std::vector<double> particle_steps_per_s, pair_interactions_per_s;
+  std::uint64_t steps = 0;
+  double seconds = 0.0;
+  double median_particle_steps_per_s() const { return median(particle_steps_per_s); }
+  double median_pair_interactions_per_s() const { return median(pair_interactions_per_s); }
+  double ns_per_particle_step() const { return 1e9 / median_particle_steps_per_s(); }
+  static double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  }
+};
+
+// The scene a measurement steps: a simulation at its defaults.
+struct BenchScene {
+  std::string name;
+  std::size_t nominal_particles = 0;  // what the particle list asked for (0: the scene's own)
+};
+
+// The Poiseuille scene on a square period (length = width), with about `particles` particles:
+// n^2 fluid plus the wall rows, n the particles across.
+sph::Simulation channel_simulation(std::size_t particles) {
+  ParameterSet p;
+  declare_startup_scene_parameters(p, StartupFlowKind::poiseuille);
+  std::ostringstream width;
+  width.precision(17);
+  width << p.real("channel_width");
+  p.set("channel_length", width.str());
+  const int across = std::max(8, static_cast<int>(std::lround(std::sqrt(double(particles)))));
+  StartupScene scene = make_startup_scene(StartupFlowKind::poiseuille, across, p);
+  return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
+}
+
+// The thesis's parachute scene at its defaults (0.5 um), explicit or implicit viscosity (Crank-
+// Nicolson, membrane factor 4: the combination measured against the explicit run in README).
+sph::Simulation parachute_simulation(bool implicit) {
+  ParameterSet p;
+  declare_cell_scene_parameters(p, CellSceneKind::parachute, false);
+  if (implicit) {
+    p.set("viscous_integration", "crank_nicolson");
+    p.set("membrane_time_step_factor", "4");
+  }
+  CellScene scene = make_cell_scene(CellSceneKind::parachute, "thesis", p);
+  return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
+}
+
+class BenchStudy : public Study {
+ public:
+  std::string name() const override { return "bench"; }
+  std::string summary() const override {
+    return "throughput of the SPH step: particle-steps/s and pair interactions/s, fluid channel 1e3..1e6 "
+           "particles and the parachute cell, on 1 and 2 threads (also: rbc-study bench)";
+  }
+
+  void declare_parameters(ParameterSet& p, bool quick) const override {
+    p.declare_text("scenes", "channel,parachute,parachute_implicit",
+                   "comma-separated scenes to measure: channel (Poiseuille, fluid only, sized by `particles`), "
+                   "parachute (thesis cell, explicit viscosity), parachute_implicit (Crank-Nicolson viscosity)");
+    p.declare_integer_list("particles", quick ? "1000,10000" : "1000,10000,100000,1000000",
+                           "particle counts of the channel scene (about: n x n fluid plus walls)", 100, 4000000);
+    p.declare_integer_list("thread_counts", "1,2", "OpenMP thread counts to measure on", 1, 1024);
+    p.declare_real("min_time", quick ? "0.2" : "2", "s", "wall time each measurement steps for, at least", 0.0, false,
+                   600.0, true);
+    p.declare_integer("repeats", quick ? "3" : "5", "measurements per case; the median is reported", 1, 100);
+  }
+
+  void validate(const ParameterSet& p) const override {
+    for (const std::string& s : p.text_list("scenes"))
+      if (s != "channel" && s != "parachute" && s != "parachute_implicit")
+        throw InputError("parameter 'scenes' = '" + p.text("scenes") + "': unknown scene '" + s +
+                         "'; allowed: channel, parachute, parachute_implicit");
+  }
+
+  void run(const ParameterSet& p, const RunContext& context) const override {
+    OutputDirectory out(context.output_directory);
+    std::vector<BenchScene> cases;
+    for (const std::string& s : p.text_list("scenes")) {
+      if (s == "channel")
+        for (long n : p.integer_list("particles")) cases.push_back({s, static_cast<std::size_t>(n)});
+      else
+        cases.push_back({s, 0});
+    }
+    const std::vector<long> thread_counts = p.integer_list("thread_counts");
+    const double min_time = p.real("min_time");
+    const int repeats = static_cast<int>(p.integer("repeats"));
+    Progress progress(double(cases.size() * thread_counts.size() * repeats) * min_time, name());
+
+    std::vector<Measurement> measurements;
+    for (const BenchScene& c : cases)
+      for (long threads : thread_counts) {
+        omp_set_num_threads(static_cast<int>(threads));
+        sph::Simulation simulation = c.name == "channel" ? channel_simulation(c.nominal_particles)
+                                                         : parachute_simulation(c.name == "parachute_implicit");
+        Measurement m{c.name, simulation.particles().size(), static_cast<int>(threads), {}, {}, 0, 0.0};
+        const std::string what = c.name + " " + std::to_string(m.particles) + " on " + std::to_string(threads);
+        for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulation);
+        for (int r = 0; r < repeats; ++r) {
+          const std::uint64_t steps0 = simulation.steps(), pairs0 = simulation.pair_interactions();
+          const auto start = std::chrono::steady_clock::now();
+          double elapsed = 0.0;
+          while (elapsed < min_time) {
+            one_step(simulation);
+            elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          }
+          const std::uint64_t steps = simulation.steps() - steps0;
+          m.steps += steps;
+          m.seconds += elapsed;
+          m.particle_steps_per_s.push_back(double(m.particles) * double(steps) / elapsed);
+          m.pair_interactions_per_s.push_back(double(simulation.pair_interactions() - pairs0) / elapsed);
+          progress.advance(min_time, what);
+        }
+        measurements.push_back(std::move(m));
+      }
+    progress.finish();
+    omp_set_num_threads(context.threads > 0 ? context.threads : omp_get_num_procs());
+
+    const nlohmann::json summary = summary_json(p, context, measurements);
+    out.write_text("summary.json", summary.dump(2) + "\n");
+    const Table table = throughput_table(measurements);
+    out.write_table("throughput", table, "bench: throughput of the SPH step (medians of repeated measurements)");
+    std::cout << table.text() << "\n";
+    for (const auto& f : summary["size_flatness"])
+      std::cout << f["scene"].get<std::string>() << " on " << f["threads"] << " threads: time per particle-step from "
+                << f["smallest_particles"] << " to " << f["largest_particles"] << " particles varies by a factor "
+                << Table::fixed(f["max_over_min"].get<double>(), 2) << "\n";
+    std::cout << "results in " << out.root() << ": summary.json, tables/\n";
+  }
+
+ private:
+  static void one_step(sph::Simulation& simulation) {
+    simulation.advance_to(simulation.time() + simulation.next_time_step());
+  }
+
+  // The speedup of each case on more threads over the same case on the fewest.
+  static const Measurement* baseline(const std::vector<Measurement>& all, const Measurement& m) {
+    const Measurement* best = nullptr;
+    for (const Measurement& o : all)
+      if (o.scene == m.scene && o.particles == m.particles && (!best || o.threads < best->threads)) best = &o;
+    return best;
+  }
+
+  static nlohmann::json summary_json(const ParameterSet& p, const RunContext& context,
+                                     const std::vector<Measurement>& measurements) {
+    nlohmann::json j;
+    j["study"] = "bench";
+    j["quick"] = context.quick;
+    j["cores"] = omp_get_num_procs();
+    for (const auto& parameter : p.all()) j["parameters"][parameter.name] = parameter.value;
+    for (const Measurement& m : measurements) {
+      const Measurement* base = baseline(measurements, m);
+      j["measurements"].push_back({{"scene", m.scene},
+                                   {"particles", m.particles},
+                                   {"threads", m.threads},
+                                   {"steps", m.steps},
+                                   {"seconds", m.seconds},
+                                   {"particle_steps_per_s", m.particle_steps_per_s},
+                                   {"pair_interactions_per_s", m.pair_interactions_per_s},
+                                   {"median_particle_steps_per_s", m.median_particle_steps_per_s()},
+                                   {"median_pair_interactions_per_s", m.median_pair_interactions_per_s()},
+                                   {"ns_per_particle_step", m.ns_per_particle_step()},
+                                   {"speedup_over_fewest_threads",
+                                    m.median_particle_steps_per_s() / base->median_particle_steps_per_s()}});
+    }
+    // How flat the time per particle-step is over the sizes of a scene, per thread count.
+    j["size_flatness"] = nlohmann::json::array();
+    for (const Measurement& m : measurements) {
+      bool first = true;
+      double slowest = 0.0, fastest = 1e300;
+      std::size_t smallest = SIZE_MAX, largest = 0;
+      for (const Measurement& o : measurements) {
+        if (o.scene != m.scene || o.threads != m.threads) continue;
+        if (&o < &m) first = false;
+        slowest = std::max(slowest, o.ns_per_particle_step());
+        fastest = std::min(fastest, o.ns_per_particle_step());
+        smallest = std::min(smallest, o.particles);
+        largest = std::max(largest, o.particles);
+      }
+      if (first && largest > smallest)
+        j["size_flatness"].push_back({{"scene", m.scene}, {"threads", m.threads}, {"smallest_particles", smallest},
+                                      {"largest_particles", largest}, {"max_over_min", slowest / fastest}});
+    }
+    j["units"] = {{"seconds", "s of wall time"}, {"particle_steps_per_s", "1/s"},
+                  {"pair_interactions_per_s", "1/s (ordered pairs within the support, momentum pass)"},
+                  {"ns_per_particle_step", "ns"}};
+    return j;
+  }
+
+  static Table throughput_table(const std::vector<Measurement>& measurements) {
+    Table t({"scene", "particles", "threads", "steps", "particle-steps/s", "pair interactions/s", "ns/particle-step",
+             "speedup"});
+    for (const Measurement& m : measurements) {
+      const Measurement* base = baseline(measurements, m);
+      t.add_row({m.scene, std::to_string(m.particles), std::to_string(m.threads), std::to_string(m.steps),
+                 Table::scientific(m.median_particle_steps_per_s()), Table::scientific(m.median_pair_interactions_per_s()),
+                 Table::fixed(m.ns_per_particle_step(), 1),
+                 Table::fixed(m.median_particle_steps_per_s() / base->median_particle_steps_per_s(), 2)});
+    }
+    return t;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Study> make_bench_study() { return std::make_unique<BenchStudy>(); }
+
+}  // namespace studies
