@@ -193,6 +193,10 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   physics.reference_density = rho_p;
   physics.membrane_check_interval = static_cast<int>(p.integer("membrane_check_interval"));
   physics.membrane_time_step_factor = p.real("membrane_time_step_factor");
+  if (physics.membrane_time_step_factor > 1.0 && physics.viscous_integration == sph::ViscousIntegration::explicit_step)
+    throw InputError("parameter 'membrane_time_step_factor' = '" + p.text("membrane_time_step_factor") +
+                     "' needs implicit viscosity (viscous_integration = crank_nicolson or backward_euler); allowed "
+                     "with explicit viscosity: <= 1");
   physics.body_force.x = real("body_force");
   physics.body_force.per_unit_volume = p.flag(set_name(set, "force_per_unit_volume"));
   const double support = sph::support_factor(physics.kernel) * physics.smoothing_length;

@@ -1,0 +1,69 @@
+// The study `bench` end to end (issue 6): `rbc-study bench` measures every case it is asked for and
+// writes its figures (throughput is reported, never asserted: timings come from benchmarks, not
+// tests); and the bad inputs of issue 6 get exit code 2, a message that names them, nothing written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "rbc_study_command.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using namespace rbc_study_test;
+
+TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
+  const std::string output = fresh_folder("bench");
+  const Outcome o = rbc_study("bench --set scenes=channel,parachute_implicit --set particles=1000,4000 "
+                              "--set thread_counts=1,2 --set min_time=0.05 --set repeats=3 --output " + output);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::ifstream in(output + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  ASSERT_EQ(summary["measurements"].size(), 6u);  // (2 channel sizes + 1 parachute) x 2 thread counts
+  for (const auto& m : summary["measurements"]) {
+    const std::string what = m["scene"].get<std::string>() + " " + std::to_string(m["particles"].get<int>());
+    EXPECT_EQ(m["particle_steps_per_s"].size(), 3u) << what;
+    EXPECT_GT(m["steps"].get<int>(), 0) << what;
+    EXPECT_GT(m["median_particle_steps_per_s"].get<double>(), 0.0) << what;
+    EXPECT_GT(m["median_pair_interactions_per_s"].get<double>(), m["median_particle_steps_per_s"].get<double>())
+        << what;  // every particle has dozens of neighbours
+    if (m["threads"].get<int>() == 1) {
+      EXPECT_DOUBLE_EQ(m["speedup_over_fewest_threads"].get<double>(), 1.0);
+    }
+  }
+  // The channel's sizes: n x n fluid particles plus 3 wall rows on each side, n = sqrt(N).
+  EXPECT_EQ(summary["measurements"][0]["particles"].get<int>(), 32 * 32 + 2 * 3 * 32);
+  EXPECT_EQ(summary["measurements"][4]["particles"].get<int>(), 2065);  // the thesis's cell at 0.5 um
+  ASSERT_EQ(summary["size_flatness"].size(), 2u);
+  EXPECT_GE(summary["size_flatness"][0]["max_over_min"].get<double>(), 1.0);
+  EXPECT_TRUE(fs::exists(output + "/tables/throughput.md"));
+}
+
+const std::string parachute = "run parachute --quick ";
+
+INSTANTIATE_TEST_SUITE_P(
+    Issue6, RefusedInput,
+    ::testing::Values(
+        BadInput{"implicit viscosity with the strain-rate form",
+                 "run poiseuille-convergence --quick --set viscous_integration=crank_nicolson --set viscosity_form=strain_rate",
+                 {"'viscous_integration'", "crank_nicolson", "viscosity_form = morris", "strain_rate"}},
+        BadInput{"unknown viscous integration", parachute + "--set viscous_integration=implicit",
+                 {"'viscous_integration'", "explicit, crank_nicolson, backward_euler"}},
+        BadInput{"membrane factor above 1 with explicit viscosity", parachute + "--set membrane_time_step_factor=2",
+                 {"'membrane_time_step_factor'", "'2'", "implicit viscosity", "<= 1"}},
+        BadInput{"membrane factor above 4",
+                 parachute + "--set viscous_integration=crank_nicolson --set membrane_time_step_factor=5",
+                 {"'membrane_time_step_factor'", "<= 4"}},
+        BadInput{"zero tolerance", parachute + "--set implicit_viscosity_tolerance=0",
+                 {"'implicit_viscosity_tolerance'", "> 0"}},
+        BadInput{"unknown bench scene", "bench --quick --set scenes=channel,cube",
+                 {"'scenes'", "'cube'", "channel, parachute, parachute_implicit"}},
+        BadInput{"bench particle count too small", "bench --quick --set particles=10",
+                 {"'particles'", "100"}},
+        BadInput{"bench thread count zero", "bench --quick --set thread_counts=0,2", {"'thread_counts'"}}),
+    bad_input_name);
+
+}  // namespace
