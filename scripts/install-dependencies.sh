@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project builds with, skipping those already installed.
-# Debian's archive is the only source: no downloads from anywhere else.
+# Debian's archive is the only source: no downloads from anywhere else. --pysph adds PySPH.
 set -euo pipefail
 
 packages=(
@@ -14,6 +14,9 @@ packages=(
   nlohmann-json3-dev       # summary.json
   python3-h5py python3-matplotlib python3-numpy   # postprocess/ plots
 )
+
+# Optional: PySPH, for the side-by-side comparison of postprocess/pysph_poiseuille.py (issue 6).
+if [ "${1:-}" = "--pysph" ]; then packages+=(python3-pysph); fi
 
 missing=()
 for p in "${packages[@]}"; do
