@@ -8,6 +8,10 @@
 //   a^{n+1}   = momentum equation (thesis eq. 3.47) at x^{n+1}, v^{n+1/2}
 //   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}                (kick)
 //
+// With implicit viscosity (Physics::viscous_integration) each kick takes the viscous term by a
+// theta scheme with the other accelerations as a source (implicit_viscosity.h), and the step is
+// no longer bound by h^2 / nu.
+//
 // The kernel, the viscosity form, the wall model and whether the scene has a cell are template
 // parameters of the step, chosen once in the constructor; the other options are whole passes that
 // run or not. A scene with a cell (a membrane ring between plasma and cytoplasm, physics.md

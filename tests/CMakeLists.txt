@@ -47,4 +47,4 @@ set_tests_properties(test_channel_flow_on_two_ranks PROPERTIES
 # timings come from benchmarks, never from the test suite.
 find_package(benchmark REQUIRED)
 add_executable(sph-benchmarks benchmarks/bench_sph.cc)
-target_link_libraries(sph-benchmarks PRIVATE rbc_sph benchmark::benchmark)
+target_link_libraries(sph-benchmarks PRIVATE rbc_studies benchmark::benchmark)

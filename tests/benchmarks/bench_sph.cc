@@ -1,7 +1,7 @@
 // Micro-benchmarks of the SPH step's passes (Google Benchmark; issue 6): the neighbour search, the
 // density passes, the force passes and whole steps, on the fluid-only channel at 1e3 ... 1e6
-// particles (the Poiseuille scene's physics: quintic kernel, h = dx, Morris walls and viscosity,
-// summation density) and, for the force passes and steps, with implicit viscosity. Each counter
+// particles (the Poiseuille scene at its defaults) and, for the force passes and steps, with
+// implicit viscosity. Each counter
 // is per second of wall time: particles (particle-passes) and, for the force passes, pairs.
 //   build/bin/sph-benchmarks [--benchmark_filter=Force] [--benchmark_repetitions=5]
 // Threads: OMP_NUM_THREADS (default: all cores).
@@ -9,27 +9,22 @@
 
 #include <cmath>
 
-#include "sph/channel_fill.h"
 #include "sph/simulation.h"
+#include "studies/startup_scene.h"
 
 namespace {
 
-// A square period of n x n fluid particles between plates, n = sqrt(particles): the Poiseuille scene
-// of the studies (1 mm gap, water, c = 2.5e-4 m/s, F = 2e-4 m/s^2).
+// The Poiseuille scene of the studies (studies/startup_scene.h, its defaults: 1 mm gap, water,
+// c = 2.5e-4 m/s, F = 2e-4 m/s^2, quintic kernel, h = dx, Morris walls) on a square period, n x n
+// fluid particles, n = sqrt(particles); the same scene as `rbc-study bench`'s channel.
 sph::Simulation channel(std::int64_t particles, sph::ViscousIntegration integration) {
+  studies::ParameterSet p;
+  studies::declare_startup_scene_parameters(p, studies::StartupFlowKind::poiseuille);
+  p.set("channel_length", "1e-3");  // = channel_width
+  p.set("viscous_integration", sph::to_string(integration));
   const int across = std::max(8, static_cast<int>(std::lround(std::sqrt(double(particles)))));
-  const double gap = 1e-3, dx = gap / across;
-  sph::Physics physics;
-  physics.kernel = sph::KernelType::quintic_spline;
-  physics.smoothing_length = dx;
-  physics.sound_speed = 2.5e-4;
-  physics.reference_density = 1e3;
-  physics.wall_model = sph::WallModel::morris;
-  physics.body_force.x = 2e-4;
-  physics.viscous_integration = integration;
-  auto fill = sph::fill_straight_channel({gap, 0.0, gap, 0.0, 0.0}, across,
-                                         sph::wall_rows_for_support(3.0 * dx, dx), {1e3, 1e-3});
-  return sph::Simulation(std::move(fill.particles), physics, fill.domain);
+  auto scene = studies::make_startup_scene(studies::StartupFlowKind::poiseuille, across, p);
+  return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
 }
 
 void count(benchmark::State& state, const sph::Simulation& s, std::uint64_t pairs = 0) {
