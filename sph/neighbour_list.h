@@ -19,6 +19,13 @@ class NeighbourList {
 
   // True when some particle moved more than skin / 2 since the last build (or there was none).
   bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
+  // The same test for one particle at (x, y), for a sweep that moves the particles anyway (after
+  // a build, for the particles it was built with; NaN counts as moved).
+  bool moved_too_far(std::size_t i, double x, double y) const {
+    const double dx = domain_.minimum_image_dx(x - x_built_[i]);
+    const double dy = domain_.minimum_image_dy(y - y_built_[i]);
+    return !(dx * dx + dy * dy <= 0.25 * skin_ * skin_);
+  }
   // Bins the particles into cells; the cell order is what a reorder by cell uses.
   void bin(const std::vector<double>& x, const std::vector<double>& y) { cells_.build(x, y); }
   const std::vector<std::uint32_t>& cell_order() const { return cells_.sorted_indices(); }

@@ -78,6 +78,15 @@ inline double viscous_pair_coefficient(const Particles& p, std::size_t i, std::s
   }
 }
 
+// Equation of state (thesis eq. 3.51): p = c^2 rho, or p = c^2 (rho - rho0) + p_b. Where phases of
+// different rest density rho0_i meet, each phase has its own sound speed, c_i^2 = c^2 rho0 / rho0_i,
+// so that every phase is at the same pressure at its own rest density: p = c^2 rho0 (rho / rho0_i),
+// or p = c^2 rho0 (rho - rho0_i) / rho0_i + p_b (identical to the above for a single phase).
+inline double pressure(double rho, double rho0_i, double c2, double rho0, double pb, bool absolute) {
+  const double c2_i = c2 * (rho0 / rho0_i);
+  return absolute ? c2_i * rho : c2_i * (rho - rho0_i) + pb;
+}
+
 }  // namespace
 
 Simulation::Simulation(Particles particles, const Physics& physics, const Domain& domain, Membrane membrane)
@@ -133,7 +142,7 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
         theta, physics.implicit_viscosity_tolerance, physics.implicit_viscosity_max_iterations);
   }
   choose_step_functions();
-  update_neighbours();
+  update_neighbours(true);
   (this->*rates_function_)(0.0);
   if (physics.forced_time_step > 0.0) {
     const double bound = time_step_bounds_now().smallest();
@@ -230,9 +239,14 @@ void Simulation::advance_to(double t_end, const std::function<void(const Simulat
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
 void Simulation::step(double dt) {
   constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
-  implicit ? implicit_kick(0.5 * dt) : kick(0.5 * dt);
-  drift(dt);
-  update_neighbours();
+  bool moved;  // some particle has moved half the Verlet skin: a new neighbour search is due
+  if constexpr (implicit) {
+    implicit_kick(0.5 * dt);
+    moved = kick_and_drift(0.0, dt);
+  } else {
+    moved = kick_and_drift(0.5 * dt, dt);
+  }
+  update_neighbours(moved);
   rates_time_ = time_ + dt;
   compute_rates<Kernel, viscous, wall, cell>(dt);
   implicit ? implicit_kick(0.5 * dt) : kick(0.5 * dt);
@@ -244,11 +258,10 @@ void Simulation::compute_rates(double dt) {
   force_passes<Kernel, viscous, wall, cell>();
 }
 
-// Density, pressure, and the walls' states from them.
+// Density and pressure (density_pass), and the walls' states from them.
 template <class Kernel, WallModel wall>
 void Simulation::density_passes(double dt) {
   density_pass<Kernel>(dt);
-  equation_of_state();
   if constexpr (wall == WallModel::adami) adami_wall_states<Kernel>();
 }
 
@@ -290,21 +303,30 @@ void Simulation::kick(double half_dt) {
   }
 }
 
-void Simulation::drift(double dt) {
+// The first kick and the drift in one sweep (one thread team instead of three with the rebuild
+// test); returns whether some particle has moved half the Verlet skin since the last search.
+bool Simulation::kick_and_drift(double half_dt, double dt) {
   Particles& p = particles_;
   const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
   for (std::size_t i = 0; i < n; ++i) {
+    if (!is_wall(p.kind[i])) {
+      p.vx[i] += half_dt * p.ax[i];
+      p.vy[i] += half_dt * p.ay[i];
+    }
     // XSPH (thesis eq. 3.52): dx/dt = v + dv_XSPH; walls move with their own velocity.
     p.x[i] = domain_.wrap_x(p.x[i] + dt * (p.vx[i] + p.xsph_vx[i]));
     p.y[i] = domain_.wrap_y(p.y[i] + dt * (p.vy[i] + p.xsph_vy[i]));
+    if (neighbours_.moved_too_far(i, p.x[i], p.y[i])) moved = true;
   }
+  return moved;
 }
 
 // A new neighbour search only when some particle has moved half the skin; every few searches
 // the particles are also reordered by cell, so that neighbours are near in memory.
-void Simulation::update_neighbours() {
-  if (!neighbours_.needs_rebuild(particles_.x, particles_.y)) return;
+void Simulation::update_neighbours(bool due) {
+  if (!due) return;
   neighbours_.bin(particles_.x, particles_.y);
   if (physics_.reorder_interval > 0 && neighbours_.builds() % physics_.reorder_interval == 0) {
     particles_.permute(neighbours_.cell_order(), scratch_);
@@ -365,30 +387,16 @@ void Simulation::density_pass(double dt) {
         break;
     }
   }
+  // The new densities and, in the same sweep, the pressures from them.
+  const double c2 = physics_.sound_speed * physics_.sound_speed;
+  const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
+  const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (skip_walls && is_wall(p.kind[i])) continue;
     if (form == DensityForm::continuity) p.rho[i] += dt * result[i];
     else p.rho[i] = result[i];
-  }
-}
-
-// Equation of state (thesis eq. 3.51): p = c^2 rho, or p = c^2 (rho - rho0) + p_b. Where phases of
-// different rest density rho0_i meet, each phase has its own sound speed, c_i^2 = c^2 rho0 / rho0_i,
-// so that every phase is at the same pressure at its own rest density: p = c^2 rho0 (rho / rho0_i),
-// or p = c^2 rho0 (rho - rho0_i) / rho0_i + p_b (identical to the above for a single phase).
-void Simulation::equation_of_state() {
-  Particles& p = particles_;
-  const double c2 = physics_.sound_speed * physics_.sound_speed;
-  const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
-  const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
-  const bool skip_walls = physics_.wall_model == WallModel::adami;
-  const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (skip_walls && is_wall(p.kind[i])) continue;
-    const double c2_i = c2 * (rho0 / p.rho0[i]);
-    p.p[i] = absolute ? c2_i * p.rho[i] : c2_i * (p.rho[i] - p.rho0[i]) + pb;
+    p.p[i] = pressure(p.rho[i], p.rho0[i], c2, rho0, pb, absolute);
   }
 }
 

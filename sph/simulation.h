@@ -93,7 +93,6 @@ class Simulation {
   template <class Kernel, WallModel wall> void density_passes(double dt);
   template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell> void force_passes();
   template <class Kernel> void density_pass(double dt);
-  void equation_of_state();
   template <class Kernel> void adami_wall_states();
   template <class Kernel, WallModel wall> void strain_rate_pass();
   template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell> void momentum_pass();
@@ -101,8 +100,8 @@ class Simulation {
   void implicit_kick(double tau);
 
   void kick(double half_dt);
-  void drift(double dt);
-  void update_neighbours();
+  bool kick_and_drift(double half_dt, double dt);
+  void update_neighbours(bool due);
   void check_stability() const;
   void check_membrane() const;
 
