@@ -18,10 +18,10 @@
 // the Jacobi preconditioner, both velocity components in the same sweeps over the matrix and one
 // thread team per solve (with a few thousand unknowns a solve is dozens of microseconds, and a
 // general solver's per-operation threading and temporaries would cost more than the arithmetic;
-// the tests check this solver against Eigen's ConjugateGradient on the same matrix). The sparsity
-// pattern is the Verlet neighbour list's (entries in the skin carry weight 0), rebuilt only after
-// a neighbour search; the weights are set for every step by the caller, which knows the kernel and
-// the walls.
+// the tests check this solver against Eigen's sparse LDLT factorisation of the same matrix). The
+// sparsity pattern is the Verlet neighbour list's (entries in the skin carry weight 0), rebuilt
+// only after a neighbour search; the weights are written at every step by the momentum pass
+// (Simulation), which knows the kernel and the walls.
 #pragma once
 
 #include <cstdint>
@@ -33,7 +33,7 @@
 namespace sph {
 
 // The operator K, b at one configuration: a weight per neighbour-list entry of each particle that
-// is not a wall (0 for wall neighbours and for the walls' own entries), and per particle the wall
+// is not a wall (0 for its wall neighbours; the walls' own entries are not read), and per particle the wall
 // terms d_i (kg/(m s)) and b_i (its x and y components, kg m/(m s^2)).
 struct ViscousOperator {
   std::vector<double> weight;

@@ -44,7 +44,7 @@ struct Channel {
 };
 
 // Weights symmetric in i and j (a smooth function of the distance, times both masses), and wall
-// terms d_i, b_i from the wall neighbours, as assemble_viscous_operator makes them.
+// terms d_i, b_i from the wall neighbours, as the momentum pass makes them.
 sph::ViscousOperator symmetric_operator(const Channel& c) {
   const sph::Particles& p = c.fill.particles;
   sph::ViscousOperator op;
