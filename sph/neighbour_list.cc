@@ -22,14 +22,10 @@ NeighbourList::NeighbourList(const Domain& domain, double support_radius, double
 bool NeighbourList::needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const {
   const std::size_t n = x.size();
   if (builds_ == 0 || n != x_built_.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
   bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = domain_.minimum_image_dx(x[i] - x_built_[i]);
-    const double dy = domain_.minimum_image_dy(y[i] - y_built_[i]);
-    if (!(dx * dx + dy * dy <= limit2)) moved = true;  // NaN counts as moved
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (moved_too_far(i, x[i], y[i])) moved = true;
   return moved;
 }
 

@@ -37,14 +37,9 @@ class NeighbourList {
   template <class F>
   void for_each_neighbour(std::size_t i, const std::vector<double>& x, const std::vector<double>& y,
                           F&& f) const {
-    const double xi = x[i], yi = y[i];
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-      const std::uint32_t j = neighbours_[k];
-      const double dx = domain_.minimum_image_dx(xi - x[j]);
-      const double dy = domain_.minimum_image_dy(yi - y[j]);
-      const double r2 = dx * dx + dy * dy;
+    for_each_entry(i, x, y, [&](std::uint32_t, std::uint32_t j, double dx, double dy, double r2) {
       if (r2 < radius2_) f(j, dx, dy, r2);
-    }
+    });
   }
 
   // Every entry k of particle i's list, the skin included: f(k, j, dx, dy, r2) for k = entries_begin(i)

@@ -11,9 +11,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <iostream>
-#include <sstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cell_scene.h"
@@ -51,17 +50,11 @@ struct BenchScene {
   std::size_t nominal_particles = 0;  // what the particle list asked for (0: the scene's own)
 };
 
-// The Poiseuille scene on a square period (length = width), with about `particles` particles:
-// n^2 fluid plus the wall rows, n the particles across.
+// The Poiseuille scene at its defaults on a square period with about `particles` particles.
 sph::Simulation channel_simulation(std::size_t particles) {
   ParameterSet p;
   declare_startup_scene_parameters(p, StartupFlowKind::poiseuille);
-  std::ostringstream width;
-  width.precision(17);
-  width << p.real("channel_width");
-  p.set("channel_length", width.str());
-  const int across = std::max(8, static_cast<int>(std::lround(std::sqrt(double(particles)))));
-  StartupScene scene = make_startup_scene(StartupFlowKind::poiseuille, across, p);
+  StartupScene scene = make_square_startup_scene(StartupFlowKind::poiseuille, particles, p);
   return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
 }
 
@@ -196,23 +189,23 @@ class BenchStudy : public Study {
                                     m.median_particle_steps_per_s() / base->median_particle_steps_per_s()}});
     }
     // How flat the time per particle-step is over the sizes of a scene, per thread count.
-    j["size_flatness"] = nlohmann::json::array();
-    for (const Measurement& m : measurements) {
-      bool first = true;
+    struct Spread {
       double slowest = 0.0, fastest = 1e300;
       std::size_t smallest = SIZE_MAX, largest = 0;
-      for (const Measurement& o : measurements) {
-        if (o.scene != m.scene || o.threads != m.threads) continue;
-        if (&o < &m) first = false;
-        slowest = std::max(slowest, o.ns_per_particle_step());
-        fastest = std::min(fastest, o.ns_per_particle_step());
-        smallest = std::min(smallest, o.particles);
-        largest = std::max(largest, o.particles);
-      }
-      if (first && largest > smallest)
-        j["size_flatness"].push_back({{"scene", m.scene}, {"threads", m.threads}, {"smallest_particles", smallest},
-                                      {"largest_particles", largest}, {"max_over_min", slowest / fastest}});
+    };
+    std::map<std::pair<std::string, int>, Spread> spreads;
+    for (const Measurement& m : measurements) {
+      Spread& s = spreads[{m.scene, m.threads}];
+      s.slowest = std::max(s.slowest, m.ns_per_particle_step());
+      s.fastest = std::min(s.fastest, m.ns_per_particle_step());
+      s.smallest = std::min(s.smallest, m.particles);
+      s.largest = std::max(s.largest, m.particles);
     }
+    j["size_flatness"] = nlohmann::json::array();
+    for (const auto& [key, s] : spreads)
+      if (s.largest > s.smallest)
+        j["size_flatness"].push_back({{"scene", key.first}, {"threads", key.second}, {"smallest_particles", s.smallest},
+                                      {"largest_particles", s.largest}, {"max_over_min", s.slowest / s.fastest}});
     j["units"] = {{"seconds", "s of wall time"}, {"particle_steps_per_s", "1/s"},
                   {"pair_interactions_per_s", "1/s (ordered pairs within the support, momentum pass)"},
                   {"ns_per_particle_step", "ns"}};

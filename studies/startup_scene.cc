@@ -1,5 +1,7 @@
 #include "startup_scene.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "input_error.h"
@@ -93,6 +95,15 @@ StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, cons
                                           sph::wall_rows_for_support(support, spacing),
                                           {rho0, nu * rho0});
   return scene;
+}
+
+StartupScene make_square_startup_scene(StartupFlowKind kind, std::size_t particles, ParameterSet p) {
+  std::ostringstream width;
+  width.precision(17);
+  width << p.real("channel_width");
+  p.set("channel_length", width.str());
+  const int across = std::max(8, static_cast<int>(std::lround(std::sqrt(double(particles)))));
+  return make_startup_scene(kind, across, p);
 }
 
 ComparisonAtTime compare_with_series(const sph::Simulation& simulation, const StartupScene& scene) {

@@ -35,6 +35,11 @@ struct StartupScene {
 // shorter than twice the support at this resolution, say).
 StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, const ParameterSet& parameters);
 
+// The scene on a square period (channel_length set to channel_width) with about `particles`
+// particles: n x n fluid particles, n = round(sqrt(particles)) and at least 8, plus the wall rows.
+// What the benchmarks step (`rbc-study bench`'s channel, build/bin/sph-benchmarks).
+StartupScene make_square_startup_scene(StartupFlowKind kind, std::size_t particles, ParameterSet parameters);
+
 // Every fluid particle's u against the exact solution at its height above the lower plate.
 struct ComparisonAtTime {
   double time = 0.0;

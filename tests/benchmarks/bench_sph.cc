@@ -7,7 +7,6 @@
 // Threads: OMP_NUM_THREADS (default: all cores).
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 
 #include "sph/simulation.h"
 #include "studies/startup_scene.h"
@@ -20,10 +19,8 @@ namespace {
 sph::Simulation channel(std::int64_t particles, sph::ViscousIntegration integration) {
   studies::ParameterSet p;
   studies::declare_startup_scene_parameters(p, studies::StartupFlowKind::poiseuille);
-  p.set("channel_length", "1e-3");  // = channel_width
   p.set("viscous_integration", sph::to_string(integration));
-  const int across = std::max(8, static_cast<int>(std::lround(std::sqrt(double(particles)))));
-  auto scene = studies::make_startup_scene(studies::StartupFlowKind::poiseuille, across, p);
+  auto scene = studies::make_square_startup_scene(studies::StartupFlowKind::poiseuille, particles, p);
   return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "periodic_box.h"
 #include "sph/channel_fill.h"
 #include "sph/implicit_viscosity.h"
 #include "sph/neighbour_list.h"
@@ -147,31 +148,15 @@ TEST(ImplicitViscosity, ReportsFailureWhenTheIterationsRunOut) {
   EXPECT_EQ(c.fill.particles.vx, before.vx);  // unchanged
 }
 
-// A doubly periodic box of jittered particles with random velocities (no walls, no body force).
-struct Box {
-  sph::Particles particles;
-  sph::Domain domain;
-  sph::Physics physics;
-};
+using sph_test::Box;
 
+// 20 x 20 particles 1 um apart, jittered by 3%, velocities up to 1 mm/s, water; quintic, h = dx.
 Box periodic_box(sph::ViscousIntegration integration) {
-  Box b;
-  const int n = 20;
-  const double dx = 1e-6, rho0 = 1e3, mu = 1e-3;
-  std::mt19937 random(3);
-  std::uniform_real_distribution<double> jitter(-0.03 * dx, 0.03 * dx), velocity(-1e-3, 1e-3);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const std::size_t k = b.particles.add(sph::Kind::fluid, (i + 0.5) * dx + jitter(random),
-                                            (j + 0.5) * dx + jitter(random), rho0 * dx * dx, rho0, mu);
-      b.particles.vx[k] = velocity(random);
-      b.particles.vy[k] = velocity(random);
-    }
-  b.domain = {0.0, n * dx, 0.0, n * dx, true};
+  const double dx = 1e-6;
+  Box b = sph_test::jittered_periodic_box(20, dx, 0.03, 1e-3, 3);
   b.physics.kernel = sph::KernelType::quintic_spline;
   b.physics.smoothing_length = dx;
   b.physics.sound_speed = 0.25;
-  b.physics.reference_density = rho0;
   b.physics.equation_of_state = sph::EquationOfState::relative;
   b.physics.viscous_integration = integration;
   b.physics.implicit_viscosity_tolerance = 1e-13;
@@ -181,13 +166,7 @@ Box periodic_box(sph::ViscousIntegration integration) {
 TEST(ImplicitViscosity, PeriodicBoxKeepsItsMomentumAndLosesKineticEnergyAtEightTimesTheViscousBound) {
   for (auto integration : {sph::ViscousIntegration::crank_nicolson, sph::ViscousIntegration::backward_euler}) {
     Box b = periodic_box(integration);
-    double px = 0.0, py = 0.0, scale = 0.0, energy = 0.0;
-    for (std::size_t i = 0; i < b.particles.size(); ++i) {
-      px += b.particles.m[i] * b.particles.vx[i];
-      py += b.particles.m[i] * b.particles.vy[i];
-      scale += b.particles.m[i] * std::hypot(b.particles.vx[i], b.particles.vy[i]);
-      energy += 0.5 * b.particles.m[i] * (b.particles.vx[i] * b.particles.vx[i] + b.particles.vy[i] * b.particles.vy[i]);
-    }
+    const sph_test::Momentum before = sph_test::total_momentum(b.particles);
     sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
     const auto bounds = simulation.time_step_bounds_now();
     EXPECT_TRUE(std::isinf(bounds.viscous));
@@ -195,16 +174,10 @@ TEST(ImplicitViscosity, PeriodicBoxKeepsItsMomentumAndLosesKineticEnergyAtEightT
     EXPECT_NEAR(simulation.next_time_step(), 8.0 * 0.125 * 1e-12 / 1e-6, 1e-20);
     simulation.advance_to(200 * simulation.next_time_step() * (1.0 - 1e-9));
     EXPECT_GE(simulation.viscous_solves(), 400u);
-    const sph::Particles& p = simulation.particles();
-    double qx = 0.0, qy = 0.0, after = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      qx += p.m[i] * p.vx[i];
-      qy += p.m[i] * p.vy[i];
-      after += 0.5 * p.m[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
-    }
-    EXPECT_NEAR(qx, px, 1e-10 * scale);
-    EXPECT_NEAR(qy, py, 1e-10 * scale);
-    EXPECT_LT(after, 0.5 * energy);  // 200 steps are 200 viscous times dx^2 / nu
+    const sph_test::Momentum after = sph_test::total_momentum(simulation.particles());
+    EXPECT_NEAR(after.x, before.x, 1e-10 * before.scale);
+    EXPECT_NEAR(after.y, before.y, 1e-10 * before.scale);
+    EXPECT_LT(after.kinetic_energy, 0.5 * before.kinetic_energy);  // 200 steps are 200 viscous times dx^2 / nu
   }
 }
 

@@ -7,54 +7,27 @@
 #include <cmath>
 #include <random>
 
+#include "periodic_box.h"
 #include "sph/channel_fill.h"
 #include "sph/simulation.h"
 
 namespace {
 
-struct Box {
-  sph::Particles particles;
-  sph::Domain domain;
-  sph::Physics physics;
-};
+using sph_test::Box;
+using sph_test::Momentum;
+using sph_test::total_momentum;
 
 // A doubly periodic box of 24 x 24 particles, lattice positions jittered by 3% of the spacing,
 // random velocities of Mach number about 0.05.
 Box periodic_box(sph::ViscosityForm viscosity, sph::DensityForm density) {
-  Box b;
-  const int n = 24;
-  const double dx = 1e-5, rho0 = 1e3, mu = 1e-3, c = 1e-2;
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> jitter(-0.03 * dx, 0.03 * dx), velocity(-5e-4, 5e-4);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const std::size_t k = b.particles.add(sph::Kind::fluid, (i + 0.5) * dx + jitter(random),
-                                            (j + 0.5) * dx + jitter(random), rho0 * dx * dx, rho0, mu);
-      b.particles.vx[k] = velocity(random);
-      b.particles.vy[k] = velocity(random);
-    }
-  b.domain = {0.0, n * dx, 0.0, n * dx, true};
+  const double dx = 1e-5;
+  Box b = sph_test::jittered_periodic_box(24, dx, 0.03, 5e-4, 11);
   b.physics.kernel = sph::KernelType::cubic_spline;
   b.physics.smoothing_length = 1.2 * dx;
   b.physics.viscosity = viscosity;
   b.physics.density = density;
-  b.physics.sound_speed = c;
-  b.physics.reference_density = rho0;
+  b.physics.sound_speed = 1e-2;
   return b;
-}
-
-struct Momentum {
-  double x = 0.0, y = 0.0, scale = 0.0;
-};
-
-Momentum total_momentum(const sph::Particles& p) {
-  Momentum m;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    m.x += p.m[i] * p.vx[i];
-    m.y += p.m[i] * p.vy[i];
-    m.scale += p.m[i] * std::hypot(p.vx[i], p.vy[i]);
-  }
-  return m;
 }
 
 class MomentumConservation
