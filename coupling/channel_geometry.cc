@@ -72,6 +72,17 @@ bool ChannelGeometry::is_straight() const {
                      [&](double w) { return w == knot_width.front(); });
 }
 
+double ChannelGeometry::narrowest_width() const { return *std::min_element(knot_width.begin(), knot_width.end()); }
+
+double ChannelGeometry::lubrication_flow_rate(double body_force, double kinematic_viscosity) const {
+  double resistance = 0.0;  // int_0^L W^-3 dx, exactly for a piecewise-linear W
+  for (std::size_t k = 0; k + 1 < knot_x.size(); ++k) {
+    const double a = knot_width[k], b = knot_width[k + 1], l = knot_x[k + 1] - knot_x[k];
+    resistance += a == b ? l / (a * a * a) : l * (1.0 / (a * a) - 1.0 / (b * b)) / (2.0 * (b - a));
+  }
+  return body_force * period / (12.0 * kinematic_viscosity * resistance);
+}
+
 sph::StraightChannel ChannelGeometry::straight_channel(double lower_wall_velocity,
                                                        double upper_wall_velocity) const {
   if (!is_straight())

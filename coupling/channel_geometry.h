@@ -34,6 +34,11 @@ struct ChannelGeometry : reference_fem::ChannelShape {
   static ChannelGeometry contraction(const ContractionLengths& lengths, double centre_y = 0.0);
 
   bool is_straight() const;
+  double narrowest_width() const;
+  // The flow rate per unit depth (m^2/s) that a body force F drives through the channel by
+  // lubrication theory: the force balances the wall friction along the period,
+  // F L = 12 nu Q int_0^L W(x)^-3 dx (exact for the straight channel, Q = F W^3 / (12 nu)).
+  double lubrication_flow_rate(double body_force, double kinematic_viscosity) const;
 
   // The plain data the particle solver fills (straight channels; the plates' velocities given).
   sph::StraightChannel straight_channel(double lower_wall_velocity, double upper_wall_velocity) const;

@@ -1,6 +1,7 @@
 # What needs no deal.II (the channel as plain data, the exact and SUNDIALS-integrated startup
 # flows) stays in its own library, so that SPH-only studies and tests never compile or link it.
-add_library(rbc_reference_series channel_shape.cc startup_flow.cc startup_problem.cc startup_integration.cc)
+add_library(rbc_reference_series channel_shape.cc startup_flow.cc startup_problem.cc startup_integration.cc
+            gauss_legendre.cc)
 target_include_directories(rbc_reference_series PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rbc_reference_series
   PUBLIC Eigen3::Eigen

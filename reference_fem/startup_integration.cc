@@ -1,5 +1,7 @@
 #include "startup_integration.h"
 
+#include "gauss_legendre.h"
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -25,15 +27,6 @@ void legendre(int n, double xi, Eigen::VectorXd& P, Eigen::VectorXd& dP) {
     P(k + 1) = ((2.0 * k + 1.0) * xi * P(k) - k * P(k - 1)) / (k + 1.0);
     dP(k + 1) = dP(k - 1) + (2.0 * k + 1.0) * P(k);
   }
-}
-
-// Gauss-Legendre rule with n points on [-1, 1] (Golub-Welsch).
-void gauss_legendre(int n, Eigen::VectorXd& points, Eigen::VectorXd& weights) {
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
-  for (int k = 1; k < n; ++k) J(k, k - 1) = J(k - 1, k) = k / std::sqrt(4.0 * k * k - 1.0);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(J);
-  points = eigen.eigenvalues();
-  weights = 2.0 * eigen.eigenvectors().row(0).transpose().array().square();
 }
 
 // The Lagrange basis of degree p on the Chebyshev-Gauss-Lobatto nodes of [-1, 1] (any p + 1

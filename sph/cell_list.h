@@ -56,11 +56,20 @@ class CellList {
   // Particle indices in cell-major order (what a reorder by cell uses).
   const std::vector<std::uint32_t>& sorted_indices() const { return sorted_; }
 
-  // Calls f(j, dx, dy, r2) for every particle j != i with r2 = |x_i - x_j|^2 < support^2,
-  // dx, dy = x_i - x_j (minimum image in x).
+  // Calls f(j, dx, dy, r2) for every particle j with r2 = |p - x_j|^2 < support^2 from the point
+  // p = (px, py) (wrapped into the period), dx, dy = p - x_j (minimum image): what interpolation
+  // at arbitrary points needs (coupling/particle_interpolation).
+  template <class F>
+  void for_each_near(double px, double py, const std::vector<double>& x, const std::vector<double>& y,
+                     F&& f) const;
+  // The same around particle i, without i itself.
   template <class F>
   void for_each_neighbour(std::size_t i, const std::vector<double>& x, const std::vector<double>& y,
-                          F&& f) const;
+                          F&& f) const {
+    for_each_near(x[i], y[i], x, y, [&](std::uint32_t j, double dx, double dy, double r2) {
+      if (j != i) f(j, dx, dy, r2);
+    });
+  }
 
   int cells_x() const { return nx_; }
   int cells_y() const { return ny_; }
@@ -89,9 +98,9 @@ class CellList {
 };
 
 template <class F>
-void CellList::for_each_neighbour(std::size_t i, const std::vector<double>& x,
-                                  const std::vector<double>& y, F&& f) const {
-  const double xi = x[i], yi = y[i];
+void CellList::for_each_near(double px, double py, const std::vector<double>& x, const std::vector<double>& y,
+                             F&& f) const {
+  const double xi = domain_.wrap_x(px), yi = domain_.wrap_y(py);
   const int column = cell_column(xi), row = cell_row(yi);
   for (int s = columns_.start[column]; s < columns_.start[column + 1]; ++s) {
     const int c = columns_.cells[s];
@@ -99,7 +108,6 @@ void CellList::for_each_neighbour(std::size_t i, const std::vector<double>& x,
       const std::size_t cell = static_cast<std::size_t>(rows_.cells[t]) * nx_ + c;
       for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
         const std::uint32_t j = sorted_[k];
-        if (j == i) continue;
         const double dx = domain_.minimum_image_dx(xi - x[j]);
         const double dy = domain_.minimum_image_dy(yi - y[j]);
         const double r2 = dx * dx + dy * dy;

@@ -7,6 +7,7 @@ add_library(rbc_studies
   vtk_snapshot.cc
   table.cc
   progress.cc
+  plots.cc
   sph_numerics.cc
   startup_scene.cc
   startup_convergence.cc
@@ -19,9 +20,12 @@ add_library(rbc_studies
   parachute.cc
   parachute_sweep.cc
   contraction.cc
+  contraction_flow_scene.cc
+  contraction_flow.cc
   bench.cc
   study_registry.cc)
 target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(rbc_studies PRIVATE RBC_POSTPROCESS_DIR="${PROJECT_SOURCE_DIR}/postprocess")
 target_link_libraries(rbc_studies
   PUBLIC rbc_sph rbc_coupling rbc_reference_series rbc_reference_fem
   PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_C ${VTK_LIBRARIES} nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -154,7 +154,6 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   const double spacing = p.real("spacing");
 
   // The channel: the one description (coupling::ChannelGeometry), filled on a lattice.
-  double narrowest = 0.0;
   try {
     if (kind == CellSceneKind::parachute) {
       scene.channel = coupling::ChannelGeometry::straight(p.real("channel_width"), p.real("channel_length"));
@@ -171,16 +170,8 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
     m << "= " << cell_x << " m places the cell outside the period; allowed: 0 <= cell_x < " << channel.period << " m";
     refuse("cell_x", m.str());
   }
-  narrowest = *std::min_element(channel.knot_width.begin(), channel.knot_width.end());
-  for (double w : channel.knot_width) {
-    const double n = w / spacing;
-    if (std::abs(n - std::round(n)) > 1e-6 * n) {
-      std::ostringstream m;
-      m << "= " << spacing << " m does not divide the channel width " << w
-        << " m; allowed: a spacing that fits a whole number of particles across every width";
-      refuse("spacing", m.str());
-    }
-  }
+  const double narrowest = channel.narrowest_width();
+  require_spacing_fits(channel, spacing, "spacing");
 
   // Phases.
   const double rho_p = real("plasma_density"), mu_p = real("plasma_viscosity");
@@ -247,16 +238,8 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   scene.membrane = sph::make_membrane(contour, laws);
 
   // Dimensionless groups (physics.md section 3), with the centreline velocity at the narrowest
-  // section by lubrication theory: the body force balances the wall friction along the period,
-  // F L = 12 nu Q int W^-3 dx, and U = 1.5 Q / W_min (exact for the straight channel, F W^2/(8 nu)).
-  const double nu_p = mu_p / rho_p;
-  double resistance = 0.0;  // int_0^L W^-3 dx
-  for (std::size_t k = 0; k + 1 < channel.knot_x.size(); ++k) {
-    const double a = channel.knot_width[k], b = channel.knot_width[k + 1], l = channel.knot_x[k + 1] - channel.knot_x[k];
-    resistance += a == b ? l / (a * a * a) : l * (1.0 / (a * a) - 1.0 / (b * b)) / (2.0 * (b - a));
-  }
-  const double flow_rate = physics.body_force.x * channel.period / (12.0 * nu_p * resistance);
-  scene.channel_velocity = 1.5 * flow_rate / narrowest;
+  // section by lubrication theory, U = 1.5 Q / W_min (exact for the straight channel, F W^2/(8 nu)).
+  scene.channel_velocity = 1.5 * channel.lubrication_flow_rate(physics.body_force.x, mu_p / rho_p) / narrowest;
   physics.speed_limit = 20.0 * scene.channel_velocity;
   DimensionlessGroups& g = scene.groups;
   const double r0 = scene.membrane.rest_perimeter / (2.0 * M_PI);

@@ -1,5 +1,6 @@
 #include "channel_parameters.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,6 +36,18 @@ coupling::ChannelGeometry contraction_geometry(const ParameterSet& p, double cen
     return coupling::ChannelGeometry::contraction(lengths, centre_y);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
+  }
+}
+
+void require_spacing_fits(const coupling::ChannelGeometry& channel, double spacing, const std::string& parameter) {
+  for (double w : channel.knot_width) {
+    const double n = w / spacing;
+    if (std::abs(n - std::round(n)) > 1e-6 * n) {
+      std::ostringstream m;
+      m << "parameter '" << parameter << "': the spacing " << spacing << " m does not divide the channel width " << w
+        << " m; allowed: a spacing that fits a whole number of particles across every width";
+      throw InputError(m.str());
+    }
   }
 }
 

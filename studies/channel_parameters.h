@@ -3,6 +3,8 @@
 // deal.II references and the cell scene), and read back into the one channel description.
 #pragma once
 
+#include <string>
+
 #include "coupling/channel_geometry.h"
 #include "parameters.h"
 
@@ -12,5 +14,9 @@ namespace studies {
 void declare_contraction_lengths(ParameterSet& parameters);
 // Throws InputError naming the length that makes no contraction.
 coupling::ChannelGeometry contraction_geometry(const ParameterSet& parameters, double centre_y = 0.0);
+
+// Throws InputError naming `parameter` unless the spacing fits a whole number of particles across
+// every width of the channel (so that the lattice fill puts the walls where the channel has them).
+void require_spacing_fits(const coupling::ChannelGeometry& channel, double spacing, const std::string& parameter);
 
 }  // namespace studies

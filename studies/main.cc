@@ -2,6 +2,7 @@
 //   rbc-study list
 //   rbc-study params STUDY [--quick] [--prm]
 //   rbc-study run STUDY [--set name=value ...] [--prm FILE] [--output DIR] [--threads N] [--quick]
+//                 [--no-plots]
 //   rbc-study bench [options of run]     (the same as: rbc-study run bench ...)
 // Exit codes: 0 success; 2 bad input (nothing written); 3 the run became unstable; 1 anything else.
 #include <omp.h>
@@ -13,6 +14,7 @@
 
 #include "input_error.h"
 #include "output_directory.h"
+#include "plots.h"
 #include "reference_fem/channel_flow.h"
 #include "sph/simulation.h"
 #include "study.h"
@@ -36,6 +38,7 @@ void print_usage(std::ostream& out) {
          "  --output DIR        results folder (default: results/STUDY)\n"
          "  --threads N         OpenMP threads (default: all cores)\n"
          "  --quick             the study's quick variant (coarser, shorter)\n"
+         "  --no-plots          do not run the study's plot script (postprocess/plot_STUDY.py)\n"
          "exit codes: 0 success, 2 bad input (nothing written), 3 the run became unstable\n";
 }
 
@@ -43,7 +46,7 @@ struct Command {
   std::string verb, study, output, prm;
   std::vector<std::string> assignments;
   int threads = 0;
-  bool quick = false, prm_format = false;
+  bool quick = false, prm_format = false, plots = true;
 };
 
 Command parse(int argc, char** argv) {
@@ -70,6 +73,7 @@ Command parse(int argc, char** argv) {
   for (; k < args.size(); ++k) {
     const std::string& a = args[k];
     if (a == "--quick") c.quick = true;
+    else if (a == "--no-plots" && c.verb == "run") c.plots = false;
     else if (a == "--set" && c.verb == "run") c.assignments.push_back(value(a));
     else if (a == "--prm" && c.verb == "params") c.prm_format = true;
     else if (a == "--prm" && c.verb == "run") c.prm = value(a);
@@ -117,6 +121,7 @@ int run(const Command& c) {
   context.quick = c.quick;
   studies::check_output_directory_writable(context.output_directory);
   study.run(parameters, context);
+  if (c.plots && context.rank == 0) studies::make_plots(study.name(), context.output_directory);
   return 0;
 }
 

@@ -5,6 +5,23 @@
 
 namespace studies {
 
+void declare_sph_numerics_parameters(ParameterSet& p, const std::string& sound_speed,
+                                     const std::string& sound_speed_meaning) {
+  p.declare_choice("kernel", "quintic_spline", "smoothing kernel", {"cubic_spline", "quintic_spline", "wendland_c2"});
+  p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true, 4.0, true);
+  p.declare_choice("wall_model", "adami", "wall boundary model (physics.md section 1)", {"dummy", "morris", "adami"});
+  p.declare_choice("density_form", "summation", "continuity / density form",
+                   {"summation", "number_density", "normalised_summation", "continuity"});
+  p.declare_choice("viscosity_form", "morris", "viscous term: Morris 1997 or the thesis' strain-rate form",
+                   {"morris", "strain_rate"});
+  p.declare_choice("equation_of_state", "relative",
+                   "p = c^2 rho0 (rho / rho0 - 1) + p_b (relative) or p = c^2 rho (absolute)", {"relative", "absolute"});
+  p.declare_real_unbounded("background_pressure", "0", "Pa", "p_b of the relative equation of state");
+  p.declare_real("sound_speed", sound_speed, "m/s", "artificial sound speed c: " + sound_speed_meaning, 0.0, false);
+  p.declare_real("time_step_factor", "1", "", "time step as a fraction of the stability bound", 0.0, false, 10.0, true);
+  declare_viscous_integration_parameters(p);
+}
+
 void declare_viscous_integration_parameters(ParameterSet& p) {
   p.declare_choice("viscous_integration", "explicit",
                    "time integration of the viscous term: explicit (in the kick-drift-kick step, bound by "

@@ -4,10 +4,20 @@
 // with its own defaults and reads the rest of its physics itself.
 #pragma once
 
+#include <string>
+
 #include "parameters.h"
 #include "sph/physics.h"
 
 namespace studies {
+
+// Kernel, smoothing ratio, wall model, density form, viscosity form, equation of state with its
+// background pressure, sound speed, time-step factor and the viscous integration, with generic
+// defaults (Morris 1997's quintic spline, h = dx, Adami walls, summation density, Morris
+// viscosity, the relative equation of state); a scene changes what it needs with set_default.
+// What a scene without a cell sweeps (contraction-flow, work-precision).
+void declare_sph_numerics_parameters(ParameterSet& parameters, const std::string& sound_speed,
+                                     const std::string& sound_speed_meaning);
 
 // The viscous time integration (explicit in the step, or implicit: Crank-Nicolson or backward
 // Euler) and the implicit solver's tolerance; the same defaults in every scene.

@@ -44,6 +44,7 @@ std::unique_ptr<Study> make_parachute_stiffness_study();
 std::unique_ptr<Study> make_parachute_density_ratio_study();
 std::unique_ptr<Study> make_parachute_viscosity_ratio_study();
 std::unique_ptr<Study> make_contraction_study();
+std::unique_ptr<Study> make_contraction_flow_study();
 std::unique_ptr<Study> make_bench_study();
 
 // Every study, in the order `rbc-study list` prints them; the first is the default study.

@@ -17,6 +17,7 @@ const std::vector<std::unique_ptr<Study>>& all_studies() {
     list.push_back(make_parachute_density_ratio_study());
     list.push_back(make_parachute_viscosity_ratio_study());
     list.push_back(make_contraction_study());
+    list.push_back(make_contraction_flow_study());
     list.push_back(make_bench_study());
     return list;
   }();

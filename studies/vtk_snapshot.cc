@@ -37,7 +37,8 @@ void write_poly_data(const std::string& path, vtkPolyData* data, double time) {
 }
 }  // namespace
 
-void write_particle_snapshot(const std::string& path, const sph::Particles& particles, double time) {
+void write_particle_snapshot(const std::string& path, const sph::Particles& particles, double time,
+                             const std::vector<PointArray>& extra) {
   const vtkIdType n = static_cast<vtkIdType>(particles.size());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -74,6 +75,18 @@ void write_particle_snapshot(const std::string& path, const sph::Particles& part
   data->GetPointData()->AddArray(pressure);
   data->GetPointData()->AddArray(kind);
   data->GetPointData()->AddArray(id);
+  for (const PointArray& a : extra) {
+    if (a.components < 1 || a.values.size() != std::size_t(a.components) * particles.size())
+      throw std::invalid_argument("VTK: point array '" + a.name + "' does not have " + std::to_string(a.components) +
+                                  " values per particle");
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(a.name.c_str());
+    array->SetNumberOfComponents(a.components);
+    array->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+      for (int c = 0; c < a.components; ++c) array->SetComponent(i, c, a.values[std::size_t(i) * a.components + c]);
+    data->GetPointData()->AddArray(array);
+  }
   write_poly_data(path, data, time);
 }
 

@@ -12,7 +12,16 @@
 
 namespace studies {
 
-void write_particle_snapshot(const std::string& path, const sph::Particles& particles, double time);
+// A per-particle array written beside the standard ones (a comparison's reference field and its
+// error, say): `components` values per particle, in the particles' order.
+struct PointArray {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;
+};
+
+void write_particle_snapshot(const std::string& path, const sph::Particles& particles, double time,
+                             const std::vector<PointArray>& extra = {});
 // A cell's membrane as one closed polyline (VTK XML PolyData), field data `TIME`.
 void write_contour_snapshot(const std::string& path, const sph::Contour& contour, double time);
 

@@ -18,11 +18,13 @@ rbc_test(test_reference_fem
   LIBRARIES rbc_reference_series)
 rbc_test(test_coupling
   SOURCES coupling/test_channel_geometry.cc coupling/test_error_norms.cc coupling/test_red_cell_shape.cc
+          coupling/test_particle_interpolation.cc coupling/test_velocity_profile.cc coupling/test_shape_distance.cc
   LIBRARIES rbc_coupling)
 rbc_test(test_studies
   SOURCES studies/test_parameters.cc studies/test_table.cc studies/test_startup_scene.cc
           studies/test_rbc_study.cc studies/test_outputs.cc studies/test_fem_studies.cc
           studies/test_cell_scene.cc studies/test_cell_studies.cc studies/test_bench.cc
+          studies/test_contraction_flow.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

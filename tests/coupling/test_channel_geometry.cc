@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "coupling/channel_geometry.h"
 
 namespace {
@@ -64,6 +66,18 @@ TEST(ChannelGeometry, ContractionRefusesImpossibleLengthsNamingThem) {
   coupling::ContractionLengths negative_end;
   negative_end.wide_length = -1e-6;
   EXPECT_NE(message(negative_end).find("wide_length"), std::string::npos);
+}
+
+TEST(ChannelGeometry, LubricationFlowRateIsExactForPlatesAndIntegratesTheTapers) {
+  const auto plates = coupling::ChannelGeometry::straight(10e-6, 40e-6);
+  EXPECT_NEAR(plates.lubrication_flow_rate(80.0, 1e-6), 80.0 * 1e-15 / 12e-6, 1e-15 * 80.0 * 1e-15 / 12e-6 * 10);
+  // The contraction against the midpoint rule of int W^-3 dx on a fine grid.
+  const auto g = coupling::ChannelGeometry::contraction({});
+  EXPECT_DOUBLE_EQ(g.narrowest_width(), 5e-6);
+  const int n = 200000;
+  double resistance = 0.0;
+  for (int k = 0; k < n; ++k) resistance += std::pow(g.width((k + 0.5) * g.period / n), -3) * g.period / n;
+  EXPECT_NEAR(g.lubrication_flow_rate(100.0, 1e-6) / (100.0 * g.period / (12e-6 * resistance)), 1.0, 1e-8);
 }
 
 }  // namespace

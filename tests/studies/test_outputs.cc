@@ -10,7 +10,9 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -76,6 +78,30 @@ TEST(PvdCollection, ListsTheSnapshotsInTime) {
             std::string::npos)
       << text.str();
   EXPECT_NE(text.str().find("timestep=\"1\""), std::string::npos);
+}
+
+TEST(ParticleSnapshot, CarriesExtraPointArraysBesideTheContractOnes) {
+  const std::string path = ::testing::TempDir() + "/snapshot_extra.vtp";
+  fs::remove(path);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  studies::write_particle_snapshot(path, three_particles(), 0.5,
+                                   {{"velocity_fem", 3, {0.1, 0.2, 0.0, nan, nan, nan, 0.3, 0.4, 0.0}},
+                                    {"weight", 1, {1.0, 2.0, 3.0}}});
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPointData* point_data = reader->GetOutput()->GetPointData();
+  ASSERT_NE(point_data->GetArray("velocity_fem"), nullptr);
+  EXPECT_EQ(point_data->GetArray("velocity_fem")->GetNumberOfComponents(), 3);
+  EXPECT_DOUBLE_EQ(point_data->GetArray("velocity_fem")->GetComponent(2, 1), 0.4);
+  EXPECT_TRUE(std::isnan(point_data->GetArray("velocity_fem")->GetComponent(1, 0)));  // a wall: not compared
+  EXPECT_DOUBLE_EQ(point_data->GetArray("weight")->GetComponent(1, 0), 2.0);
+  ASSERT_NE(point_data->GetArray("velocity"), nullptr);
+  // Too few values for the particles: refused before anything is written.
+  fs::remove(path);
+  EXPECT_THROW(studies::write_particle_snapshot(path, three_particles(), 0.5, {{"bad", 2, {1.0, 2.0}}}),
+               std::invalid_argument);
+  EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(Hdf5File, ReadsBackWithTheHdf5Library) {
