@@ -53,10 +53,8 @@ struct ResolutionRun {
   std::vector<double> flux_times, mean_flux;  // the run's mean flux history (m^2/s)
   double steady_change = 0.0;                 // |Q(end) - Q(0.8 end)| / Q(end)
   double mean_flow_rate = 0.0;                // sum V_i u_i / L at the end
-  coupling::ErrorNorms field;
+  FieldComparison field;
   std::vector<ProfileComparison> profiles;
-  // The compared particles: position, velocity, FE velocity, volume.
-  std::vector<double> x, y, u, v, u_fem, v_fem, volume;
 };
 
 std::string resolution_tag(long n) {
@@ -150,7 +148,7 @@ class ContractionFlowStudy : public Study {
     reference_fem::ChannelFlow flow(fem);
     flow.run();
     if (snapshots) flow.write_vtu(out.file("vtk/fem_contraction.vtu"));
-    const double U_ref = std::abs(flow.evaluate({{{0.5 * channel.period, channel.centre_y}}})[0].u);
+    const double U_ref = throat_centre_velocity(flow, channel);
     const double fem_flow_rate = flow.mean_flow_rate();
     const std::vector<double> profile_x = p.real_list("profile_x");
     const std::vector<double> fem_section_rates = flow.flow_rates(profile_x);
@@ -209,23 +207,7 @@ class ContractionFlowStudy : public Study {
 
       // The field: every fluid particle against the FE velocity at its position.
       const sph::Particles& particles = simulation.particles();
-      std::vector<std::array<double, 2>> points;
-      std::vector<std::size_t> compared;
-      for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (particles.kind[i] != sph::Kind::fluid) continue;
-        compared.push_back(i);
-        points.push_back({{particles.x[i], particles.y[i]}});
-        run.x.push_back(particles.x[i]);
-        run.y.push_back(particles.y[i]);
-        run.u.push_back(particles.vx[i]);
-        run.v.push_back(particles.vy[i]);
-        run.volume.push_back(particles.m[i] / particles.rho[i]);
-      }
-      for (const reference_fem::PointValue& value : flow.evaluate(points)) {
-        run.u_fem.push_back(value.u);
-        run.v_fem.push_back(value.v);
-      }
-      run.field = coupling::relative_vector_errors(run.u, run.v, run.u_fem, run.v_fem, run.volume, U_ref);
+      run.field = compare_with_fem(simulation, flow, U_ref);
 
       // The profiles: interpolated from the particles at the sections' Gauss points.
       const coupling::ParticleInterpolator interpolator = coupling::ParticleInterpolator::of_fluid(
@@ -245,10 +227,11 @@ class ContractionFlowStudy : public Study {
         const double nan = std::numeric_limits<double>::quiet_NaN();
         PointArray reference{"velocity_fem", 3, std::vector<double>(3 * particles.size(), nan)};
         PointArray error{"velocity_error", 3, std::vector<double>(3 * particles.size(), nan)};
-        for (std::size_t k = 0; k < compared.size(); ++k) {
-          const std::size_t i = compared[k];
-          reference.values[3 * i] = run.u_fem[k], reference.values[3 * i + 1] = run.v_fem[k], reference.values[3 * i + 2] = 0.0;
-          error.values[3 * i] = run.u[k] - run.u_fem[k], error.values[3 * i + 1] = run.v[k] - run.v_fem[k];
+        const FieldComparison& f = run.field;
+        for (std::size_t k = 0; k < f.particle.size(); ++k) {
+          const std::size_t i = f.particle[k];
+          reference.values[3 * i] = f.u_fem[k], reference.values[3 * i + 1] = f.v_fem[k], reference.values[3 * i + 2] = 0.0;
+          error.values[3 * i] = f.u[k] - f.u_fem[k], error.values[3 * i + 1] = f.v[k] - f.v_fem[k];
           error.values[3 * i + 2] = 0.0;
         }
         write_particle_snapshot(out.file("vtk/sph_" + resolution_tag(run.throat_particles) + ".vtp"), particles,
@@ -281,15 +264,8 @@ class ContractionFlowStudy : public Study {
 
   static reference_fem::ChannelFlowParameters fem_parameters(const ParameterSet& p,
                                                              const coupling::ChannelGeometry& channel) {
-    reference_fem::ChannelFlowParameters f;
-    f.channel = channel;
-    f.density = p.real("density");
-    f.kinematic_viscosity = p.real("kinematic_viscosity");
-    f.body_force = p.real("body_force");
-    f.degree = int(p.integer("fem_degree"));
-    f.refinements = int(p.integer("fem_refinements"));
-    f.corner_refinements = int(p.integer("fem_corner_refinements"));
-    return f;
+    return contraction_flow_reference(channel, p, int(p.integer("fem_degree")), int(p.integer("fem_refinements")),
+                                      int(p.integer("fem_corner_refinements")));
   }
 
   // The mean flux at time t, linear between the recorded times.
@@ -336,10 +312,10 @@ class ContractionFlowStudy : public Study {
       auto order_cell = [&](double coarse, double fine) {
         return r == 0 ? std::string("-") : Table::fixed(order(runs[r - 1], run, coarse, fine));
       };
-      std::vector<std::string> row{std::to_string(run.throat_particles), Table::scientific(run.field.l2, 2),
-                                   order_cell(r ? runs[r - 1].field.l2 : 0.0, run.field.l2),
-                                   Table::scientific(run.field.linf, 2),
-                                   order_cell(r ? runs[r - 1].field.linf : 0.0, run.field.linf)};
+      std::vector<std::string> row{std::to_string(run.throat_particles), Table::scientific(run.field.errors.l2, 2),
+                                   order_cell(r ? runs[r - 1].field.errors.l2 : 0.0, run.field.errors.l2),
+                                   Table::scientific(run.field.errors.linf, 2),
+                                   order_cell(r ? runs[r - 1].field.errors.linf : 0.0, run.field.errors.linf)};
       for (std::size_t k = 0; k < profile_x.size(); ++k) {
         row.push_back(Table::scientific(run.profiles[k].errors.l2, 2));
         row.push_back(order_cell(r ? runs[r - 1].profiles[k].errors.l2 : 0.0, run.profiles[k].errors.l2));
@@ -369,12 +345,10 @@ class ContractionFlowStudy : public Study {
       h5.attribute(g, "smoothing_length_m", run.smoothing_length);
       h5.write(g, "flux_times", run.flux_times);
       h5.write(g, "mean_flux", run.mean_flux);
-      for (const char* name : {"x", "y", "u", "v", "u_fem", "v_fem", "volume"}) {
-        const std::string n(name);
-        const std::vector<double>& values = n == "x" ? run.x : n == "y" ? run.y : n == "u" ? run.u : n == "v" ? run.v
-                                            : n == "u_fem" ? run.u_fem : n == "v_fem" ? run.v_fem : run.volume;
-        h5.write(g + "/field", name, values);
-      }
+      const FieldComparison& f = run.field;
+      for (const auto& [name, values] : {std::pair{"x", &f.x}, {"y", &f.y}, {"u", &f.u}, {"v", &f.v},
+                                         {"u_fem", &f.u_fem}, {"v_fem", &f.v_fem}, {"volume", &f.volume}})
+        h5.write(g + "/field", name, *values);
       for (std::size_t k = 0; k < run.profiles.size(); ++k) {
         const ProfileComparison& c = run.profiles[k];
         const std::string pg = g + "/profiles/x" + std::to_string(k);
@@ -429,7 +403,7 @@ class ContractionFlowStudy : public Study {
       r["steady_change"] = run.steady_change;
       r["mean_flow_rate_m2_per_s"] = run.mean_flow_rate;
       r["flow_rate_difference"] = relative_difference(run.mean_flow_rate, fem_flow_rate);
-      r["field_errors"] = {{"L2", run.field.l2}, {"Linf", run.field.linf}};
+      r["field_errors"] = {{"L2", run.field.errors.l2}, {"Linf", run.field.errors.linf}};
       for (std::size_t k = 0; k < run.profiles.size(); ++k)
         r["profiles"].push_back(
             {{"x_m", profile_x[k]},
@@ -443,8 +417,8 @@ class ContractionFlowStudy : public Study {
     for (std::size_t r = 1; r < runs.size(); ++r) {
       nlohmann::json o;
       o["throat_particles"] = {runs[r - 1].throat_particles, runs[r].throat_particles};
-      o["field_L2"] = order(runs[r - 1], runs[r], runs[r - 1].field.l2, runs[r].field.l2);
-      o["field_Linf"] = order(runs[r - 1], runs[r], runs[r - 1].field.linf, runs[r].field.linf);
+      o["field_L2"] = order(runs[r - 1], runs[r], runs[r - 1].field.errors.l2, runs[r].field.errors.l2);
+      o["field_Linf"] = order(runs[r - 1], runs[r], runs[r - 1].field.errors.linf, runs[r].field.errors.linf);
       o["flow_rate"] = order(runs[r - 1], runs[r], std::abs(relative_difference(runs[r - 1].mean_flow_rate, fem_flow_rate)),
                              std::abs(relative_difference(runs[r].mean_flow_rate, fem_flow_rate)));
       for (std::size_t k = 0; k < profile_x.size(); ++k)

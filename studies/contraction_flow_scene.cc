@@ -1,5 +1,7 @@
 #include "contraction_flow_scene.h"
 
+#include <array>
+#include <cmath>
 #include <sstream>
 
 #include "channel_parameters.h"
@@ -49,6 +51,47 @@ ContractionFlowScene make_contraction_flow_scene(double spacing, const Parameter
   scene.fill = sph::fill_profiled_channel(scene.channel.profiled_channel(), spacing,
                                           sph::wall_rows_for_support(support, spacing), {rho0, nu * rho0});
   return scene;
+}
+
+reference_fem::ChannelFlowParameters contraction_flow_reference(const coupling::ChannelGeometry& channel,
+                                                                const ParameterSet& p, int degree, int refinements,
+                                                                int corner_refinements) {
+  reference_fem::ChannelFlowParameters f;
+  f.channel = channel;
+  f.density = p.real("density");
+  f.kinematic_viscosity = p.real("kinematic_viscosity");
+  f.body_force = p.real("body_force");
+  f.degree = degree;
+  f.refinements = refinements;
+  f.corner_refinements = corner_refinements;
+  return f;
+}
+
+double throat_centre_velocity(const reference_fem::ChannelFlow& flow, const coupling::ChannelGeometry& channel) {
+  return std::abs(flow.evaluate({{{0.5 * channel.period, channel.centre_y}}})[0].u);
+}
+
+FieldComparison compare_with_fem(const sph::Simulation& simulation, const reference_fem::ChannelFlow& flow,
+                                 double reference_velocity) {
+  FieldComparison c;
+  const sph::Particles& particles = simulation.particles();
+  std::vector<std::array<double, 2>> points;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.kind[i] != sph::Kind::fluid) continue;
+    c.particle.push_back(i);
+    points.push_back({{particles.x[i], particles.y[i]}});
+    c.x.push_back(particles.x[i]);
+    c.y.push_back(particles.y[i]);
+    c.u.push_back(particles.vx[i]);
+    c.v.push_back(particles.vy[i]);
+    c.volume.push_back(particles.m[i] / particles.rho[i]);
+  }
+  for (const reference_fem::PointValue& value : flow.evaluate(points)) {
+    c.u_fem.push_back(value.u);
+    c.v_fem.push_back(value.v);
+  }
+  c.errors = coupling::relative_vector_errors(c.u, c.v, c.u_fem, c.v_fem, c.volume, reference_velocity);
+  return c;
 }
 
 }  // namespace studies

@@ -4,10 +4,15 @@
 // same fluid and force). Its numerics are the SPH core's choices, each a parameter.
 #pragma once
 
+#include <vector>
+
 #include "coupling/channel_geometry.h"
+#include "coupling/error_norms.h"
 #include "parameters.h"
 #include "sph/channel_fill.h"
+#include "reference_fem/channel_flow.h"
 #include "sph/physics.h"
+#include "sph/simulation.h"
 
 namespace studies {
 
@@ -27,5 +32,23 @@ struct ContractionFlowScene {
 // Throws InputError naming the parameter for a spacing that does not divide every width or a
 // period shorter than twice the kernel support.
 ContractionFlowScene make_contraction_flow_scene(double spacing, const ParameterSet& parameters);
+
+// The deal.II reference of the scene's channel, fluid and force: Taylor-Hood Q(degree)/Q(degree-1),
+// steady Navier-Stokes, `refinements` global refinements of the corner-graded coarse mesh.
+reference_fem::ChannelFlowParameters contraction_flow_reference(const coupling::ChannelGeometry& channel,
+                                                                const ParameterSet& parameters, int degree,
+                                                                int refinements, int corner_refinements);
+// The reference velocity of the comparisons: the FE centreline velocity in the middle of the throat.
+double throat_centre_velocity(const reference_fem::ChannelFlow& flow, const coupling::ChannelGeometry& channel);
+
+// Every fluid particle's velocity against the FE velocity at its position (physics.md section 5):
+// L2 = sqrt(sum_i V_i |u_i - u_FE(x_i)|^2 / sum_i V_i) / U_ref and the maximum.
+struct FieldComparison {
+  std::vector<std::size_t> particle;  // the compared particles' indices
+  std::vector<double> x, y, u, v, u_fem, v_fem, volume;
+  coupling::ErrorNorms errors;
+};
+FieldComparison compare_with_fem(const sph::Simulation& simulation, const reference_fem::ChannelFlow& flow,
+                                 double reference_velocity);
 
 }  // namespace studies
