@@ -53,12 +53,7 @@ std::vector<double> ParticleInterpolator::fluid_values(const sph::Particles& p, 
 }
 
 double ParticleInterpolator::kernel_value(double r) const {
-  switch (kernel_) {
-    case sph::KernelType::cubic_spline: return sph::CubicSpline(h_).value(r);
-    case sph::KernelType::quintic_spline: return sph::QuinticSpline(h_).value(r);
-    case sph::KernelType::wendland_c2: return sph::WendlandC2(h_).value(r);
-  }
-  return 0.0;
+  return sph::with_kernel(kernel_, h_, [r](const auto& kernel) { return kernel.value(r); });
 }
 
 InterpolationStencil ParticleInterpolator::stencil(double px, double py, InterpolationMethod method) const {

@@ -123,15 +123,6 @@ void check_profile(const ProfiledChannel& c) {
   if (!message.str().empty()) throw std::invalid_argument(message.str());
 }
 
-template <class F>
-void with_kernel(KernelType type, double h, F&& f) {
-  switch (type) {
-    case KernelType::cubic_spline: f(CubicSpline(h)); break;
-    case KernelType::quintic_spline: f(QuinticSpline(h)); break;
-    case KernelType::wendland_c2: f(WendlandC2(h)); break;
-  }
-}
-
 // Appends particle i of `from` to `to` with every field.
 void copy_particle(const Particles& from, std::size_t i, Particles& to) {
   const std::size_t k = to.add(from.kind[i], from.x[i], from.y[i], from.m[i], from.rho[i], from.mu[i]);

@@ -111,4 +111,16 @@ struct WendlandC2 {
 // Support radius (kappa h) of a kernel type, for scene set-up and input checks.
 double support_factor(KernelType);
 
+// Calls f with the kernel of that type and smoothing length (for set-up and post-processing code
+// that chooses the kernel at run time; the step loop is instantiated per kernel instead).
+template <class F>
+decltype(auto) with_kernel(KernelType type, double h, F&& f) {
+  switch (type) {
+    case KernelType::cubic_spline: return f(CubicSpline(h));
+    case KernelType::quintic_spline: return f(QuinticSpline(h));
+    case KernelType::wendland_c2: break;
+  }
+  return f(WendlandC2(h));
+}
+
 }  // namespace sph

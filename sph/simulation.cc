@@ -62,13 +62,13 @@ inline void viscous_velocity_difference(const Particles& p, std::size_t i, std::
 }
 
 // The Morris viscous pair coefficient c_ij of a_i = sum_j c_ij v_ij (c_ij <= 0): Morris 1997,
-// m_j (mu_i + mu_j) r W'(r) / (rho_i rho_j (r^2 + eta^2)); with a cell Hu & Adams 2006,
+// m_j (mu_i + mu_j) r W'(r) / (rho_i rho_j (r^2 + eta^2)); with several phases Hu & Adams 2006,
 // (V_i^2 + V_j^2) / m_i mu~_ij r W'(r) / (r^2 + eta^2), `volumes` = (V_i^2 + V_j^2) / m_i.
 // m_i c_ij is symmetric in i and j in both forms.
-template <bool cell>
+template <bool multiphase>
 inline double viscous_pair_coefficient(const Particles& p, std::size_t i, std::size_t j, double r, double r2,
                                        double dw, double eta2, bool harmonic, double volumes) {
-  if constexpr (cell) {
+  if constexpr (multiphase) {
     const double mu_ij = harmonic ? 2.0 * p.mu[i] * p.mu[j] / (p.mu[i] + p.mu[j]) : 0.5 * (p.mu[i] + p.mu[j]);
     return volumes * mu_ij * r * dw / (r2 + eta2);
   } else {
@@ -126,6 +126,15 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (!is_wall(particles_.kind[i])) lightest = std::min(lightest, particles_.rho0[i]);
   max_sound_speed_ = physics.sound_speed * std::sqrt(physics.reference_density / lightest);
+  multiphase_ = !membrane_.empty();
+  {
+    std::size_t first = particles_.size();
+    for (std::size_t i = 0; i < particles_.size() && !multiphase_; ++i) {
+      if (is_wall(particles_.kind[i])) continue;
+      if (first == particles_.size()) first = i;
+      multiphase_ = particles_.rho0[i] != particles_.rho0[first] || particles_.mu[i] != particles_.mu[first];
+    }
+  }
   if (has_cell()) {
     ring_particles(particles_, membrane_.size(), ring_);
     membrane_mass_ = particles_.m[ring_[0]];
@@ -157,14 +166,14 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
 }
 
 // The table of supported combinations: every kernel with every viscous term (Morris explicit or
-// implicit, strain rate) and wall model, with and without a cell.
+// implicit, strain rate) and wall model, single- or multiphase.
 void Simulation::choose_step_functions() {
   auto choose_cell = [this](auto kernel_tag, auto viscous_tag, auto wall_tag) {
     using Kernel = decltype(kernel_tag);
     constexpr ViscousTerm viscous = decltype(viscous_tag)::value;
     constexpr WallModel wall = decltype(wall_tag)::value;
     density_passes_function_ = &Simulation::density_passes<Kernel, wall>;
-    if (has_cell()) {
+    if (multiphase_) {
       step_function_ = &Simulation::step<Kernel, viscous, wall, true>;
       rates_function_ = &Simulation::compute_rates<Kernel, viscous, wall, true>;
       force_passes_function_ = &Simulation::force_passes<Kernel, viscous, wall, true>;
@@ -236,7 +245,7 @@ void Simulation::advance_to(double t_end, const std::function<void(const Simulat
 
 // Kick-drift-kick; with implicit viscosity each kick is a theta step of the viscous term with the
 // other accelerations as a source (implicit_viscosity.h), at the positions of its end of the step.
-template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
 void Simulation::step(double dt) {
   constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
   bool moved;  // some particle has moved half the Verlet skin: a new neighbour search is due
@@ -248,14 +257,14 @@ void Simulation::step(double dt) {
   }
   update_neighbours(moved);
   rates_time_ = time_ + dt;
-  compute_rates<Kernel, viscous, wall, cell>(dt);
+  compute_rates<Kernel, viscous, wall, multiphase>(dt);
   implicit ? implicit_kick(0.5 * dt) : kick(0.5 * dt);
 }
 
-template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
 void Simulation::compute_rates(double dt) {
   density_passes<Kernel, wall>(dt);
-  force_passes<Kernel, viscous, wall, cell>();
+  force_passes<Kernel, viscous, wall, multiphase>();
 }
 
 // Density and pressure (density_pass), and the walls' states from them.
@@ -266,11 +275,13 @@ void Simulation::density_passes(double dt) {
 }
 
 // Accelerations: strain rates first for that viscosity form, the pair loop, the membrane laws.
-template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
 void Simulation::force_passes() {
   if constexpr (viscous == ViscousTerm::strain_rate) strain_rate_pass<Kernel, wall>();
-  momentum_pass<Kernel, viscous, wall, cell>();
-  if constexpr (cell) membrane_pass();
+  momentum_pass<Kernel, viscous, wall, multiphase>();
+  if constexpr (multiphase) {
+    if (has_cell()) membrane_pass();
+  }
 }
 
 void Simulation::run_neighbour_search() {
@@ -474,13 +485,13 @@ void Simulation::strain_rate_pass() {
 // Momentum (thesis eq. 3.47; Morris 1997) for every particle but the walls:
 // dv_i/dt = - sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_i W_ij + viscous_i + F(t);
 // with XSPH (thesis eq. 3.52, with v_ij: the thesis' x_ij is a typo) alongside.
-// With a cell, the multiphase form of Hu & Adams 2006 (eq. 8 there), V_i = m_i / rho_i:
+// With several phases, the multiphase form of Hu & Adams 2006 (eq. 8 there), V_i = m_i / rho_i:
 // dv_i/dt = 1/m_i sum_j (V_i^2 + V_j^2) [-p~_ij grad_i W_ij + mu~_ij (x_ij . grad_i W_ij)
 //           / (r^2 + eta^2) v_ij], p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j),
 // mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
 // pressure exerts no force across a density jump. Membrane particles also repel every particle
 // within r0 that is not their ring neighbour (membrane.h).
-template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
 void Simulation::momentum_pass() {
   Particles& p = particles_;
   const Kernel kernel(physics_.smoothing_length);
@@ -506,7 +517,7 @@ void Simulation::momentum_pass() {
     if (is_wall(p.kind[i])) continue;
     const double pi_over_rho2 = p.p[i] / (p.rho[i] * p.rho[i]);
     const double v_i = p.m[i] / p.rho[i], inv_m_i = 1.0 / p.m[i];
-    const bool membrane_i = cell && p.kind[i] == Kind::membrane;
+    const bool membrane_i = multiphase && p.kind[i] == Kind::membrane;
     double ax = 0.0, ay = 0.0, xsph_x = 0.0, xsph_y = 0.0;
     double wall_diagonal = 0.0, wall_source_x = 0.0, wall_source_y = 0.0;  // implicit viscosity
     std::uint64_t my_pairs = 0;
@@ -516,7 +527,7 @@ void Simulation::momentum_pass() {
       const double dw = kernel.derivative(r);
       const double f = dw / r;  // grad_i W_ij = (dx, dy) f
       double volumes = 0.0;     // (V_i^2 + V_j^2) / m_i, the multiphase weight
-      if constexpr (cell) {
+      if constexpr (multiphase) {
         const double v_j = p.m[j] / p.rho[j];
         volumes = (v_i * v_i + v_j * v_j) * inv_m_i;
         const double p_ij = (p.rho[j] * p.p[i] + p.rho[i] * p.p[j]) / (p.rho[i] + p.rho[j]);
@@ -545,7 +556,7 @@ void Simulation::momentum_pass() {
         // Morris 1997: m_j (mu_i + mu_j) x_ij . grad_i W_ij / (rho_i rho_j (r^2 + eta^2)) v_ij
         double vx, vy;
         viscous_velocity_difference<wall>(p, i, j, dx, dy, beta_max, vx, vy);
-        const double coefficient = viscous_pair_coefficient<cell>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
+        const double coefficient = viscous_pair_coefficient<multiphase>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
         ax += coefficient * vx;
         ay += coefficient * vy;
       } else if constexpr (viscous == ViscousTerm::strain_rate) {
@@ -562,7 +573,7 @@ void Simulation::momentum_pass() {
         // adds -m_i c_ij (beta_ij v_i - g_ij) with beta = 1, g = v_j (dummy walls), beta = 1,
         // g = 2 v_w - v~ (Adami: v~ of this step, so the extrapolation lags the solve by a half
         // step), or Morris 1997's beta and g = beta v_w (Morris walls).
-        const double w = -p.m[i] * viscous_pair_coefficient<cell>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
+        const double w = -p.m[i] * viscous_pair_coefficient<multiphase>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
         if (!is_wall(p.kind[j])) {
           op.weight[k] = w;
         } else if constexpr (wall == WallModel::morris) {
@@ -599,7 +610,7 @@ void Simulation::momentum_pass() {
                                      [&](std::uint32_t j, double dx, double dy, double r2) { pair(0, j, dx, dy, r2); });
     }
     // The body force: the same acceleration for every phase, or the same force per unit volume.
-    const double force_scale = cell && per_unit_volume ? rho0 / p.rho0[i] : 1.0;
+    const double force_scale = multiphase && per_unit_volume ? rho0 / p.rho0[i] : 1.0;
     ax += fx * force_scale;
     ay += fy * force_scale;
     p.ax[i] = ax;

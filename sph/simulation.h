@@ -12,11 +12,12 @@
 // theta scheme with the other accelerations as a source (implicit_viscosity.h), and the step is
 // no longer bound by h^2 / nu.
 //
-// The kernel, the viscosity form, the wall model and whether the scene has a cell are template
-// parameters of the step, chosen once in the constructor; the other options are whole passes that
-// run or not. A scene with a cell (a membrane ring between plasma and cytoplasm, physics.md
-// section 3) takes the multiphase momentum equation of Hu & Adams 2006, the membrane repulsion
-// in the pair loop, and the membrane-law forces after it; a scene without pays for none of it.
+// The kernel, the viscosity form, the wall model and whether the scene has several phases are
+// template parameters of the step, chosen once in the constructor; the other options are whole
+// passes that run or not. A scene with several phases (a cell: a membrane ring between plasma and
+// cytoplasm, physics.md section 3; or fluid layers of different density or viscosity) takes the
+// multiphase momentum equation of Hu & Adams 2006; with a cell also the membrane repulsion in the
+// pair loop and the membrane-law forces after it. A single-phase scene pays for none of it.
 #pragma once
 
 #include <cstdint>
@@ -69,6 +70,9 @@ class Simulation {
   const Physics& physics() const { return physics_; }
   const Domain& domain() const { return domain_; }
   bool has_cell() const { return !membrane_.empty(); }
+  // Whether the particles that are not walls have more than one rest density or viscosity (or a
+  // cell): what selects the multiphase momentum equation.
+  bool multiphase() const { return multiphase_; }
   const Membrane& membrane() const { return membrane_; }
   // The membrane as a contour, unwrapped from ring position 0 (empty without a cell).
   Contour membrane_contour() const;
@@ -85,17 +89,17 @@ class Simulation {
   void run_force_passes();
 
  private:
-  template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
+  template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
   void step(double dt);
-  template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell>
+  template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
   void compute_rates(double dt);
 
   template <class Kernel, WallModel wall> void density_passes(double dt);
-  template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell> void force_passes();
+  template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase> void force_passes();
   template <class Kernel> void density_pass(double dt);
   template <class Kernel> void adami_wall_states();
   template <class Kernel, WallModel wall> void strain_rate_pass();
-  template <class Kernel, ViscousTerm viscous, WallModel wall, bool cell> void momentum_pass();
+  template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase> void momentum_pass();
   void membrane_pass();
   void implicit_kick(double tau);
 
@@ -120,6 +124,7 @@ class Simulation {
   std::vector<std::uint32_t> ring_;  // particle index of each ring position
   double membrane_stiffness_ = 0.0, membrane_mass_ = 0.0;
   double max_sound_speed_ = 0.0;  // of the lightest phase
+  bool multiphase_ = false;
   StepFunction step_function_ = nullptr;
   RatesFunction rates_function_ = nullptr;
   void (Simulation::*density_passes_function_)(double) = nullptr;

@@ -12,6 +12,7 @@ add_library(rbc_studies
   startup_scene.cc
   startup_convergence.cc
   startup_reference.cc
+  startup_comparison.cc
   probe_points.cc
   channel_reference.cc
   channel_parameters.cc
@@ -22,6 +23,7 @@ add_library(rbc_studies
   contraction.cc
   contraction_flow_scene.cc
   contraction_flow.cc
+  work_precision.cc
   bench.cc
   study_registry.cc)
 target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_C_INCLUDE_DIRS})

@@ -50,6 +50,12 @@ ContractionFlowScene make_contraction_flow_scene(double spacing, const Parameter
   }
   scene.fill = sph::fill_profiled_channel(scene.channel.profiled_channel(), spacing,
                                           sph::wall_rows_for_support(support, spacing), {rho0, nu * rho0});
+  // Along the tapers the lattice is cut by the walls: masses m_i = rho0 / sigma_i (Hu & Adams
+  // 2006) start every fluid particle at exactly rho0, where the lattice masses rho0 dx^2 would
+  // start it at the kernel's lattice sum (off by up to 1% for Wendland C2 at h = dx) and the
+  // equation of state would turn that into pressures far above the flow's.
+  sph::set_masses_from_number_density(scene.fill.particles, scene.fill.domain, physics.kernel,
+                                      physics.smoothing_length);
   return scene;
 }
 

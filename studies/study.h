@@ -39,12 +39,14 @@ std::unique_ptr<Study> make_fem_convergence_study();
 std::unique_ptr<Study> make_channel_reference_study();
 std::unique_ptr<Study> make_contraction_reference_study();
 std::unique_ptr<Study> make_startup_reference_study();
+std::unique_ptr<Study> make_startup_comparison_study();
 std::unique_ptr<Study> make_parachute_study();
 std::unique_ptr<Study> make_parachute_stiffness_study();
 std::unique_ptr<Study> make_parachute_density_ratio_study();
 std::unique_ptr<Study> make_parachute_viscosity_ratio_study();
 std::unique_ptr<Study> make_contraction_study();
 std::unique_ptr<Study> make_contraction_flow_study();
+std::unique_ptr<Study> make_work_precision_study();
 std::unique_ptr<Study> make_bench_study();
 
 // Every study, in the order `rbc-study list` prints them; the first is the default study.

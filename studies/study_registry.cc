@@ -9,6 +9,7 @@ const std::vector<std::unique_ptr<Study>>& all_studies() {
     list.push_back(make_poiseuille_convergence_study());
     list.push_back(make_couette_convergence_study());
     list.push_back(make_startup_reference_study());
+    list.push_back(make_startup_comparison_study());
     list.push_back(make_fem_convergence_study());
     list.push_back(make_channel_reference_study());
     list.push_back(make_contraction_reference_study());
@@ -18,6 +19,7 @@ const std::vector<std::unique_ptr<Study>>& all_studies() {
     list.push_back(make_parachute_viscosity_ratio_study());
     list.push_back(make_contraction_study());
     list.push_back(make_contraction_flow_study());
+    list.push_back(make_work_precision_study());
     list.push_back(make_bench_study());
     return list;
   }();

@@ -24,7 +24,8 @@ rbc_test(test_studies
   SOURCES studies/test_parameters.cc studies/test_table.cc studies/test_startup_scene.cc
           studies/test_rbc_study.cc studies/test_outputs.cc studies/test_fem_studies.cc
           studies/test_cell_scene.cc studies/test_cell_studies.cc studies/test_bench.cc
-          studies/test_contraction_flow.cc
+          studies/test_contraction_flow.cc studies/test_work_precision.cc
+          studies/test_startup_comparison.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
