@@ -25,6 +25,7 @@ add_library(rbc_studies
   contraction_flow.cc
   work_precision.cc
   bench.cc
+  verify.cc
   study_registry.cc)
 target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(rbc_studies PRIVATE RBC_POSTPROCESS_DIR="${PROJECT_SOURCE_DIR}/postprocess")

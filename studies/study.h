@@ -48,8 +48,9 @@ std::unique_ptr<Study> make_contraction_study();
 std::unique_ptr<Study> make_contraction_flow_study();
 std::unique_ptr<Study> make_work_precision_study();
 std::unique_ptr<Study> make_bench_study();
+std::unique_ptr<Study> make_verify_study();
 
-// Every study, in the order `rbc-study list` prints them; the first is the default study.
+// Every study, in the order `rbc-study list` prints them (verify, the main job, runs the others).
 const std::vector<std::unique_ptr<Study>>& all_studies();
 // Throws InputError listing the known names.
 const Study& find_study(const std::string& name);
