@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to a result:
-#   bash scripts/quickstart.sh run    install, build, run the default verification study
+#   bash scripts/quickstart.sh run    install, build, run the main job: `verify` (every study's quick variant, one report)
 #   bash scripts/quickstart.sh test   install, build, run the whole test suite (what CI runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,7 +13,7 @@ cmake --preset release
 cmake --build --preset release
 
 if [ "$mode" = run ]; then
-  ./build/bin/rbc-study run poiseuille-convergence --output results/poiseuille-convergence
+  ./build/bin/rbc-study run verify --output results/verify
 else
   ctest --preset release -j 2
 fi

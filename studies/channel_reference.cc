@@ -164,6 +164,7 @@ class ChannelReferenceStudy : public Study {
                : "deal.II Taylor-Hood solve of the 15 -> 5 um contraction, with probes and flow rates";
   }
   bool distributed() const override { return true; }
+  std::string plot_script() const override { return "plot_channel_reference.py"; }
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
     declare_channel_parameters(p, kind_);

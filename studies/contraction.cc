@@ -29,6 +29,7 @@ struct Variant {
 class ContractionStudy : public Study {
  public:
   std::string name() const override { return "contraction"; }
+  std::string plot_script() const override { return "plot_cell_runs.py"; }
   std::string summary() const override {
     return "the red blood cell through the 15 -> 5 um contraction (thesis figs. 4-17 to 4-20): shapes, positions, "
            "transit time against the membrane modulus, ratio-0.67 variants, both parameter sets";

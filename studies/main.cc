@@ -121,7 +121,7 @@ int run(const Command& c) {
   context.quick = c.quick;
   studies::check_output_directory_writable(context.output_directory);
   study.run(parameters, context);
-  if (c.plots && context.rank == 0) studies::make_plots(study.name(), context.output_directory);
+  if (c.plots && context.rank == 0) studies::make_plots(study, context.output_directory);
   return 0;
 }
 

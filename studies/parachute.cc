@@ -21,6 +21,7 @@ namespace {
 class ParachuteStudy : public Study {
  public:
   std::string name() const override { return "parachute"; }
+  std::string plot_script() const override { return "plot_cell_runs.py"; }
   std::string summary() const override {
     return "the red blood cell in a 10 um channel to its parachute shape (thesis fig. 4-8), thesis and "
            "physiological parameters: shapes, DI, U_cell/U_mean, drifts, leaks, cost";

@@ -31,6 +31,7 @@ class ParachuteSweepStudy : public Study {
  public:
   explicit ParachuteSweepStudy(SweepDefinition d) : d_(std::move(d)) {}
   std::string name() const override { return d_.name; }
+  std::string plot_script() const override { return "plot_cell_runs.py"; }
   std::string summary() const override { return d_.summary; }
 
   void declare_parameters(ParameterSet& p, bool quick) const override {

@@ -1,5 +1,7 @@
 #include "plots.h"
 
+#include "study.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -16,18 +18,15 @@ std::string quoted(const std::string& s) {
 }
 }  // namespace
 
-std::string plot_script(const std::string& study) {
+std::string plot_script_path(const Study& study) {
   const char* from_environment = std::getenv("RBC_POSTPROCESS_DIR");
   const std::filesystem::path folder = from_environment ? from_environment : RBC_POSTPROCESS_DIR;
-  std::string stem = study;
-  for (char& c : stem)
-    if (c == '-') c = '_';
-  const std::filesystem::path script = folder / ("plot_" + stem + ".py");
+  const std::filesystem::path script = folder / study.plot_script();
   return std::filesystem::exists(script) ? script.string() : std::string();
 }
 
-bool make_plots(const std::string& study, const std::string& output_directory) {
-  const std::string script = plot_script(study);
+bool make_plots(const Study& study, const std::string& output_directory) {
+  const std::string script = plot_script_path(study);
   if (script.empty()) return false;
   const std::string command = std::string(python) + " " + quoted(script) + " " + quoted(output_directory);
   const std::string check = std::string(python) + " -c 'import matplotlib, h5py' > /dev/null 2>&1";

@@ -49,6 +49,7 @@ class StartupConvergenceStudy : public Study {
   explicit StartupConvergenceStudy(StartupFlowKind kind) : kind_(kind) {}
 
   std::string name() const override { return to_string(kind_) + "-convergence"; }
+  std::string plot_script() const override { return "plot_startup_convergence.py"; }
 
   std::string summary() const override {
     return kind_ == StartupFlowKind::poiseuille

@@ -31,6 +31,9 @@ class Study {
   // Whether the study runs distributed over MPI ranks (the finite-element studies); the others
   // refuse to start on more than one rank.
   virtual bool distributed() const { return false; }
+  // The file name of its plot script in postprocess/ (studies/plots.h): plot_NAME.py, dashes as
+  // underscores, unless studies that write the same files share one.
+  virtual std::string plot_script() const;
 };
 
 std::unique_ptr<Study> make_couette_convergence_study();

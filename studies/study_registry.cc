@@ -3,6 +3,13 @@
 
 namespace studies {
 
+std::string Study::plot_script() const {
+  std::string stem = name();
+  for (char& c : stem)
+    if (c == '-') c = '_';
+  return "plot_" + stem + ".py";
+}
+
 const std::vector<std::unique_ptr<Study>>& all_studies() {
   static const std::vector<std::unique_ptr<Study>> studies = [] {
     std::vector<std::unique_ptr<Study>> list;

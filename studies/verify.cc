@@ -36,6 +36,14 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
+std::string seconds(double s) {
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(1);
+  text << s;
+  return text.str();
+}
+
 std::string escape_html(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -172,7 +180,7 @@ class VerifyStudy : public Study {
       const auto start = std::chrono::steady_clock::now();
       try {
         study->run(sp, c);
-        make_plots(o.name, o.folder);
+        make_plots(*study, o.folder);
       } catch (const sph::InstabilityError& e) {
         o.completed = false, o.status = std::string("unstable: ") + e.what();
       } catch (const reference_fem::SolverFailure& e) {
@@ -212,19 +220,19 @@ class VerifyStudy : public Study {
     std::ostringstream md, html;
     md << "# rbc-sph-verification: verify\n\nEvery study's quick variant (coarser, shorter than the full studies: "
           "their numbers are checks, the full studies' are the results). "
-       << outcomes.size() << " studies in " << total << " s.\n\n| study | status | wall time [s] |\n| --- | --- | --- |\n";
+       << outcomes.size() << " studies in " << seconds(total) << " s.\n\n| study | status | wall time [s] |\n| --- | --- | --- |\n";
     html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>rbc-sph-verification: verify</title>\n"
             "<style>body{font-family:sans-serif;max-width:72em;margin:auto;padding:1em}table{border-collapse:"
             "collapse;margin:0.5em 0;font-size:0.85em}td,th{border:1px solid #bbb;padding:0.15em 0.5em;text-align:"
             "right}th{background:#eee}img{max-width:100%}.failed{color:#b00}.ref{color:#333;font-size:0.9em}"
             "</style></head><body>\n<h1>rbc-sph-verification: verify</h1>\n<p>Every study's quick variant (coarser, "
             "shorter than the full studies: their numbers are checks, the full studies' are the results). "
-         << outcomes.size() << " studies in " << total << " s.</p>\n<table><tr><th>study</th><th>status</th>"
+         << outcomes.size() << " studies in " << seconds(total) << " s.</p>\n<table><tr><th>study</th><th>status</th>"
          << "<th>wall time [s]</th></tr>\n";
     for (const StudyOutcome& o : outcomes) {
-      md << "| " << o.name << " | " << o.status << " | " << o.wall_time << " |\n";
+      md << "| " << o.name << " | " << o.status << " | " << seconds(o.wall_time) << " |\n";
       html << "<tr><td>" << escape_html(o.name) << "</td><td" << (o.completed ? "" : " class=\"failed\"") << ">"
-           << escape_html(o.status) << "</td><td>" << o.wall_time << "</td></tr>\n";
+           << escape_html(o.status) << "</td><td>" << seconds(o.wall_time) << "</td></tr>\n";
     }
     html << "</table>\n";
     for (const StudyOutcome& o : outcomes) {
