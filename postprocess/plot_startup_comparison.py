@@ -13,20 +13,9 @@ import os
 import sys
 
 import h5py
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-
-def save(figure, directory, stem):
-    os.makedirs(directory, exist_ok=True)
-    for extension in ("png", "pdf"):
-        path = os.path.join(directory, f"{stem}.{extension}")
-        figure.savefig(path + ".part", format=extension, dpi=150, bbox_inches="tight")
-        os.replace(path + ".part", path)  # no reader sees a half-written plot
-    plt.close(figure)
+from plotting import plt, save
 
 
 def main(results):

@@ -11,24 +11,12 @@ import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotting import plt, save
 
 REFERENCES = {
     "poiseuille": "start-up series at t = {time} s (L2 / U_max)",
     "contraction": "deal.II Q2/Q1 steady flow (L2 / U_throat)",
 }
-
-
-def save(figure, directory, stem):
-    os.makedirs(directory, exist_ok=True)
-    for extension in ("png", "pdf"):
-        path = os.path.join(directory, f"{stem}.{extension}")
-        figure.savefig(path + ".part", format=extension, dpi=150, bbox_inches="tight")
-        os.replace(path + ".part", path)  # no reader sees a half-written plot
-    plt.close(figure)
 
 
 def main(results):

@@ -57,12 +57,6 @@ struct ResolutionRun {
   std::vector<ProfileComparison> profiles;
 };
 
-std::string resolution_tag(long n) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "n%03ld", n);
-  return buffer;
-}
-
 double mean_flux(const sph::Simulation& s) {
   const sph::Particles& p = s.particles();
   double flux = 0.0;

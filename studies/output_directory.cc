@@ -62,4 +62,10 @@ void OutputDirectory::write_text(const std::string& relative, const std::string&
   publish(path);
 }
 
+std::string resolution_tag(long n) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "n%03ld", n);
+  return buffer;
+}
+
 }  // namespace studies

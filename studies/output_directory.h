@@ -32,6 +32,10 @@ class OutputDirectory {
   std::string root_;
 };
 
+// "nNNN" (at least three digits): how a run at resolution n is named in the files and the
+// results.h5 groups of a study (poiseuille/n040, vtk/sph_n010.vtp).
+std::string resolution_tag(long n);
+
 // Throws InputError if `path` cannot be created or written, without leaving anything behind
 // that did not exist before.
 void check_output_directory_writable(const std::string& path);

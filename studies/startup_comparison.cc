@@ -46,12 +46,6 @@ struct CaseRun {
   std::vector<double> series_difference;  // couette, poiseuille: max |u_series - u_SUNDIALS| / U_ref per time
 };
 
-std::string resolution_tag(int n) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "n%03d", n);
-  return buffer;
-}
-
 class StartupComparisonStudy : public Study {
  public:
   std::string name() const override { return "startup-comparison"; }

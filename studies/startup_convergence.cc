@@ -38,12 +38,6 @@ struct RunResult {
   std::vector<ComparisonAtTime> comparisons;
 };
 
-std::string resolution_tag(int n) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "n%03d", n);
-  return buffer;
-}
-
 class StartupConvergenceStudy : public Study {
  public:
   explicit StartupConvergenceStudy(StartupFlowKind kind) : kind_(kind) {}

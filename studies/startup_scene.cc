@@ -22,27 +22,17 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
                  0.0, false);
   p.declare_real("kinematic_viscosity", "1e-6", "m^2/s", "kinematic viscosity nu of the fluid", 0.0, false);
   p.declare_real("density", "1e3", "kg/m^3", "reference density rho0 of the fluid", 0.0, false);
-  p.declare_real("sound_speed", "2.5e-4", "m/s",
-                 "artificial sound speed c (Mach number U_ref / c <= 0.1, physics.md section 1)", 0.0, false);
   if (kind == StartupFlowKind::poiseuille)
     p.declare_real("body_force", "2e-4", "m/s^2", "body force F along x driving the flow from t = 0",
                    0.0, false);
   else
     p.declare_real("wall_velocity", "2.5e-5", "m/s", "velocity v0 of the upper plate from t = 0", 0.0,
                    false);
-  p.declare_choice("kernel", "quintic_spline", "smoothing kernel",
-                   {"cubic_spline", "quintic_spline", "wendland_c2"});
-  p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true,
-                 4.0, true);
-  p.declare_choice("wall_model", "morris", "wall boundary model (physics.md section 1)",
-                   {"dummy", "morris", "adami"});
-  p.declare_choice("density_form", "summation", "continuity / density form",
-                   {"summation", "number_density", "normalised_summation", "continuity"});
-  p.declare_choice("viscosity_form", "morris", "viscous term: Morris 1997 or the thesis' strain-rate form",
-                   {"morris", "strain_rate"});
-  p.declare_choice("equation_of_state", "absolute",
-                   "p = c^2 rho (absolute) or p = c^2 (rho - rho0) + p_b (relative)", {"absolute", "relative"});
-  p.declare_real_unbounded("background_pressure", "0", "Pa", "p_b of the relative equation of state");
+  // Morris 1997's walls and the equation of state without a background pressure (README: what the
+  // verification found).
+  declare_sph_numerics_parameters(p, "2.5e-4", "Mach number U_ref / c <= 0.1 (physics.md section 1)");
+  p.set_default("wall_model", "morris");
+  p.set_default("equation_of_state", "absolute");
   p.declare_real("viscous_regularisation", "1e-4", "",
                  "eta^2 / h^2 in the Morris viscous term's r^2 + eta^2 (Morris 1997: 0.01, which biases the "
                  "viscous term by about 0.7% at any resolution; see README)",
@@ -53,9 +43,6 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
                  1.0, true);
   p.declare_real("xsph_epsilon", "0", "", "XSPH factor eps (0: off)", 0.0, true, 1.0, true);
   p.declare_real("time_step", "0", "s", "forced time step (0: from the stability bounds)", 0.0, true);
-  p.declare_real("time_step_factor", "1", "", "time step as a fraction of the stability bound", 0.0, false,
-                 10.0, true);
-  declare_viscous_integration_parameters(p);
 }
 
 StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, const ParameterSet& p) {
