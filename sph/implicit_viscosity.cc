@@ -129,37 +129,60 @@ bool ImplicitViscosity::solve() {
   double* q[2] = {product_[0].data(), product_[1].data()};
   const double* b[2] = {rhs_[0].data(), rhs_[1].data()};
 
-  // Shared by the team; each reduction's variables are reset by one thread before the loop.
-  double bb0 = 0, bb1 = 0, rr0 = 0, rr1 = 0, rz0 = 0, rz1 = 0, sq0 = 0, sq1 = 0;
+  // Dot products: each block of rows sums its own part (in row order), one thread then sums the
+  // blocks in block order, so the result does not depend on how the blocks are shared out.
+  constexpr std::int32_t block = 256;
+  const std::int32_t blocks = (n + block - 1) / block;
+  constexpr int most_sums = 6;
+  partial_sums_.resize(static_cast<std::size_t>(most_sums) * blocks);
+  double* partial = partial_sums_.data();
+  auto add_blocks = [&](int count, double* sums) {
+    for (int j = 0; j < count; ++j) sums[j] = 0.0;
+    for (std::int32_t k = 0; k < blocks; ++k)
+      for (int j = 0; j < count; ++j) sums[j] += partial[most_sums * k + j];
+  };
+
+  // Shared by the team, written by one thread (omp single) after the blocks' loop.
+  double bb[2] = {0, 0}, rr[2] = {0, 0}, rz[2] = {0, 0}, sq[2] = {0, 0};
   int iterations = 0;
   bool converged = false;
   const double tol2 = tolerance_ * tolerance_;
 #pragma omp parallel
   {
-    // r = b - A x, z = D^-1 r, s = z.
-#pragma omp for schedule(static) reduction(+ : bb0, bb1, rr0, rr1, rz0, rz1)
-    for (std::int32_t u = 0; u < n; ++u) {
-      double ax0 = 0.0, ax1 = 0.0;
-      for (std::int32_t k = row[u]; k < row[u + 1]; ++k) {
-        ax0 += a[k] * x[0][col[k]];
-        ax1 += a[k] * x[1][col[k]];
+    // r = b - A x, z = D^-1 r, s = z; b . b, r . r, r . z.
+#pragma omp for schedule(static)
+    for (std::int32_t k = 0; k < blocks; ++k) {
+      double sums[6] = {0, 0, 0, 0, 0, 0};
+      for (std::int32_t u = k * block; u < std::min(n, (k + 1) * block); ++u) {
+        double ax0 = 0.0, ax1 = 0.0;
+        for (std::int32_t e = row[u]; e < row[u + 1]; ++e) {
+          ax0 += a[e] * x[0][col[e]];
+          ax1 += a[e] * x[1][col[e]];
+        }
+        r[0][u] = b[0][u] - ax0;
+        r[1][u] = b[1][u] - ax1;
+        z[0][u] = d[u] * r[0][u];
+        z[1][u] = d[u] * r[1][u];
+        s[0][u] = z[0][u];
+        s[1][u] = z[1][u];
+        sums[0] += b[0][u] * b[0][u];
+        sums[1] += b[1][u] * b[1][u];
+        sums[2] += r[0][u] * r[0][u];
+        sums[3] += r[1][u] * r[1][u];
+        sums[4] += r[0][u] * z[0][u];
+        sums[5] += r[1][u] * z[1][u];
       }
-      r[0][u] = b[0][u] - ax0;
-      r[1][u] = b[1][u] - ax1;
-      z[0][u] = d[u] * r[0][u];
-      z[1][u] = d[u] * r[1][u];
-      s[0][u] = z[0][u];
-      s[1][u] = z[1][u];
-      bb0 += b[0][u] * b[0][u];
-      bb1 += b[1][u] * b[1][u];
-      rr0 += r[0][u] * r[0][u];
-      rr1 += r[1][u] * r[1][u];
-      rz0 += r[0][u] * z[0][u];
-      rz1 += r[1][u] * z[1][u];
+      for (int j = 0; j < 6; ++j) partial[most_sums * k + j] = sums[j];
+    }
+#pragma omp single
+    {
+      double sums[6];
+      add_blocks(6, sums);
+      bb[0] = sums[0], bb[1] = sums[1], rr[0] = sums[2], rr[1] = sums[3], rz[0] = sums[4], rz[1] = sums[5];
     }
     // A zero right-hand side has the solution 0, whatever the guess.
-    if (bb0 == 0.0 || bb1 == 0.0) {
-      const bool zero0 = bb0 == 0.0, zero1 = bb1 == 0.0;
+    if (bb[0] == 0.0 || bb[1] == 0.0) {
+      const bool zero0 = bb[0] == 0.0, zero1 = bb[1] == 0.0;
 #pragma omp for schedule(static)
       for (std::int32_t u = 0; u < n; ++u) {
         if (zero0) x[0][u] = r[0][u] = 0.0;
@@ -167,56 +190,63 @@ bool ImplicitViscosity::solve() {
       }
 #pragma omp single
       {
-        if (zero0) rr0 = 0.0;
-        if (zero1) rr1 = 0.0;
+        if (zero0) rr[0] = 0.0;
+        if (zero1) rr[1] = 0.0;
       }
     }
     for (;;) {
-      // Every thread sees the same reductions here and takes the same decisions.
-      const bool done0 = rr0 <= tol2 * bb0, done1 = rr1 <= tol2 * bb1;
+      // Every thread sees the same sums here and takes the same decisions.
+      const bool done0 = rr[0] <= tol2 * bb[0], done1 = rr[1] <= tol2 * bb[1];
       if ((done0 && done1) || iterations >= max_iterations_) break;
       // q = A s, and s . q
-#pragma omp single
-      {
-        sq0 = 0.0;
-        sq1 = 0.0;
-      }
-#pragma omp for schedule(static) reduction(+ : sq0, sq1)
-      for (std::int32_t u = 0; u < n; ++u) {
-        double as0 = 0.0, as1 = 0.0;
-        for (std::int32_t k = row[u]; k < row[u + 1]; ++k) {
-          as0 += a[k] * s[0][col[k]];
-          as1 += a[k] * s[1][col[k]];
+#pragma omp for schedule(static)
+      for (std::int32_t k = 0; k < blocks; ++k) {
+        double sums[2] = {0, 0};
+        for (std::int32_t u = k * block; u < std::min(n, (k + 1) * block); ++u) {
+          double as0 = 0.0, as1 = 0.0;
+          for (std::int32_t e = row[u]; e < row[u + 1]; ++e) {
+            as0 += a[e] * s[0][col[e]];
+            as1 += a[e] * s[1][col[e]];
+          }
+          q[0][u] = as0;
+          q[1][u] = as1;
+          sums[0] += s[0][u] * as0;
+          sums[1] += s[1][u] * as1;
         }
-        q[0][u] = as0;
-        q[1][u] = as1;
-        sq0 += s[0][u] * as0;
-        sq1 += s[1][u] * as1;
+        partial[most_sums * k] = sums[0];
+        partial[most_sums * k + 1] = sums[1];
       }
-      const double alpha0 = done0 ? 0.0 : rz0 / sq0, alpha1 = done1 ? 0.0 : rz1 / sq1;
-      const double rz0_old = rz0, rz1_old = rz1;
-#pragma omp barrier
+#pragma omp single
+      add_blocks(2, sq);
+      const double alpha0 = done0 ? 0.0 : rz[0] / sq[0], alpha1 = done1 ? 0.0 : rz[1] / sq[1];
+      const double rz0_old = rz[0], rz1_old = rz[1];
+      // x += alpha s, r -= alpha q, z = D^-1 r; r . r, r . z.
+#pragma omp for schedule(static)
+      for (std::int32_t k = 0; k < blocks; ++k) {
+        double sums[4] = {0, 0, 0, 0};
+        for (std::int32_t u = k * block; u < std::min(n, (k + 1) * block); ++u) {
+          x[0][u] += alpha0 * s[0][u];
+          x[1][u] += alpha1 * s[1][u];
+          r[0][u] -= alpha0 * q[0][u];
+          r[1][u] -= alpha1 * q[1][u];
+          z[0][u] = d[u] * r[0][u];
+          z[1][u] = d[u] * r[1][u];
+          sums[0] += r[0][u] * r[0][u];
+          sums[1] += r[1][u] * r[1][u];
+          sums[2] += r[0][u] * z[0][u];
+          sums[3] += r[1][u] * z[1][u];
+        }
+        for (int j = 0; j < 4; ++j) partial[most_sums * k + j] = sums[j];
+      }
 #pragma omp single
       {
-        rr0 = rr1 = rz0 = rz1 = 0.0;
+        double sums[4];
+        add_blocks(4, sums);
+        rr[0] = sums[0], rr[1] = sums[1], rz[0] = sums[2], rz[1] = sums[3];
         ++iterations;
       }
-      // x += alpha s, r -= alpha q, z = D^-1 r.
-#pragma omp for schedule(static) reduction(+ : rr0, rr1, rz0, rz1)
-      for (std::int32_t u = 0; u < n; ++u) {
-        x[0][u] += alpha0 * s[0][u];
-        x[1][u] += alpha1 * s[1][u];
-        r[0][u] -= alpha0 * q[0][u];
-        r[1][u] -= alpha1 * q[1][u];
-        z[0][u] = d[u] * r[0][u];
-        z[1][u] = d[u] * r[1][u];
-        rr0 += r[0][u] * r[0][u];
-        rr1 += r[1][u] * r[1][u];
-        rz0 += r[0][u] * z[0][u];
-        rz1 += r[1][u] * z[1][u];
-      }
       // s = z + beta s (a finished component keeps its s; its alpha is 0 from now on).
-      const double beta0 = done0 ? 0.0 : rz0 / rz0_old, beta1 = done1 ? 0.0 : rz1 / rz1_old;
+      const double beta0 = done0 ? 0.0 : rz[0] / rz0_old, beta1 = done1 ? 0.0 : rz[1] / rz1_old;
 #pragma omp for schedule(static)
       for (std::int32_t u = 0; u < n; ++u) {
         s[0][u] = z[0][u] + beta0 * s[0][u];
@@ -224,11 +254,11 @@ bool ImplicitViscosity::solve() {
       }
     }
 #pragma omp single
-    converged = rr0 <= tol2 * bb0 && rr1 <= tol2 * bb1;
+    converged = rr[0] <= tol2 * bb[0] && rr[1] <= tol2 * bb[1];
   }
   ++solves_;
   iterations_ += static_cast<std::uint64_t>(iterations);
-  last_error_ = std::max(bb0 > 0.0 ? std::sqrt(rr0 / bb0) : 0.0, bb1 > 0.0 ? std::sqrt(rr1 / bb1) : 0.0);
+  last_error_ = std::max(bb[0] > 0.0 ? std::sqrt(rr[0] / bb[0]) : 0.0, bb[1] > 0.0 ? std::sqrt(rr[1] / bb[1]) : 0.0);
   return converged;
 }
 

@@ -88,6 +88,9 @@ class ImplicitViscosity {
   // Per component: right-hand side, increment (the solution), residual, preconditioned residual,
   // search direction, A times the search direction.
   std::vector<double> rhs_[2], increment_[2], residual_[2], preconditioned_[2], direction_[2], product_[2];
+  // The conjugate gradients' dot products summed per block of rows, then over the blocks in
+  // order: the same sums, bit for bit, whatever the thread count.
+  std::vector<double> partial_sums_;
   static constexpr std::uint64_t damped_start_half_steps = 4;
   std::uint64_t half_steps_ = 0;
   std::uint64_t solves_ = 0, iterations_ = 0;

@@ -98,12 +98,22 @@ std::vector<Flow> parse_flows(const ParameterSet& p) {
   return flows;
 }
 
+// What defines a flow and its reference (the series, the one FE solve): a scheme may not change it.
+const std::vector<std::string> flow_parameters{"density",     "kinematic_viscosity", "body_force",   "channel_width",
+                                               "period",      "wide_width",          "throat_width", "wide_length",
+                                               "taper_length"};
+
 // The flow's scene parameters with the scheme's changes; InputError naming the scheme otherwise.
 ParameterSet scene_parameters(Flow flow, const Scheme& scheme) {
   ParameterSet p;
   if (flow == Flow::poiseuille) declare_startup_scene_parameters(p, StartupFlowKind::poiseuille);
   else declare_contraction_flow_scene_parameters(p);
   for (const auto& [name, value] : scheme.changes) {
+    if (std::find(flow_parameters.begin(), flow_parameters.end(), name) != flow_parameters.end())
+      throw InputError("parameter 'schemes': scheme '" + scheme.name + "' changes '" + name +
+                       "', which defines the flow and its reference, not the scheme; allowed: the numerical "
+                       "parameters (kernel, smoothing_ratio, density_form, viscosity_form, wall_model, sound_speed, "
+                       "time_step_factor, viscous_integration, ...)");
     try {
       p.set(name, value);
     } catch (const InputError& e) {

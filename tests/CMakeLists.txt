@@ -26,6 +26,7 @@ rbc_test(test_studies
           studies/test_cell_scene.cc studies/test_cell_studies.cc studies/test_bench.cc
           studies/test_contraction_flow.cc studies/test_work_precision.cc
           studies/test_startup_comparison.cc studies/test_verify.cc
+          studies/test_determinism.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -3,7 +3,6 @@
 // its errors fall with resolution, and it writes the fields ParaView and h5py read; its bad inputs
 // get exit code 2, a message that names them, nothing written.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -16,6 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "hdf5_read.h"
 #include "rbc_study_command.h"
 
 namespace fs = std::filesystem;
@@ -23,22 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using namespace rbc_study_test;
-
-std::vector<double> read_dataset(const std::string& file_name, const std::string& path) {
-  const hid_t file = H5Fopen(file_name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (file < 0) return {};
-  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  std::vector<double> values;
-  if (set >= 0) {
-    const hid_t space = H5Dget_space(set);
-    values.resize(H5Sget_simple_extent_npoints(space));
-    H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
-    H5Sclose(space);
-    H5Dclose(set);
-  }
-  H5Fclose(file);
-  return values;
-}
 
 TEST(ContractionFlowStudy, QuickVariantMeetsTheFlowRateBoundAndConverges) {
   const std::string output = fresh_folder("contraction_flow");

@@ -95,6 +95,8 @@ INSTANTIATE_TEST_SUITE_P(
                  {"'schemes'", "unknown parameter 'viscosity'"}},
         BadInput{"a repeated scheme", work_precision + "--set schemes=reference,reference", {"'reference' is repeated"}},
         BadInput{"an unknown flow", work_precision + "--set flows=poiseuille,couette", {"'flows'", "'couette'"}},
+        BadInput{"a scheme that changes the flow", work_precision + "--set schemes=reference,body_force=50",
+                 {"'schemes'", "body_force=50", "defines the flow"}},
         BadInput{"a scheme whose support exceeds the period", work_precision + "--set schemes=smoothing_ratio=2",
                  {"'schemes'", "smoothing_ratio=2", "poiseuille", "10 across", "channel_length"}}),
     bad_input_name);
