@@ -141,7 +141,12 @@ class ContractionFlowStudy : public Study {
     const reference_fem::ChannelFlowParameters fem = fem_parameters(p, channel);
     reference_fem::ChannelFlow flow(fem);
     flow.run();
-    if (snapshots) flow.write_vtu(out.file("vtk/fem_contraction.vtu"));
+    if (snapshots) {
+      flow.write_vtu(out.file("vtk/fem_contraction.vtu"));
+      PvdCollection pvd;  // the steady flow, at the time the SPH runs are compared with it
+      pvd.add(end_time, "fem_contraction.vtu");
+      pvd.write(out.file("vtk/fem_contraction.pvd"));
+    }
     const double U_ref = throat_centre_velocity(flow, channel);
     const double fem_flow_rate = flow.mean_flow_rate();
     const std::vector<double> profile_x = p.real_list("profile_x");
@@ -228,8 +233,11 @@ class ContractionFlowStudy : public Study {
           error.values[3 * i] = f.u[k] - f.u_fem[k], error.values[3 * i + 1] = f.v[k] - f.v_fem[k];
           error.values[3 * i + 2] = 0.0;
         }
-        write_particle_snapshot(out.file("vtk/sph_" + resolution_tag(run.throat_particles) + ".vtp"), particles,
-                                simulation.time(), {reference, error});
+        const std::string stem = "sph_" + resolution_tag(run.throat_particles);
+        write_particle_snapshot(out.file("vtk/" + stem + ".vtp"), particles, simulation.time(), {reference, error});
+        PvdCollection pvd;  // what ParaView (and postprocess/paraview_render.py) opens
+        pvd.add(simulation.time(), stem + ".vtp");
+        pvd.write(out.file("vtk/" + stem + ".pvd"));
       }
       runs.push_back(std::move(run));
     }

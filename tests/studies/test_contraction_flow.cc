@@ -54,6 +54,8 @@ TEST(ContractionFlowStudy, QuickVariantMeetsTheFlowRateBoundAndConverges) {
   ASSERT_NE(point_data->GetArray("velocity_error"), nullptr);
   ASSERT_NE(point_data->GetArray("velocity_fem"), nullptr);
   EXPECT_TRUE(fs::exists(output + "/vtk/fem_contraction.vtu"));
+  EXPECT_TRUE(fs::exists(output + "/vtk/fem_contraction.pvd"));  // the collections ParaView opens
+  EXPECT_TRUE(fs::exists(output + "/vtk/sph_n010.pvd"));
   // results.h5: the profiles at their Gauss points and every compared particle.
   const std::string h5 = output + "/results.h5";
   EXPECT_EQ(read_dataset(h5, "sph/n010/profiles/x2/u_sph").size(), 32u);
