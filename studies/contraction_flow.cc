@@ -151,10 +151,22 @@ class ContractionFlowStudy : public Study {
     const double fem_flow_rate = flow.mean_flow_rate();
     const std::vector<double> profile_x = p.real_list("profile_x");
     const std::vector<double> fem_section_rates = flow.flow_rates(profile_x);
-    const auto fem_velocity = [&](double x, double y) {
-      const reference_fem::PointValue value = flow.evaluate({{{x, y}}})[0];
-      return std::array<double, 2>{{value.u, value.v}};
-    };
+    // The FE profiles, the same for every resolution: every section's points in one evaluation.
+    std::vector<coupling::VelocityProfile> fem_profiles;
+    std::vector<std::array<double, 2>> profile_points;
+    for (double x : profile_x) {
+      fem_profiles.push_back(coupling::section_points(channel, x, int(p.integer("profile_points"))));
+      for (double y : fem_profiles.back().y) profile_points.push_back({{x, y}});
+    }
+    {
+      const std::vector<reference_fem::PointValue> values = flow.evaluate(profile_points);
+      std::size_t next = 0;
+      for (coupling::VelocityProfile& profile : fem_profiles)
+        for (std::size_t k = 0; k < profile.y.size(); ++k, ++next) {
+          profile.u[k] = values[next].u;
+          profile.v[k] = values[next].v;
+        }
+    }
 
     // Every SPH run set up first: their time steps size the progress bar.
     std::vector<ContractionFlowScene> scenes;
@@ -213,11 +225,10 @@ class ContractionFlowStudy : public Study {
           particles, simulation.domain(), scene.physics.kernel, scene.physics.smoothing_length);
       const std::vector<double> u_fluid = coupling::ParticleInterpolator::fluid_values(particles, particles.vx);
       const std::vector<double> v_fluid = coupling::ParticleInterpolator::fluid_values(particles, particles.vy);
-      for (double x : profile_x) {
-        const coupling::VelocityProfile points_across = coupling::section_points(channel, x, int(p.integer("profile_points")));
+      for (const coupling::VelocityProfile& fem_profile : fem_profiles) {
         ProfileComparison c;
-        c.sph = coupling::interpolate_profile(points_across, interpolator, u_fluid, v_fluid, method);
-        c.fem = coupling::evaluate_profile(points_across, fem_velocity);
+        c.sph = coupling::interpolate_profile(fem_profile, interpolator, u_fluid, v_fluid, method);
+        c.fem = fem_profile;
         c.errors = coupling::relative_vector_errors(c.sph.u, c.sph.v, c.fem.u, c.fem.v, c.sph.weight, U_ref);
         run.profiles.push_back(std::move(c));
       }

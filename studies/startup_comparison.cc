@@ -158,19 +158,7 @@ class StartupComparisonStudy : public Study {
     Hdf5File h5(out.file("results.h5"));
     for (const CaseRun& run : runs) {
       const std::string group = run.name + "/" + resolution_tag(run.resolution);
-      std::vector<double> t, l2, linf;
-      for (std::size_t k = 0; k < run.comparisons.size(); ++k) {
-        const ComparisonAtTime& c = run.comparisons[k];
-        const std::string g = group + "/t" + std::to_string(k);
-        h5.attribute(g, "time_s", c.time);
-        h5.write(g, "y", c.y);
-        h5.write(g, "u_sph", c.u_sph);
-        h5.write(g, "u_reference", c.u_exact);
-        t.push_back(c.time), l2.push_back(c.errors.l2), linf.push_back(c.errors.linf);
-      }
-      h5.write(group, "times", t);
-      h5.write(group, "L2", l2);
-      h5.write(group, "Linf", linf);
+      write_comparisons(h5, group, run.comparisons, "u_reference");
     }
     h5.close();
 

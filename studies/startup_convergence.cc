@@ -153,21 +153,7 @@ class StartupConvergenceStudy : public Study {
     h5.attribute(group, "particles_across", double(run.resolution));
     h5.attribute(group, "spacing_m", run.spacing);
     h5.attribute(group, "smoothing_length_m", run.smoothing_length);
-    std::vector<double> times, l2, linf;
-    for (std::size_t k = 0; k < run.comparisons.size(); ++k) {
-      const auto& c = run.comparisons[k];
-      const std::string g = group + "/t" + std::to_string(k);
-      h5.attribute(g, "time_s", c.time);
-      h5.write(g, "y", c.y);
-      h5.write(g, "u_sph", c.u_sph);
-      h5.write(g, "u_exact", c.u_exact);
-      times.push_back(c.time);
-      l2.push_back(c.errors.l2);
-      linf.push_back(c.errors.linf);
-    }
-    h5.write(group, "times", times);
-    h5.write(group, "L2", l2);
-    h5.write(group, "Linf", linf);
+    write_comparisons(h5, group, run.comparisons, "u_exact");
   }
 
   nlohmann::json make_summary(const ParameterSet& p, const RunContext& context, const std::vector<RunResult>& runs,

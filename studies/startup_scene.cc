@@ -108,4 +108,23 @@ ComparisonAtTime compare_with_series(const sph::Simulation& simulation, const St
   return c;
 }
 
+void write_comparisons(Hdf5File& h5, const std::string& group, const std::vector<ComparisonAtTime>& comparisons,
+                       const std::string& reference) {
+  std::vector<double> times, l2, linf;
+  for (std::size_t k = 0; k < comparisons.size(); ++k) {
+    const ComparisonAtTime& c = comparisons[k];
+    const std::string g = group + "/t" + std::to_string(k);
+    h5.attribute(g, "time_s", c.time);
+    h5.write(g, "y", c.y);
+    h5.write(g, "u_sph", c.u_sph);
+    h5.write(g, reference, c.u_exact);
+    times.push_back(c.time);
+    l2.push_back(c.errors.l2);
+    linf.push_back(c.errors.linf);
+  }
+  h5.write(group, "times", times);
+  h5.write(group, "L2", l2);
+  h5.write(group, "Linf", linf);
+}
+
 }  // namespace studies

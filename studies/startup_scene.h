@@ -5,9 +5,11 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "coupling/channel_geometry.h"
 #include "coupling/error_norms.h"
+#include "hdf5_file.h"
 #include "parameters.h"
 #include "reference_fem/startup_flow.h"
 #include "sph/channel_fill.h"
@@ -47,5 +49,10 @@ struct ComparisonAtTime {
   std::vector<double> y, u_sph, u_exact;
 };
 ComparisonAtTime compare_with_series(const sph::Simulation& simulation, const StartupScene& scene);
+
+// The comparisons of one run in results.h5: GROUP/tK/{y, u_sph, REFERENCE} with attribute time_s,
+// and GROUP/{times, L2, Linf}; `reference` names the reference's dataset (u_exact, u_reference).
+void write_comparisons(Hdf5File& h5, const std::string& group, const std::vector<ComparisonAtTime>& comparisons,
+                       const std::string& reference);
 
 }  // namespace studies
