@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace sph {
 
@@ -70,6 +71,35 @@ void ImplicitViscosity::build_pattern(const Particles& p, const NeighbourList& l
   }
   pattern_builds_ = list.builds();
   pattern_particles_ = n;
+}
+
+ImplicitViscosity::State ImplicitViscosity::state(const NeighbourList& list) const {
+  State s;
+  s.warm = pattern_builds_ == list.builds() && !particle_.empty();
+  if (s.warm) {
+    s.increment_x = increment_[0];
+    s.increment_y = increment_[1];
+  }
+  s.half_steps = half_steps_;
+  s.solves = solves_;
+  s.iterations = iterations_;
+  return s;
+}
+
+void ImplicitViscosity::restore(const Particles& p, const NeighbourList& list, const State& state) {
+  build_pattern(p, list);
+  if (state.warm) {
+    if (state.increment_x.size() != increment_[0].size() || state.increment_y.size() != increment_[1].size())
+      throw std::invalid_argument("implicit viscosity: the checkpoint's " + std::to_string(state.increment_x.size()) +
+                                  " unknowns do not fit the scene's " + std::to_string(increment_[0].size()));
+    increment_[0] = state.increment_x;
+    increment_[1] = state.increment_y;
+  } else {
+    pattern_builds_ = 0;  // the next kick builds the pattern anew, as the interrupted run's did
+  }
+  half_steps_ = state.half_steps;
+  solves_ = state.solves;
+  iterations_ = state.iterations;
 }
 
 bool ImplicitViscosity::kick(Particles& p, const NeighbourList& list, const ViscousOperator& op, double tau) {

@@ -58,6 +58,18 @@ class ImplicitViscosity {
   // velocities are then unchanged).
   bool kick(Particles& p, const NeighbourList& list, const ViscousOperator& op, double tau);
 
+  // What the next kick depends on besides the particles and the list (checkpoint and restart):
+  // the conjugate gradients' starting guess, valid while the pattern is the list's, and the counts.
+  struct State {
+    bool warm = false;  // the increments are on the present list's pattern
+    std::vector<double> increment_x, increment_y;
+    std::uint64_t half_steps = 0, solves = 0, iterations = 0;
+  };
+  State state(const NeighbourList& list) const;
+  // Builds the pattern on `list` (restored to the lists of the state's run) and takes the state.
+  // Throws std::invalid_argument if the increments do not fit the pattern.
+  void restore(const Particles& p, const NeighbourList& list, const State& state);
+
   std::uint64_t solves() const { return solves_; }          // one per kick (both components)
   std::uint64_t iterations() const { return iterations_; }  // summed over solves
   double last_error() const { return last_error_; }           // largest relative residual of the last solve

@@ -60,6 +60,18 @@ class NeighbourList {
   std::uint32_t entry(std::uint32_t k) const { return neighbours_[k]; }
   std::size_t entries() const { return neighbours_.size(); }
 
+  // The positions of the last build and the number of builds so far: with restore(), what a
+  // checkpoint needs to continue with the very same lists (Simulation::restore).
+  const std::vector<double>& built_x() const { return x_built_; }
+  const std::vector<double>& built_y() const { return y_built_; }
+  // Rebuilds the lists from the positions of a last build (bin and build, the same lists as then)
+  // and sets the build count.
+  void restore(const std::vector<double>& x_built, const std::vector<double>& y_built, std::uint64_t builds) {
+    bin(x_built, y_built);
+    build(x_built, y_built);
+    builds_ = builds;
+  }
+
   double radius_squared() const { return radius2_; }  // what for_each_neighbour counts as within the support
   double skin() const { return skin_; }
   std::uint64_t builds() const { return builds_; }

@@ -165,6 +165,68 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   }
 }
 
+SimulationState Simulation::state() const {
+  SimulationState s;
+  s.particles = particles_;
+  s.time = time_;
+  s.rates_time = rates_time_;
+  s.max_acceleration = max_acceleration_;
+  s.membrane_stiffness = membrane_stiffness_;
+  s.steps = steps_;
+  s.pair_interactions = pair_interactions_;
+  s.neighbour_builds = neighbours_.builds();
+  s.built_x = neighbours_.built_x();
+  s.built_y = neighbours_.built_y();
+  if (implicit_viscosity_) {
+    s.viscous_operator = viscous_operator_;
+    s.implicit_viscosity = implicit_viscosity_->state(neighbours_);
+  }
+  return s;
+}
+
+void Simulation::restore(const SimulationState& s) {
+  const std::size_t n = particles_.size();
+  const Particles& q = s.particles;
+  auto refuse = [](const std::string& why) {
+    throw std::invalid_argument("the saved state is not of this scene: " + why);
+  };
+  if (q.size() != n) refuse(std::to_string(q.size()) + " particles, the scene has " + std::to_string(n));
+  for (const auto* a : {&q.y, &q.vx, &q.vy, &q.ax, &q.ay, &q.rho, &q.drho, &q.p, &q.m, &q.mu, &q.rho0, &q.xsph_vx,
+                        &q.xsph_vy, &q.wall_nx, &q.wall_ny, &q.wall_depth, &q.ghost_vx, &q.ghost_vy, &q.strain_xx,
+                        &q.strain_xy, &q.strain_yy})
+    if (a->size() != n) refuse("its particle arrays have different lengths");
+  if (q.kind.size() != n || q.id.size() != n || q.ring.size() != n || s.built_x.size() != n || s.built_y.size() != n)
+    refuse("its particle arrays have different lengths");
+  // The same particles: every id once, of the kind it has in the scene.
+  std::vector<Kind> kind_of(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (particles_.id[i] < 0 || std::size_t(particles_.id[i]) >= n) refuse("the scene's ids are not 0 .. n-1");
+    kind_of[std::size_t(particles_.id[i])] = particles_.kind[i];
+  }
+  std::vector<char> seen(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t id = q.id[i];
+    if (id < 0 || std::size_t(id) >= n || seen[std::size_t(id)] || kind_of[std::size_t(id)] != q.kind[i])
+      refuse("particle id " + std::to_string(id) + " is not one of the scene's, or not of its kind");
+    seen[std::size_t(id)] = 1;
+  }
+  particles_ = q;
+  time_ = s.time;
+  rates_time_ = s.rates_time;
+  max_acceleration_ = s.max_acceleration;
+  membrane_stiffness_ = s.membrane_stiffness;
+  steps_ = s.steps;
+  pair_interactions_ = s.pair_interactions;
+  neighbours_.restore(s.built_x, s.built_y, s.neighbour_builds);
+  if (has_cell()) ring_particles(particles_, membrane_.size(), ring_);
+  if (implicit_viscosity_) {
+    if (s.viscous_operator.weight.size() != neighbours_.entries() || s.viscous_operator.wall_diagonal.size() != n)
+      refuse("its viscous operator does not fit the neighbour lists");
+    viscous_operator_ = s.viscous_operator;
+    implicit_viscosity_->restore(particles_, neighbours_, s.implicit_viscosity);
+  }
+}
+
 // The table of supported combinations: every kernel with every viscous term (Morris explicit or
 // implicit, strain rate) and wall model, single- or multiphase.
 void Simulation::choose_step_functions() {

@@ -45,6 +45,20 @@ class InstabilityError : public std::runtime_error {
 // (Morris, integrated implicitly after the pair loop).
 enum class ViscousTerm { morris, strain_rate, implicit_morris };
 
+// Everything a run's next steps depend on beyond its scene (issue 7, checkpoint and restart): the
+// particles in their present order, the clock and the counters, the positions the neighbour lists
+// were last built at (the lists are rebuilt from them, the same lists), the viscous operator of the
+// last step and the implicit viscosity's starting guess. A simulation of the same scene restored
+// from it continues bit for bit as the one it was taken from.
+struct SimulationState {
+  Particles particles;
+  double time = 0.0, rates_time = 0.0, max_acceleration = 0.0, membrane_stiffness = 0.0;
+  std::uint64_t steps = 0, pair_interactions = 0, neighbour_builds = 0;
+  std::vector<double> built_x, built_y;
+  ViscousOperator viscous_operator;  // implicit viscosity only
+  ImplicitViscosity::State implicit_viscosity;
+};
+
 class Simulation {
  public:
   // Takes the particles of a scene and, for a scene with a cell, its membrane (the ring positions
@@ -57,6 +71,12 @@ class Simulation {
   // Steps until time() == t_end exactly (the last step is shortened). Calls after_step after every
   // step. Throws InstabilityError when a stability check fails.
   void advance_to(double t_end, const std::function<void(const Simulation&)>& after_step = {});
+
+  // The state to continue from (SimulationState), and continuing from one taken from a
+  // simulation of the same scene: throws std::invalid_argument if its particles are not the scene's
+  // (their number, ids or kinds differ).
+  SimulationState state() const;
+  void restore(const SimulationState& state);
 
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }

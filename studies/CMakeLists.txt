@@ -4,6 +4,7 @@ add_library(rbc_studies
   parameters.cc
   output_directory.cc
   hdf5_file.cc
+  checkpoint.cc
   vtk_snapshot.cc
   table.cc
   progress.cc

@@ -31,4 +31,28 @@ class Hdf5File {
   long long file_ = -1;
 };
 
+// Reading back what Hdf5File wrote (the checkpoints of studies/checkpoint.h). Paths are like
+// "state/x"; a missing file, dataset or attribute, or one of another type, throws
+// std::runtime_error naming it.
+class Hdf5Reader {
+ public:
+  explicit Hdf5Reader(const std::string& path);
+  ~Hdf5Reader();
+  Hdf5Reader(const Hdf5Reader&) = delete;
+  Hdf5Reader& operator=(const Hdf5Reader&) = delete;
+
+  bool exists(const std::string& path) const;  // a group or dataset
+  std::vector<double> reals(const std::string& dataset) const;
+  std::vector<long> integers(const std::string& dataset) const;
+  double real_attribute(const std::string& group, const std::string& name) const;
+  std::string text_attribute(const std::string& group, const std::string& name) const;
+  // The names of the datasets in a group, and of its attributes.
+  std::vector<std::string> datasets(const std::string& group) const;
+  std::vector<std::string> attributes(const std::string& group) const;
+
+ private:
+  std::string path_;
+  long long file_ = -1;
+};
+
 }  // namespace studies

@@ -2,9 +2,10 @@
 //   rbc-study list
 //   rbc-study params STUDY [--quick] [--prm]
 //   rbc-study run STUDY [--set name=value ...] [--prm FILE] [--output DIR] [--threads N] [--quick]
-//                 [--no-plots]
+//                 [--no-plots] [--checkpoint-interval S] [--restart DIR]
 //   rbc-study bench [options of run]     (the same as: rbc-study run bench ...)
-// Exit codes: 0 success; 2 bad input (nothing written); 3 the run became unstable; 1 anything else.
+// Exit codes: 0 success; 2 bad input (nothing written); 3 the run became unstable; 128 + the signal
+// when stopped by SIGINT or SIGTERM (after writing a checkpoint); 1 anything else.
 #include <omp.h>
 
 #include <cstring>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint.h"
 #include "input_error.h"
 #include "output_directory.h"
 #include "plots.h"
@@ -39,13 +41,20 @@ void print_usage(std::ostream& out) {
          "  --threads N         OpenMP threads (default: all cores)\n"
          "  --quick             the study's quick variant (coarser, shorter)\n"
          "  --no-plots          do not run the study's plot script (postprocess/plot_STUDY.py)\n"
-         "exit codes: 0 success, 2 bad input (nothing written), 3 the run became unstable\n";
+         "  --checkpoint-interval S\n"
+         "                      wall-clock seconds between checkpoints of a study that can restart\n"
+         "                      (default 300; 0: only when stopped and at the end of each run)\n"
+         "  --restart DIR       continue the stopped run whose results folder is DIR, from its\n"
+         "                      checkpoints (its study, variant and parameters are read from there)\n"
+         "exit codes: 0 success, 2 bad input (nothing written), 3 the run became unstable,\n"
+         "            130/143 stopped by SIGINT/SIGTERM after writing a checkpoint\n";
 }
 
 struct Command {
-  std::string verb, study, output, prm;
+  std::string verb, study, output, prm, restart;
   std::vector<std::string> assignments;
   int threads = 0;
+  double checkpoint_interval = 300.0;
   bool quick = false, prm_format = false, plots = true;
 };
 
@@ -78,6 +87,15 @@ Command parse(int argc, char** argv) {
     else if (a == "--prm" && c.verb == "params") c.prm_format = true;
     else if (a == "--prm" && c.verb == "run") c.prm = value(a);
     else if (a == "--output" && c.verb == "run") c.output = value(a);
+    else if (a == "--restart" && c.verb == "run") c.restart = value(a);
+    else if (a == "--checkpoint-interval" && c.verb == "run") {
+      const std::string v = value(a);
+      char* end = nullptr;
+      const double s = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(s >= 0.0 && s <= 1e9))
+        throw studies::InputError("option --checkpoint-interval = '" + v + "': allowed: seconds, 0 <= S <= 1e9");
+      c.checkpoint_interval = s;
+    }
     else if (a == "--threads" && c.verb == "run") {
       const std::string v = value(a);
       char* end = nullptr;
@@ -98,15 +116,35 @@ int run(const Command& c) {
     return 0;
   }
   const studies::Study& study = studies::find_study(c.study);
+  // A restart repeats the stopped run's command, kept beside its checkpoints.
+  studies::CheckpointedCommand stopped;
+  bool quick = c.quick;
+  if (!c.restart.empty()) {
+    if (!study.restartable())
+      throw studies::InputError("--restart: study '" + study.name() +
+                                "' keeps no checkpoints; allowed: the studies that can restart (see README, Reliability)");
+    if (!c.output.empty() && c.output != c.restart)
+      throw studies::InputError("--restart '" + c.restart + "' with --output '" + c.output +
+                                "': a restart writes into the stopped run's folder; leave out --output");
+    stopped = studies::read_checkpointed_command(c.restart);
+    if (stopped.study != study.name())
+      throw studies::InputError("--restart '" + c.restart + "': the stopped run is of study '" + stopped.study +
+                                "', not '" + study.name() + "'");
+    if (c.quick && !stopped.quick)
+      throw studies::InputError("--restart '" + c.restart + "' with --quick: the stopped run was the full variant");
+    quick = stopped.quick;
+  }
   studies::ParameterSet parameters;
-  study.declare_parameters(parameters, c.quick);
+  study.declare_parameters(parameters, quick);
   if (c.verb == "params") {
     if (c.prm_format) parameters.print_prm(std::cout);
     else parameters.print_table(std::cout);
     return 0;
   }
+  for (const auto& [name, value] : stopped.parameters) parameters.set(name, value);
   if (!c.prm.empty()) parameters.read_prm(c.prm);
   for (const auto& assignment : c.assignments) parameters.set_assignment(assignment);
+  if (!c.restart.empty()) studies::require_same_parameters(parameters, stopped, c.restart);
   if (c.threads > 0) omp_set_num_threads(c.threads);
   study.validate(parameters);
   if (!study.distributed() && reference_fem::MpiSession::size() > 1)
@@ -116,11 +154,29 @@ int run(const Command& c) {
   studies::RunContext context;
   context.rank = reference_fem::MpiSession::rank();
   context.ranks = reference_fem::MpiSession::size();
-  context.output_directory = c.output.empty() ? "results/" + study.name() : c.output;
+  context.output_directory = !c.restart.empty() ? c.restart : c.output.empty() ? "results/" + study.name() : c.output;
   context.threads = c.threads;
-  context.quick = c.quick;
+  context.quick = quick;
+  context.checkpoints.interval = c.checkpoint_interval;
+  context.checkpoints.restart = !c.restart.empty();
   studies::check_output_directory_writable(context.output_directory);
-  study.run(parameters, context);
+  if (context.rank == 0) studies::remove_partial_files(context.output_directory);
+  if (study.restartable()) {
+    if (c.restart.empty()) {
+      studies::CheckpointedCommand command{study.name(), quick, {}};
+      for (const auto& p : parameters.all()) command.parameters[p.name] = p.value;
+      studies::begin_checkpointed_run(studies::OutputDirectory(context.output_directory), command);
+    }
+    studies::install_stop_handlers();
+  }
+  try {
+    study.run(parameters, context);
+  } catch (const studies::Interrupted& e) {
+    std::cerr << "\nrbc-study: " << e.what() << "\n"
+              << "rbc-study: continue with: rbc-study run " << study.name() << " --restart " << context.output_directory
+              << (c.threads > 0 ? " --threads " + std::to_string(c.threads) : std::string()) << "\n";
+    return 128 + e.signal();
+  }
   if (c.plots && context.rank == 0) studies::make_plots(study, context.output_directory);
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 #include <unistd.h>
 
 #include "input_error.h"
@@ -60,6 +61,16 @@ void OutputDirectory::write_text(const std::string& relative, const std::string&
     if (!out) throw std::runtime_error("cannot write '" + temporary(path) + "'");
   }
   publish(path);
+}
+
+void remove_partial_files(const std::string& path) {
+  std::error_code error;
+  if (!fs::is_directory(path, error)) return;
+  std::vector<fs::path> partial;
+  for (auto it = fs::recursive_directory_iterator(path, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error))
+    if (it->is_regular_file(error) && it->path().extension() == ".part") partial.push_back(it->path());
+  for (const fs::path& file : partial) fs::remove(file, error);
 }
 
 std::string resolution_tag(long n) {

@@ -36,6 +36,10 @@ class OutputDirectory {
 // results.h5 groups of a study (poiseuille/n040, vtk/sph_n010.vtp).
 std::string resolution_tag(long n);
 
+// Removes the temporary files (*.part) a killed run left in the folder and its sub-folders; no
+// reader opens them, and the next run would write them anew.
+void remove_partial_files(const std::string& path);
+
 // Throws InputError if `path` cannot be created or written, without leaving anything behind
 // that did not exist before.
 void check_output_directory_writable(const std::string& path);

@@ -94,6 +94,7 @@ class StartupConvergenceStudy : public Study {
     Progress progress(total_work, name());
 
     std::vector<RunResult> runs;
+    Checkpoints checkpoints(out, context.checkpoints);
     Hdf5File h5(out.file("results.h5"));
     const std::string scene_name = to_string(kind_);
     for (Run& setup : setups) {
@@ -108,17 +109,36 @@ class StartupConvergenceStudy : public Study {
       run.time_step = simulation.next_time_step();
       const std::string tag = scene_name + "_" + resolution_tag(run.resolution);
       const std::string what = scene_name + " " + std::to_string(run.resolution) + " across";
+      // A restart continues the run from its checkpoint, with the comparisons made before it.
+      RunRecord restored_record;
+      const auto restored = checkpoints.restore(tag, simulation, restored_record);
+      if (restored != Checkpoints::Restored::nothing) {
+        run.comparisons = comparisons_from_record(restored_record, scene);
+        run.wall_time = restored_record.number("wall_time");
+        progress.advance(double(simulation.particles().size()) * double(simulation.steps()), what);
+      }
+      auto record = [&](double wall_time) {
+        RunRecord r;
+        add_to_record(r, run.comparisons);
+        r.numbers["wall_time"] = wall_time;
+        return r;
+      };
       PvdCollection pvd;
       if (snapshots) {  // the state at rest, so that ParaView shows the start of the run too
-        write_particle_snapshot(out.file("vtk/" + tag + "_initial.vtp"), simulation.particles(), 0.0);
+        if (restored == Checkpoints::Restored::nothing)
+          write_particle_snapshot(out.file("vtk/" + tag + "_initial.vtp"), simulation.particles(), 0.0);
         pvd.add(0.0, tag + "_initial.vtp");
+        for (std::size_t k = 0; k < run.comparisons.size(); ++k)
+          pvd.add(run.comparisons[k].time, tag + "_t" + std::to_string(k) + ".vtp");
       }
-      for (std::size_t k = 0; k < times.size(); ++k) {
+      for (std::size_t k = run.comparisons.size(); k < times.size(); ++k) {
         const auto start = std::chrono::steady_clock::now();
+        auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
         simulation.advance_to(times[k], [&](const sph::Simulation& s) {
           progress.advance(double(s.particles().size()), what);
+          checkpoints.after_step(tag, s, [&] { return record(run.wall_time + elapsed()); });
         });
-        run.wall_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        run.wall_time += elapsed();
         run.comparisons.push_back(compare_with_series(simulation, scene));
         if (snapshots) {
           const std::string file = "vtk/" + tag + "_t" + std::to_string(k) + ".vtp";
@@ -126,6 +146,7 @@ class StartupConvergenceStudy : public Study {
           pvd.add(simulation.time(), tag + "_t" + std::to_string(k) + ".vtp");
         }
       }
+      if (restored != Checkpoints::Restored::finished) checkpoints.finish(tag, simulation, record(run.wall_time));
       if (snapshots) pvd.write(out.file("vtk/" + tag + ".pvd"));
       run.steps = simulation.steps();
       run.pair_interactions = simulation.pair_interactions();
@@ -145,7 +166,10 @@ class StartupConvergenceStudy : public Study {
     std::cout << convergence_table(runs).text() << "\n" << cost_table(runs).text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/"
               << (snapshots ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
+    checkpoints.remove_all();
   }
+
+  bool restartable() const override { return true; }
 
  private:
   static void write_run_to_hdf5(Hdf5File& h5, const std::string& scene, const RunResult& run) {

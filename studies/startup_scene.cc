@@ -127,4 +127,28 @@ void write_comparisons(Hdf5File& h5, const std::string& group, const std::vector
   h5.write(group, "Linf", linf);
 }
 
+void add_to_record(RunRecord& record, const std::vector<ComparisonAtTime>& comparisons) {
+  record.numbers["comparisons"] = double(comparisons.size());
+  for (std::size_t k = 0; k < comparisons.size(); ++k) {
+    const std::string t = "t" + std::to_string(k) + "_";
+    record.numbers[t + "time"] = comparisons[k].time;
+    record.arrays[t + "y"] = comparisons[k].y;
+    record.arrays[t + "u_sph"] = comparisons[k].u_sph;
+  }
+}
+
+std::vector<ComparisonAtTime> comparisons_from_record(const RunRecord& record, const StartupScene& scene) {
+  std::vector<ComparisonAtTime> comparisons(static_cast<std::size_t>(record.number("comparisons")));
+  for (std::size_t k = 0; k < comparisons.size(); ++k) {
+    const std::string t = "t" + std::to_string(k) + "_";
+    ComparisonAtTime& c = comparisons[k];
+    c.time = record.number(t + "time");
+    c.y = record.array(t + "y");
+    c.u_sph = record.array(t + "u_sph");
+    c.u_exact = scene.exact->velocity(c.y, c.time);
+    c.errors = coupling::relative_errors(c.u_sph, c.u_exact, scene.exact->reference_velocity());
+  }
+  return comparisons;
+}
+
 }  // namespace studies

@@ -9,6 +9,7 @@
 
 #include "coupling/channel_geometry.h"
 #include "coupling/error_norms.h"
+#include "checkpoint.h"
 #include "hdf5_file.h"
 #include "parameters.h"
 #include "reference_fem/startup_flow.h"
@@ -54,5 +55,10 @@ ComparisonAtTime compare_with_series(const sph::Simulation& simulation, const St
 // and GROUP/{times, L2, Linf}; `reference` names the reference's dataset (u_exact, u_reference).
 void write_comparisons(Hdf5File& h5, const std::string& group, const std::vector<ComparisonAtTime>& comparisons,
                        const std::string& reference);
+
+// The comparisons of a run so far in a checkpoint's record (studies/checkpoint.h), and back: the
+// errors and the exact values are computed again from the particles' (y, u), the same bits.
+void add_to_record(RunRecord& record, const std::vector<ComparisonAtTime>& comparisons);
+std::vector<ComparisonAtTime> comparisons_from_record(const RunRecord& record, const StartupScene& scene);
 
 }  // namespace studies

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint.h"
 #include "parameters.h"
 
 namespace studies {
@@ -15,6 +16,7 @@ struct RunContext {
   int threads = 0;  // 0: OpenMP's default
   bool quick = false;
   int rank = 0, ranks = 1;  // MPI: every rank runs the study, rank 0 writes what is not collective
+  CheckpointSettings checkpoints;  // a restartable study's checkpoints (studies/checkpoint.h)
 };
 
 class Study {
@@ -31,6 +33,9 @@ class Study {
   // Whether the study runs distributed over MPI ranks (the finite-element studies); the others
   // refuse to start on more than one rank.
   virtual bool distributed() const { return false; }
+  // Whether the study keeps checkpoints of its runs and continues them with --restart
+  // (studies/checkpoint.h); the others refuse --restart.
+  virtual bool restartable() const { return false; }
   // The file name of its plot script in postprocess/ (studies/plots.h): plot_NAME.py, dashes as
   // underscores, unless studies that write the same files share one.
   virtual std::string plot_script() const;
