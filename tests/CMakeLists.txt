@@ -11,7 +11,7 @@ endfunction()
 rbc_test(test_sph
   SOURCES sph/test_kernels.cc sph/test_cell_list.cc sph/test_neighbour_list.cc sph/test_simulation.cc
           sph/test_contour.cc sph/test_membrane.cc sph/test_channel_fill.cc
-          sph/test_implicit_viscosity.cc
+          sph/test_implicit_viscosity.cc sph/test_simulation_state.cc
   LIBRARIES rbc_sph)
 rbc_test(test_reference_fem
   SOURCES reference_fem/test_startup_flow.cc reference_fem/test_startup_integration.cc
@@ -26,7 +26,7 @@ rbc_test(test_studies
           studies/test_cell_scene.cc studies/test_cell_studies.cc studies/test_bench.cc
           studies/test_contraction_flow.cc studies/test_work_precision.cc
           studies/test_startup_comparison.cc studies/test_verify.cc
-          studies/test_determinism.cc
+          studies/test_determinism.cc studies/test_checkpoint.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
