@@ -12,6 +12,7 @@ packages=(
   libvtk9-dev              # particle snapshots (.vtp/.pvd)
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev       # summary.json
+  clang libclang-rt-14-dev # tests/fuzz: libFuzzer with AddressSanitizer (clang's runtime)
   python3-h5py python3-matplotlib python3-numpy   # postprocess/ plots
 )
 

@@ -260,6 +260,10 @@ void ParameterSet::set_assignment(const std::string& assignment) {
 void ParameterSet::read_prm(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError("parameter file '" + path + "' cannot be read");
+  read_prm(in, path);
+}
+
+void ParameterSet::read_prm(std::istream& in, const std::string& path) {
   std::string line;
   int number_of_line = 0;
   while (std::getline(in, line)) {

@@ -52,8 +52,10 @@ class ParameterSet {
   void set(const std::string& name, const std::string& value);
   // "name=value".
   void set_assignment(const std::string& assignment);
-  // A deal.II-style parameter file: lines "set name = value", '#' comments.
+  // A deal.II-style parameter file: lines "set name = value", '#' comments. The stream form
+  // names `source` in its messages (what the fuzz target feeds, tests/fuzz).
   void read_prm(const std::string& path);
+  void read_prm(std::istream& in, const std::string& source);
 
   double real(const std::string& name) const;
   long integer(const std::string& name) const;

@@ -32,6 +32,11 @@ std::vector<std::array<double, 2>> read_probe_points(const std::string& path,
                                                      const reference_fem::ChannelShape& channel) {
   std::ifstream in(path);
   if (!in) throw InputError("probe_points = '" + path + "': cannot open the file (it must exist and be readable)");
+  return read_probe_points(in, path, channel);
+}
+
+std::vector<std::array<double, 2>> read_probe_points(std::istream& in, const std::string& path,
+                                                     const reference_fem::ChannelShape& channel) {
   std::string line;
   if (!std::getline(in, line) || trim(line) != "x,y")
     throw InputError("probe_points = '" + path + "': the first line must be the header 'x,y', got '" + trim(line) +

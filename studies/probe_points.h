@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ namespace studies {
 // Throws InputError naming the file and, for a bad line, its number and content; for points
 // outside the fluid, every such point (none is skipped silently).
 std::vector<std::array<double, 2>> read_probe_points(const std::string& path,
+                                                     const reference_fem::ChannelShape& channel);
+// The same from a stream, `path` naming it in the messages (what the fuzz target feeds, tests/fuzz).
+std::vector<std::array<double, 2>> read_probe_points(std::istream& in, const std::string& path,
                                                      const reference_fem::ChannelShape& channel);
 
 // probes.csv: header `x,y,u,v,p`, full precision.

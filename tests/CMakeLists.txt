@@ -47,6 +47,37 @@ add_test(NAME test_channel_flow_on_two_ranks
 set_tests_properties(test_channel_flow_on_two_ranks PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
+# The fuzz target of the input readers (tests/fuzz/fuzz_inputs.cc): clang's libFuzzer with
+# AddressSanitizer and UndefinedBehaviorSanitizer, built apart from the GCC build from the few
+# sources it needs (no deal.II, no MPI), and run by ctest for 60 s from the seeds in tests/fuzz/corpus
+# (new inputs go to build/fuzz-corpus, findings to build/fuzz-findings).
+find_program(RBC_CLANGXX NAMES clang++ clang++-14)
+if(RBC_CLANGXX)
+  set(fuzz_sources
+    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.cc
+    ${PROJECT_SOURCE_DIR}/studies/parameters.cc ${PROJECT_SOURCE_DIR}/studies/probe_points.cc
+    ${PROJECT_SOURCE_DIR}/studies/sph_numerics.cc ${PROJECT_SOURCE_DIR}/sph/physics.cc
+    ${PROJECT_SOURCE_DIR}/sph/kernels.cc ${PROJECT_SOURCE_DIR}/reference_fem/channel_shape.cc)
+  file(GLOB fuzz_headers ${PROJECT_SOURCE_DIR}/studies/*.h ${PROJECT_SOURCE_DIR}/sph/*.h
+       ${PROJECT_SOURCE_DIR}/reference_fem/*.h)
+  set(fuzz_binary ${PROJECT_BINARY_DIR}/bin/fuzz-inputs)
+  add_custom_command(OUTPUT ${fuzz_binary}
+    COMMAND ${RBC_CLANGXX} -std=c++17 -O1 -g -Wall -Wextra -fsanitize=fuzzer,address,undefined
+            -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR} ${fuzz_sources} -o ${fuzz_binary}
+    DEPENDS ${fuzz_sources} ${fuzz_headers}
+    COMMENT "Building the fuzz target bin/fuzz-inputs (clang, libFuzzer)")
+  add_custom_target(fuzz-inputs ALL DEPENDS ${fuzz_binary})
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz-corpus ${PROJECT_BINARY_DIR}/fuzz-findings)
+  add_test(NAME fuzz_inputs_for_60_s
+           COMMAND ${fuzz_binary} -max_total_time=60 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+                   -artifact_prefix=${PROJECT_BINARY_DIR}/fuzz-findings/
+                   ${PROJECT_BINARY_DIR}/fuzz-corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+  set_tests_properties(fuzz_inputs_for_60_s PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "clang++ not found: the fuzz target tests/fuzz is not built (scripts/install-dependencies.sh "
+                  "installs clang and libclang-rt-14-dev)")
+endif()
+
 # Micro-benchmarks of the SPH passes (Google Benchmark): build/bin/sph-benchmarks. Not a test:
 # timings come from benchmarks, never from the test suite.
 find_package(benchmark REQUIRED)
