@@ -30,6 +30,87 @@ double estimated_work(const CellScene& scene, double end_time, const std::string
   }
 }
 
+namespace {
+
+// The diagnostics' fields by name: one list for a checkpoint's record and back.
+const std::vector<std::pair<const char*, double CellDiagnostics::*>>& diagnostic_fields() {
+  static const std::vector<std::pair<const char*, double CellDiagnostics::*>> fields = {
+      {"time", &CellDiagnostics::time},
+      {"centroid_x", &CellDiagnostics::centroid_x},
+      {"centroid_y", &CellDiagnostics::centroid_y},
+      {"u_cell", &CellDiagnostics::u_cell},
+      {"v_cell", &CellDiagnostics::v_cell},
+      {"area", &CellDiagnostics::area},
+      {"perimeter", &CellDiagnostics::perimeter},
+      {"area_drift", &CellDiagnostics::area_drift},
+      {"perimeter_drift", &CellDiagnostics::perimeter_drift},
+      {"di_extents", &CellDiagnostics::di_extents},
+      {"di_axes", &CellDiagnostics::di_axes},
+      {"length_x", &CellDiagnostics::length_x},
+      {"length_y", &CellDiagnostics::length_y},
+      {"rear_dimple", &CellDiagnostics::rear_dimple},
+      {"front_dimple", &CellDiagnostics::front_dimple},
+      {"u_mean", &CellDiagnostics::u_mean}};
+  return fields;
+}
+
+void add_diagnostics(RunRecord& record, const std::string& name, const std::vector<CellDiagnostics>& series) {
+  for (const auto& [field, member] : diagnostic_fields()) {
+    std::vector<double>& values = record.arrays[name + "_" + field];
+    for (const CellDiagnostics& d : series) values.push_back(d.*member);
+  }
+  std::vector<double>& leaked = record.arrays[name + "_leaked"];
+  for (const CellDiagnostics& d : series) leaked.push_back(double(d.leaked));
+}
+
+std::vector<CellDiagnostics> diagnostics_from(const RunRecord& record, const std::string& name) {
+  std::vector<CellDiagnostics> series(record.array(name + "_leaked").size());
+  for (const auto& [field, member] : diagnostic_fields()) {
+    const std::vector<double>& values = record.array(name + "_" + field);
+    for (std::size_t k = 0; k < series.size(); ++k) series[k].*member = values.at(k);
+  }
+  const std::vector<double>& leaked = record.array(name + "_leaked");
+  for (std::size_t k = 0; k < series.size(); ++k) series[k].leaked = static_cast<std::size_t>(leaked[k]);
+  return series;
+}
+
+// What a cell run has recorded so far (every diagnostic, the snapshots' contours, the drifts, the
+// last diagnostics), and back.
+RunRecord cell_run_record(const CellRunResult& run, const CellDiagnostics& last, double wall_time) {
+  RunRecord r;
+  add_diagnostics(r, "history", run.history);
+  add_diagnostics(r, "snapshots", run.at_snapshots);
+  add_diagnostics(r, "last", {last});
+  for (std::size_t k = 0; k < run.contours.size(); ++k) {
+    r.arrays["contour" + std::to_string(k) + "_x"] = run.contours[k].x;
+    r.arrays["contour" + std::to_string(k) + "_y"] = run.contours[k].y;
+  }
+  r.numbers["max_area_drift"] = run.max_area_drift;
+  r.numbers["max_perimeter_drift"] = run.max_perimeter_drift;
+  r.numbers["max_leaked"] = double(run.max_leaked);
+  r.numbers["stopped_early"] = run.stopped_early ? 1.0 : 0.0;
+  r.numbers["wall_time"] = wall_time;
+  return r;
+}
+
+void restore_cell_run(const RunRecord& r, CellRunResult& run, CellDiagnostics& last) {
+  run.history = diagnostics_from(r, "history");
+  run.at_snapshots = diagnostics_from(r, "snapshots");
+  last = diagnostics_from(r, "last").at(0);
+  run.contours.resize(run.at_snapshots.size());
+  for (std::size_t k = 0; k < run.contours.size(); ++k) {
+    run.contours[k].x = r.array("contour" + std::to_string(k) + "_x");
+    run.contours[k].y = r.array("contour" + std::to_string(k) + "_y");
+  }
+  run.max_area_drift = r.number("max_area_drift");
+  run.max_perimeter_drift = r.number("max_perimeter_drift");
+  run.max_leaked = static_cast<std::size_t>(r.number("max_leaked"));
+  run.stopped_early = r.number("stopped_early") != 0.0;
+  run.wall_time = r.number("wall_time");
+}
+
+}  // namespace
+
 CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
                              Progress& progress) {
   CellRunResult run;
@@ -74,15 +155,46 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
     run.max_leaked = std::max(run.max_leaked, d.leaked);
   };
 
-  CellDiagnostics last = diagnose_cell(simulation, scene, std::numeric_limits<double>::quiet_NaN());
-  run.history.push_back(last);
-  record(last);
-  if (options.snapshots) write_snapshot("initial");
+  CellDiagnostics last;
+  // A restart continues the run from its checkpoint, with what it had recorded.
+  RunRecord restored_record;
+  const auto restored = options.checkpoints ? options.checkpoints->restore(options.tag, simulation, restored_record)
+                                            : Checkpoints::Restored::nothing;
   const std::string what = options.tag;
+  if (restored == Checkpoints::Restored::nothing) {
+    last = diagnose_cell(simulation, scene, std::numeric_limits<double>::quiet_NaN());
+    run.history.push_back(last);
+    record(last);
+    if (options.snapshots) write_snapshot("initial");
+  } else {
+    restore_cell_run(restored_record, run, last);
+    progress.advance(double(simulation.particles().size()) * double(simulation.steps()), what);
+    if (options.snapshots) {  // the collections of the snapshots written before the stop
+      particles_pvd.add(0.0, options.tag + "_initial.vtp");
+      membrane_pvd.add(0.0, options.tag + "_initial_membrane.vtp");
+      for (std::size_t k = 0; k < run.at_snapshots.size(); ++k) {
+        const std::string stem = options.tag + "_t" + std::to_string(k);
+        particles_pvd.add(run.at_snapshots[k].time, stem + ".vtp");
+        membrane_pvd.add(run.at_snapshots[k].time, stem + "_membrane.vtp");
+      }
+    }
+    snapshot = run.at_snapshots.size();
+  }
+  const double wall_time_before = run.wall_time;
   const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   try {
     for (double stop : stops) {
-      simulation.advance_to(stop, [&](const sph::Simulation& s) { progress.advance(double(s.particles().size()), what); });
+      if (restored == Checkpoints::Restored::finished) break;
+      // Stops before the checkpoint's time were recorded before it (a stop at its time was not:
+      // the checkpoint was written by the step that reached it, before its diagnostics).
+      if (stop < simulation.time()) continue;
+      simulation.advance_to(stop, [&](const sph::Simulation& s) {
+        progress.advance(double(s.particles().size()), what);
+        if (options.checkpoints)
+          options.checkpoints->after_step(options.tag, s,
+                                          [&] { return cell_run_record(run, last, wall_time_before + elapsed()); });
+      });
       last = diagnose_cell(simulation, scene, last.centroid_x);
       record(last);
       const bool is_snapshot = std::any_of(options.snapshot_times.begin(), options.snapshot_times.end(),
@@ -107,7 +219,10 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
                             simulation.time());
     throw;
   }
-  run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (restored != Checkpoints::Restored::finished) {
+    run.wall_time = wall_time_before + elapsed();
+    if (options.checkpoints) options.checkpoints->finish(options.tag, simulation, cell_run_record(run, last, run.wall_time));
+  }
   run.steps = simulation.steps();
   run.pair_interactions = simulation.pair_interactions();
   run.viscous_solves = simulation.viscous_solves();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cell_scene.h"
+#include "checkpoint.h"
 #include "hdf5_file.h"
 #include "output_directory.h"
 #include "progress.h"
@@ -26,6 +27,9 @@ struct CellRunOptions {
   // Ends the run early when it returns true for the diagnostics at a stop (the contraction:
   // once the cell has left the throat).
   std::function<bool(const CellDiagnostics&)> stop_when;
+  // The study's checkpoints (studies/checkpoint.h): the run writes its own and, restarting,
+  // continues from it; none if null.
+  Checkpoints* checkpoints = nullptr;
 };
 
 struct CellRunResult {
@@ -58,7 +62,9 @@ double crossing_time(const std::vector<CellDiagnostics>& history, double x);
 double estimated_work(const CellScene& scene, double end_time, const std::string& where);
 
 // Runs the scene to the end time. Throws sph::InstabilityError after writing the failing state
-// to vtk/TAG_unstable.vtp (the snapshots before it are kept).
+// to vtk/TAG_unstable.vtp (the snapshots before it are kept). With checkpoints, continues from the
+// run's checkpoint when restarting (a finished run is read back, not run again) and throws
+// Interrupted after writing one when asked to stop.
 CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
                              Progress& progress);
 

@@ -91,7 +91,11 @@ class ContractionStudy : public Study {
         }
     Progress progress(work, name());
     std::vector<CellRunResult> runs;
-    for (Planned& planned : plan) runs.push_back(run_cell_scene(std::move(planned.scene), planned.options, out, progress));
+    Checkpoints checkpoints(out, context.checkpoints);
+    for (Planned& planned : plan) {
+      planned.options.checkpoints = &checkpoints;
+      runs.push_back(run_cell_scene(std::move(planned.scene), planned.options, out, progress));
+    }
     progress.finish();
 
     Hdf5File h5(out.file("results.h5"));
@@ -152,7 +156,10 @@ class ContractionStudy : public Study {
     std::cout << table.text() << "\n" << outcome.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/"
               << (p.flag("snapshots") ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
+    checkpoints.remove_all();
   }
+
+  bool restartable() const override { return true; }
 
  private:
   static std::vector<Variant> variants(const ParameterSet& p, const std::string& set) {

@@ -51,8 +51,12 @@ class ParachuteStudy : public Study {
     }
     Progress progress(work, name());
     std::vector<CellRunResult> runs;
-    for (std::size_t k = 0; k < sets.size(); ++k)
-      runs.push_back(run_cell_scene(std::move(scenes[k]), cell_run_options(p, sets[k]), out, progress));
+    Checkpoints checkpoints(out, context.checkpoints);
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      CellRunOptions options = cell_run_options(p, sets[k]);
+      options.checkpoints = &checkpoints;
+      runs.push_back(run_cell_scene(std::move(scenes[k]), options, out, progress));
+    }
     progress.finish();
 
     Hdf5File h5(out.file("results.h5"));
@@ -79,7 +83,10 @@ class ParachuteStudy : public Study {
     std::cout << groups.text() << "\n" << shapes.text() << "\n" << outcome.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/"
               << (p.flag("snapshots") ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
+    checkpoints.remove_all();
   }
+
+  bool restartable() const override { return true; }
 
  private:
   static Table shape_table(const std::vector<CellRunResult>& runs) {

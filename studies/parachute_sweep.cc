@@ -83,8 +83,12 @@ class ParachuteSweepStudy : public Study {
       }
     Progress progress(work, name());
     std::vector<CellRunResult> runs;
-    for (Planned& planned : plan)
-      runs.push_back(run_cell_scene(std::move(planned.scene), cell_run_options(p, planned.tag), out, progress));
+    Checkpoints checkpoints(out, context.checkpoints);
+    for (Planned& planned : plan) {
+      CellRunOptions options = cell_run_options(p, planned.tag);
+      options.checkpoints = &checkpoints;
+      runs.push_back(run_cell_scene(std::move(planned.scene), options, out, progress));
+    }
     progress.finish();
 
     Hdf5File h5(out.file("results.h5"));
@@ -128,7 +132,10 @@ class ParachuteSweepStudy : public Study {
     out.write_table("outcome", outcome, name() + ": drifts, leaks, steady state, shape and cost of each run");
     std::cout << sweep.text() << "\n" << outcome.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/" << "\n";
+    checkpoints.remove_all();
   }
+
+  bool restartable() const override { return true; }
 
  private:
   static std::string number(double v) {

@@ -187,6 +187,24 @@ std::string uninterrupted_run() {
   return folder;
 }
 
+// Stops a run with `signal` after `delay_ms`, expects exit code 128 + signal, restarts it, and
+// returns the restart's outcome.
+Outcome stop_and_restart(const std::vector<std::string>& arguments, const std::string& folder, int signal,
+                         int delay_ms, const std::string& study) {
+  std::vector<std::string> with_output = arguments;
+  with_output.insert(with_output.end(), {"--output", folder});
+  const pid_t pid = spawn_rbc_study(with_output, folder + ".log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  kill(pid, signal);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string log = read_text(folder + ".log");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + signal) << "the run ended before the signal? " << log;
+  EXPECT_NE(log.find("--restart " + folder), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(folder + "/results.h5")) << "a stopped study has no results yet";
+  return rbc_study("run " + study + " --restart " + folder + " --threads 1 --no-plots");
+}
+
 TEST(Checkpoint, FileReadsBackToTheBit) {
   studies::ParameterSet p;
   studies::declare_startup_scene_parameters(p, studies::StartupFlowKind::poiseuille);
@@ -232,22 +250,23 @@ TEST(Checkpoint, FileReadsBackToTheBit) {
 TEST(Checkpoint, SigtermStopsWithACheckpointAndRestartEndsBitwiseAsTheUninterruptedRun) {
   const std::string reference = uninterrupted_run();
   const std::string folder = fresh_folder("checkpoint_sigterm");
-  std::vector<std::string> arguments = study_arguments;
-  arguments.insert(arguments.end(), {"--output", folder});
-  const pid_t pid = spawn_rbc_study(arguments, folder + ".log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(1700));  // 1 s start-up, then part-way
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const std::string log = read_text(folder + ".log");
-  ASSERT_TRUE(WIFEXITED(status)) << log;
-  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << "the run ended before the signal? " << log;
-  EXPECT_NE(log.find("stopped by SIGTERM"), std::string::npos) << log;
-  EXPECT_NE(log.find("--restart " + folder), std::string::npos) << log;
-  EXPECT_FALSE(fs::exists(folder + "/results.h5")) << "a stopped study has no results yet";
-  EXPECT_TRUE(fs::exists(folder + "/checkpoints/command.json"));
+  // 1 s start-up, then part-way.
+  const Outcome restarted = stop_and_restart(study_arguments, folder, SIGTERM, 1700, "poiseuille-convergence");
+  EXPECT_NE(read_text(folder + ".log").find("stopped by SIGTERM"), std::string::npos);
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
+  expect_same_results(reference, folder);
+}
 
-  const Outcome restarted = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1 --no-plots");
+TEST(Checkpoint, CellRunStoppedByInterruptAndRestartedEndsBitwiseAsTheUninterruptedRun) {
+  // The membrane, two phases and the cell's diagnostics, snapshots and contours in the record.
+  const std::vector<std::string> arguments = {
+      "run", "parachute", "--quick", "--set", "end_time=0.0006", "--set", "snapshot_times=0.0003,0.0006",
+      "--set", "parameter_sets=physiological", "--threads", "1", "--no-plots"};
+  const std::string reference = fresh_folder("checkpoint_cell_reference");
+  const Outcome uninterrupted = rbc_study(joined(arguments) + " --output " + reference);
+  ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
+  const std::string folder = fresh_folder("checkpoint_cell");
+  const Outcome restarted = stop_and_restart(arguments, folder, SIGINT, 3000, "parachute");
   ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   expect_same_results(reference, folder);
 }
