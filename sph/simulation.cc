@@ -700,45 +700,50 @@ Contour Simulation::membrane_contour() const {
   return has_cell() ? sph::membrane_contour(particles_, ring_, domain_) : Contour{};
 }
 
-// Run-time checks (architecture.md, exit code 3): every fluid particle finite, slower than the
-// speed limit, within the density deviation limit, and inside the domain.
+// Run-time checks (architecture.md, exit code 3): every fluid particle finite, inside the domain,
+// slower than the speed limit and within the density deviation limit. A failure names the check
+// of the root cause first: a non-finite value before a particle out of the domain, before a
+// speed, before a density (a particle gone wrong disturbs the densities of its neighbours, which
+// may come earlier in the arrays).
 void Simulation::check_stability() const {
   const Particles& p = particles_;
   const double limit2 = physics_.speed_limit * physics_.speed_limit;
   const std::size_t n = p.size();
-  std::size_t first_bad = n;
-#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  std::size_t first_nonfinite = n, first_outside = n, first_fast = n, first_dense = n;
+#pragma omp parallel for schedule(static) reduction(min : first_nonfinite, first_outside, first_fast, first_dense)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_wall(p.kind[i])) continue;
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
-    const bool ok = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(v2) &&
-                    std::isfinite(p.rho[i]) && v2 <= limit2 &&
-                    std::abs(p.rho[i] / p.rho0[i] - 1.0) <= physics_.density_deviation_limit &&
-                    (domain_.periodic_y || (p.y[i] >= domain_.y_min && p.y[i] <= domain_.y_max));
-    if (!ok) first_bad = std::min(first_bad, i);
+    if (!(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(v2) && std::isfinite(p.rho[i])))
+      first_nonfinite = std::min(first_nonfinite, i);
+    else if (!domain_.periodic_y && (p.y[i] < domain_.y_min || p.y[i] > domain_.y_max))
+      first_outside = std::min(first_outside, i);
+    else if (v2 > limit2)
+      first_fast = std::min(first_fast, i);
+    else if (std::abs(p.rho[i] / p.rho0[i] - 1.0) > physics_.density_deviation_limit)
+      first_dense = std::min(first_dense, i);
   }
-  if (first_bad == n) return;
-  const std::size_t i = first_bad;
-  const double speed = std::hypot(p.vx[i], p.vy[i]);
+  if (first_nonfinite == n && first_outside == n && first_fast == n && first_dense == n) return;
+  std::ostringstream check;
+  std::size_t i = n;
+  if (first_nonfinite < n) {
+    i = first_nonfinite;
+    check << "non-finite value (position, velocity or density)";
+  } else if (first_outside < n) {
+    i = first_outside;
+    check << "particle outside the domain (through a wall)";
+  } else if (first_fast < n) {
+    i = first_fast;
+    check << "speed " << std::hypot(p.vx[i], p.vy[i]) << " m/s above the limit " << physics_.speed_limit << " m/s";
+  } else {
+    i = first_dense;
+    check << "density " << p.rho[i] << " kg/m^3 deviates from its phase's rest density " << p.rho0[i]
+          << " by more than " << 100.0 * physics_.density_deviation_limit << "%";
+  }
   std::ostringstream where;
   where << " at t = " << time_ << " s (step " << steps_ << "), particle id " << p.id[i] << " at (x, y) = ("
         << p.x[i] << ", " << p.y[i] << ") m";
-  std::string check;
-  if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(speed) || !std::isfinite(p.rho[i]))
-    check = "non-finite value (position, velocity or density)";
-  else if (speed > physics_.speed_limit) {
-    std::ostringstream s;
-    s << "speed " << speed << " m/s above the limit " << physics_.speed_limit << " m/s";
-    check = s.str();
-  } else if (std::abs(p.rho[i] / p.rho0[i] - 1.0) > physics_.density_deviation_limit) {
-    std::ostringstream s;
-    s << "density " << p.rho[i] << " kg/m^3 deviates from its phase's rest density " << p.rho0[i] << " by more than "
-      << 100.0 * physics_.density_deviation_limit << "%";
-    check = s.str();
-  } else {
-    check = "particle outside the domain (through a wall)";
-  }
-  throw InstabilityError("unstable: " + check + where.str());
+  throw InstabilityError("unstable: " + check.str() + where.str());
 }
 
 }  // namespace sph

@@ -25,6 +25,7 @@ add_library(rbc_studies
   contraction_flow_scene.cc
   contraction_flow.cc
   work_precision.cc
+  stability_map.cc
   bench.cc
   verify.cc
   study_registry.cc)

@@ -134,10 +134,16 @@ class StartupConvergenceStudy : public Study {
       for (std::size_t k = run.comparisons.size(); k < times.size(); ++k) {
         const auto start = std::chrono::steady_clock::now();
         auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-        simulation.advance_to(times[k], [&](const sph::Simulation& s) {
-          progress.advance(double(s.particles().size()), what);
-          checkpoints.after_step(tag, s, [&] { return record(run.wall_time + elapsed()); });
-        });
+        try {
+          simulation.advance_to(times[k], [&](const sph::Simulation& s) {
+            progress.advance(double(s.particles().size()), what);
+            checkpoints.after_step(tag, s, [&] { return record(run.wall_time + elapsed()); });
+          });
+        } catch (const sph::InstabilityError&) {  // the failing state, for a look in ParaView
+          if (snapshots)
+            write_particle_snapshot(out.file("vtk/" + tag + "_unstable.vtp"), simulation.particles(), simulation.time());
+          throw;
+        }
         run.wall_time += elapsed();
         run.comparisons.push_back(compare_with_series(simulation, scene));
         if (snapshots) {
