@@ -169,6 +169,7 @@ SimulationState Simulation::state() const {
   SimulationState s;
   s.particles = particles_;
   s.time = time_;
+  s.time_error = time_error_;
   s.rates_time = rates_time_;
   s.max_acceleration = max_acceleration_;
   s.membrane_stiffness = membrane_stiffness_;
@@ -212,6 +213,7 @@ void Simulation::restore(const SimulationState& s) {
   }
   particles_ = q;
   time_ = s.time;
+  time_error_ = s.time_error;
   rates_time_ = s.rates_time;
   max_acceleration_ = s.max_acceleration;
   membrane_stiffness_ = s.membrane_stiffness;
@@ -291,12 +293,21 @@ double Simulation::next_time_step() const {
 void Simulation::advance_to(double t_end, const std::function<void(const Simulation&)>& after_step) {
   while (time_ < t_end) {
     double dt = next_time_step();
-    // Land exactly on t_end; avoid a sliver of a last step by splitting the remainder in two.
+    // Land exactly on t_end; avoid a sliver of a last step by splitting the remainder in two. A
+    // remainder within a few rounding units of t_end over the step is the last step: the clock
+    // that sums a million steps carries a rounding error of that size.
     const double remaining = t_end - time_;
-    if (remaining <= dt * (1.0 + 1e-12)) dt = remaining;
+    const bool last = remaining <= dt * (1.0 + 1e-12) + 16.0 * std::numeric_limits<double>::epsilon() * t_end;
+    if (last) dt = remaining;
     else if (remaining < 2.0 * dt) dt = 0.5 * remaining;
+    // The clock after the step, summed with Kahan's compensation, so that a million steps leave it
+    // within a rounding unit or two of the sum of their lengths.
+    const double increment = dt - time_error_;
+    const double next = time_ + increment;
+    step_end_time_ = last ? t_end : next;
     (this->*step_function_)(dt);
-    time_ = remaining == dt ? t_end : time_ + dt;
+    time_error_ = last ? 0.0 : (next - time_) - increment;
+    time_ = step_end_time_;
     ++steps_;
     check_stability();
     if (has_cell() && physics_.membrane_check_interval > 0 && steps_ % physics_.membrane_check_interval == 0)
@@ -318,7 +329,7 @@ void Simulation::step(double dt) {
     moved = kick_and_drift(0.5 * dt, dt);
   }
   update_neighbours(moved);
-  rates_time_ = time_ + dt;
+  rates_time_ = step_end_time_;
   compute_rates<Kernel, viscous, wall, multiphase>(dt);
   implicit ? implicit_kick(0.5 * dt) : kick(0.5 * dt);
 }

@@ -52,7 +52,7 @@ enum class ViscousTerm { morris, strain_rate, implicit_morris };
 // from it continues bit for bit as the one it was taken from.
 struct SimulationState {
   Particles particles;
-  double time = 0.0, rates_time = 0.0, max_acceleration = 0.0, membrane_stiffness = 0.0;
+  double time = 0.0, time_error = 0.0, rates_time = 0.0, max_acceleration = 0.0, membrane_stiffness = 0.0;
   std::uint64_t steps = 0, pair_interactions = 0, neighbour_builds = 0;
   std::vector<double> built_x, built_y;
   ViscousOperator viscous_operator;  // implicit viscosity only
@@ -151,6 +151,8 @@ class Simulation {
   void (Simulation::*force_passes_function_)() = nullptr;
 
   double time_ = 0.0;
+  double time_error_ = 0.0;     // Kahan's compensation of the clock (advance_to)
+  double step_end_time_ = 0.0;  // the clock at the end of the step being taken
   double rates_time_ = 0.0;  // the time the accelerations are computed for (body force F(t))
   std::uint64_t steps_ = 0;
   std::uint64_t pair_interactions_ = 0;

@@ -26,6 +26,7 @@ add_library(rbc_studies
   contraction_flow.cc
   work_precision.cc
   stability_map.cc
+  long_run.cc
   bench.cc
   verify.cc
   study_registry.cc)

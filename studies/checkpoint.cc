@@ -71,6 +71,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   h5.write("state/particles", "id", as_long(s.particles.id));
   h5.write("state/particles", "ring", as_long(s.particles.ring));
   h5.attribute("state", "time", s.time);
+  h5.attribute("state", "time_error", s.time_error);
   h5.attribute("state", "rates_time", s.rates_time);
   h5.attribute("state", "max_acceleration", s.max_acceleration);
   h5.attribute("state", "membrane_stiffness", s.membrane_stiffness);
@@ -109,6 +110,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   for (long k : h5.integers("state/particles/id")) s.particles.id.push_back(k);
   for (long k : h5.integers("state/particles/ring")) s.particles.ring.push_back(static_cast<std::int32_t>(k));
   s.time = h5.real_attribute("state", "time");
+  s.time_error = h5.real_attribute("state", "time_error");
   s.rates_time = h5.real_attribute("state", "rates_time");
   s.max_acceleration = h5.real_attribute("state", "max_acceleration");
   s.membrane_stiffness = h5.real_attribute("state", "membrane_stiffness");

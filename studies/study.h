@@ -56,6 +56,7 @@ std::unique_ptr<Study> make_contraction_study();
 std::unique_ptr<Study> make_contraction_flow_study();
 std::unique_ptr<Study> make_work_precision_study();
 std::unique_ptr<Study> make_stability_map_study();
+std::unique_ptr<Study> make_long_run_study();
 std::unique_ptr<Study> make_bench_study();
 std::unique_ptr<Study> make_verify_study();
 

@@ -187,14 +187,29 @@ std::string uninterrupted_run() {
   return folder;
 }
 
-// Stops a run with `signal` after `delay_ms`, expects exit code 128 + signal, restarts it, and
-// returns the restart's outcome.
+// Waits until the run writing into `folder` has written its first checkpoint (it is then past its
+// start-up and stepping, its stop handlers installed), and `delay_ms` more.
+void wait_until_stepping(const std::string& folder, int delay_ms) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  auto has_checkpoint = [&] {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(folder + "/checkpoints", error))
+      if (entry.path().extension() == ".h5") return true;
+    return false;
+  };
+  while (!has_checkpoint() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+}
+
+// Stops a run with `signal` `delay_ms` after its first checkpoint, expects exit code 128 + signal,
+// restarts it, and returns the restart's outcome.
 Outcome stop_and_restart(const std::vector<std::string>& arguments, const std::string& folder, int signal,
                          int delay_ms, const std::string& study) {
   std::vector<std::string> with_output = arguments;
   with_output.insert(with_output.end(), {"--output", folder});
   const pid_t pid = spawn_rbc_study(with_output, folder + ".log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  wait_until_stepping(folder, delay_ms);
   kill(pid, signal);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -250,8 +265,7 @@ TEST(Checkpoint, FileReadsBackToTheBit) {
 TEST(Checkpoint, SigtermStopsWithACheckpointAndRestartEndsBitwiseAsTheUninterruptedRun) {
   const std::string reference = uninterrupted_run();
   const std::string folder = fresh_folder("checkpoint_sigterm");
-  // 1 s start-up, then part-way.
-  const Outcome restarted = stop_and_restart(study_arguments, folder, SIGTERM, 1700, "poiseuille-convergence");
+  const Outcome restarted = stop_and_restart(study_arguments, folder, SIGTERM, 500, "poiseuille-convergence");
   EXPECT_NE(read_text(folder + ".log").find("stopped by SIGTERM"), std::string::npos);
   ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   expect_same_results(reference, folder);
@@ -261,12 +275,12 @@ TEST(Checkpoint, CellRunStoppedByInterruptAndRestartedEndsBitwiseAsTheUninterrup
   // The membrane, two phases and the cell's diagnostics, snapshots and contours in the record.
   const std::vector<std::string> arguments = {
       "run", "parachute", "--quick", "--set", "end_time=0.0006", "--set", "snapshot_times=0.0003,0.0006",
-      "--set", "parameter_sets=physiological", "--threads", "1", "--no-plots"};
+      "--set", "parameter_sets=physiological", "--threads", "1", "--no-plots", "--checkpoint-interval", "0.05"};
   const std::string reference = fresh_folder("checkpoint_cell_reference");
   const Outcome uninterrupted = rbc_study(joined(arguments) + " --output " + reference);
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
   const std::string folder = fresh_folder("checkpoint_cell");
-  const Outcome restarted = stop_and_restart(arguments, folder, SIGINT, 3000, "parachute");
+  const Outcome restarted = stop_and_restart(arguments, folder, SIGINT, 1500, "parachute");
   ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   expect_same_results(reference, folder);
 }
@@ -326,7 +340,7 @@ TEST(Checkpoint, BadRestartsAreRefused) {
   std::vector<std::string> arguments = study_arguments;
   arguments.insert(arguments.end(), {"--output", folder});
   const pid_t pid = spawn_rbc_study(arguments, folder + ".log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  wait_until_stepping(folder, 200);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
