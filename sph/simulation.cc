@@ -230,8 +230,21 @@ void Simulation::restore(const SimulationState& s) {
 }
 
 // The table of supported combinations: every kernel with every viscous term (Morris explicit or
-// implicit, strain rate) and wall model, single- or multiphase.
+// implicit, strain rate) and wall model, single- or multiphase. A build with RBC_SPH_POLICIES_ONLY
+// (sph/CMakeLists.txt: rbc_sph_poiseuille_policies) holds the Poiseuille scene's policies alone,
+// the quintic kernel, explicit Morris viscosity, Morris walls and one phase: what "skip what a
+// scene doesn't need" is measured against (issue 6, item 4; tests/benchmarks/policy_cost.cc).
 void Simulation::choose_step_functions() {
+#ifdef RBC_SPH_POLICIES_ONLY
+  if (physics_.kernel != KernelType::quintic_spline || physics_.viscosity != ViscosityForm::morris ||
+      implicit_viscosity_ || physics_.wall_model != WallModel::morris || multiphase_)
+    throw std::invalid_argument("this build of the SPH core holds only the quintic kernel, explicit Morris "
+                                "viscosity, Morris walls and one phase (RBC_SPH_POLICIES_ONLY)");
+  density_passes_function_ = &Simulation::density_passes<QuinticSpline, WallModel::morris>;
+  step_function_ = &Simulation::step<QuinticSpline, ViscousTerm::morris, WallModel::morris, false>;
+  rates_function_ = &Simulation::compute_rates<QuinticSpline, ViscousTerm::morris, WallModel::morris, false>;
+  force_passes_function_ = &Simulation::force_passes<QuinticSpline, ViscousTerm::morris, WallModel::morris, false>;
+#else
   auto choose_cell = [this](auto kernel_tag, auto viscous_tag, auto wall_tag) {
     using Kernel = decltype(kernel_tag);
     constexpr ViscousTerm viscous = decltype(viscous_tag)::value;
@@ -274,6 +287,7 @@ void Simulation::choose_step_functions() {
     case KernelType::quintic_spline: choose_viscosity(QuinticSpline(h)); break;
     case KernelType::wendland_c2: choose_viscosity(WendlandC2(h)); break;
   }
+#endif
 }
 
 TimeStepBounds Simulation::time_step_bounds_now() const {

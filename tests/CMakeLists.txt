@@ -84,3 +84,12 @@ endif()
 find_package(benchmark REQUIRED)
 add_executable(sph-benchmarks benchmarks/bench_sph.cc)
 target_link_libraries(sph-benchmarks PRIVATE rbc_studies benchmark::benchmark)
+# The general core against one with only the Poiseuille scene's policies (issue 6, item 4):
+# one source, two links; tests/benchmarks/compare_policy_builds.sh compares them.
+add_executable(sph-policy-cost-general benchmarks/policy_cost.cc)
+target_link_libraries(sph-policy-cost-general PRIVATE rbc_sph)
+add_executable(sph-policy-cost-only benchmarks/policy_cost.cc)
+target_link_libraries(sph-policy-cost-only PRIVATE rbc_sph_poiseuille_policies)
+# Both builds step the scene (a run, not a timing: the comparison is the script's).
+add_test(NAME policy_cost_builds_step_the_scene
+         COMMAND sh -c "$<TARGET_FILE:sph-policy-cost-general> 16 0.05 && $<TARGET_FILE:sph-policy-cost-only> 16 0.05")

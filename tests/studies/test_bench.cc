@@ -67,3 +67,53 @@ INSTANTIATE_TEST_SUITE_P(
     bad_input_name);
 
 }  // namespace
+
+#include "../benchmarks/poiseuille_square_scene.h"
+#include "studies/startup_scene.h"
+
+namespace {
+
+// The scene of the policy-cost benchmark (tests/benchmarks/policy_cost.cc, built without the
+// studies) is the studies' square Poiseuille scene: the same particles and the same physics.
+TEST(PolicyCostBenchmark, SceneIsTheStudiesSquarePoiseuilleScene) {
+  studies::ParameterSet p;
+  studies::declare_startup_scene_parameters(p, studies::StartupFlowKind::poiseuille);
+  const studies::StartupScene studies_scene =
+      studies::make_square_startup_scene(studies::StartupFlowKind::poiseuille, 40 * 40, p);
+  const sph_benchmark::Scene bench = sph_benchmark::poiseuille_square_scene(40);
+  const sph::Particles &a = studies_scene.fill.particles, &b = bench.fill.particles;
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.m, b.m);
+  EXPECT_EQ(a.mu, b.mu);
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.wall_depth, b.wall_depth);
+  const sph::Domain &da = studies_scene.fill.domain, &db = bench.fill.domain;
+  EXPECT_EQ(da.period_x, db.period_x);
+  EXPECT_EQ(da.y_min, db.y_min);
+  EXPECT_EQ(da.y_max, db.y_max);
+  const sph::Physics &s = studies_scene.physics, &q = bench.physics;
+  EXPECT_EQ(s.kernel, q.kernel);
+  EXPECT_EQ(s.smoothing_length, q.smoothing_length);
+  EXPECT_EQ(s.density, q.density);
+  EXPECT_EQ(s.viscosity, q.viscosity);
+  EXPECT_EQ(s.wall_model, q.wall_model);
+  EXPECT_EQ(s.equation_of_state, q.equation_of_state);
+  EXPECT_EQ(s.sound_speed, q.sound_speed);
+  EXPECT_EQ(s.reference_density, q.reference_density);
+  EXPECT_EQ(s.background_pressure, q.background_pressure);
+  EXPECT_EQ(s.body_force.x, q.body_force.x);
+  EXPECT_EQ(s.body_force.amplitude, q.body_force.amplitude);
+  EXPECT_DOUBLE_EQ(s.speed_limit, q.speed_limit);
+  EXPECT_EQ(s.viscous_regularisation, q.viscous_regularisation);
+  EXPECT_EQ(s.morris_beta_max, q.morris_beta_max);
+  EXPECT_EQ(s.xsph_epsilon, q.xsph_epsilon);
+  EXPECT_EQ(s.viscous_integration, q.viscous_integration);
+  EXPECT_EQ(s.time_step_factor, q.time_step_factor);
+  EXPECT_EQ(s.forced_time_step, q.forced_time_step);
+  EXPECT_EQ(s.neighbour_skin, q.neighbour_skin);
+  EXPECT_EQ(s.reorder_interval, q.reorder_interval);
+}
+
+}  // namespace
