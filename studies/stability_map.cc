@@ -5,12 +5,15 @@
 // defaults:
 //   poiseuille  Mach number U_ref / c, Reynolds number U_ref l / nu (the body force changed at
 //               fixed nu, c following U_ref at the base Mach number), resolution;
-//   parachute   Mach number U_channel / c, spring constant k = E_s / l0 (N/m^2).
+//   parachute   Mach number U_channel / c, spring constant k = E_s / l0 (N/m^2), Reynolds number
+//               rho U_channel W / mu (the body force changed; c the scene's, set by the membrane's
+//               stresses, or U / parachute_mach if larger), resolution (the particle spacing).
 // Each point runs for the physical time of `steps` steps at the bound (so every time-step factor
 // covers the same time) and is stable, or not and by which run-time check. The map is a table per
 // sweep, results.h5, summary.json with the largest stable factor of every swept value, and a plot.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <cmath>
@@ -104,8 +107,8 @@ class StabilityMapStudy : public Study {
  public:
   std::string name() const override { return "stability-map"; }
   std::string summary() const override {
-    return "where the solver breaks: time-step factor against Mach, Reynolds, resolution (Poiseuille) and Mach, "
-           "spring constant (parachute); stable or the check that stopped it";
+    return "where the solver breaks: time-step factor against Mach, Reynolds, resolution (Poiseuille, parachute) "
+           "and spring constant (parachute); stable or the check that stopped it";
   }
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
@@ -117,7 +120,8 @@ class StabilityMapStudy : public Study {
     p.declare_real_list("mach_numbers", quick ? "0.01,0.3" : "0.01,0.03,0.1,0.3", "",
                         "Mach numbers U / c of the Mach sweeps (< 1)", 0.0, false);
     p.declare_real_list("reynolds_numbers", quick ? "0.01,100" : "0.01,0.1,1,10,100", "",
-                        "Reynolds numbers U_ref l / nu of the Poiseuille sweep", 0.0, false);
+                        "Reynolds numbers of the Reynolds sweeps (Poiseuille: U_ref l / nu; parachute: rho U W / mu)",
+                        0.0, false);
     p.declare_integer_list("resolutions", quick ? "10,20" : "10,20,40",
                            "particles across the plates, the Poiseuille resolution sweep", 4, 100000);
     p.declare_real_list("spring_constants", quick ? "0.1,1e5" : "0.1,10,1e3,1e5", "N/m^2",
@@ -127,6 +131,13 @@ class StabilityMapStudy : public Study {
                       "particles across of the Poiseuille Mach and Reynolds sweeps", 4, 100000);
     p.declare_real("poiseuille_mach", "0.1", "", "Mach number of the Poiseuille Reynolds and resolution sweeps",
                    0.0, false, 1.0, false);
+    p.declare_real("parachute_mach", "0.1", "",
+                   "largest Mach number of the parachute Reynolds sweep: c is the scene's (set by the membrane's "
+                   "stresses) or U / parachute_mach, the larger",
+                   0.0, false, 1.0, false);
+    p.declare_real_list("parachute_spacings", quick ? "1e-6" : "0.5e-6,1e-6", "m",
+                        "particle spacings of the parachute resolution sweep (each must divide the 10 um width)", 0.0,
+                        false);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -178,19 +189,37 @@ class StabilityMapStudy : public Study {
     return {std::move(scene.fill.particles), scene.physics, scene.fill.domain, {}, mach, u * l / nu};
   }
 
-  static Scene parachute(double mach, double spring_constant) {
+  // The quick parachute (thesis set) with, where given (> 0), its Mach number, spring constant,
+  // Reynolds number (at Mach `mach`) or spacing changed.
+  struct ParachuteChange {
+    double mach = 0.0, spring_constant = 0.0, reynolds = 0.0, spacing = 0.0;
+  };
+  static Scene parachute(const ParachuteChange& change) {
     ParameterSet s;
     declare_cell_scene_parameters(s, CellSceneKind::parachute, true);
+    if (change.spacing > 0.0) s.set("spacing", number(change.spacing));
     CellScene base = make_cell_scene(CellSceneKind::parachute, "thesis", s);
-    if (spring_constant > 0.0) {  // E_s = k l0, l0 the rest edge length
+    if (change.spring_constant > 0.0) {  // E_s = k l0, l0 the rest edge length
       const double l0 = base.membrane_modulus / base.spring_constant;
-      s.set("thesis.membrane_modulus", number(spring_constant * l0));
+      s.set("thesis.membrane_modulus", number(change.spring_constant * l0));
     }
-    if (mach > 0.0) s.set("sound_speed", number(base.channel_velocity / mach));
+    double u = base.channel_velocity;
+    if (change.reynolds > 0.0) {  // U and Re follow the body force
+      const double scale = change.reynolds / base.groups.reynolds_number;
+      s.set("thesis.body_force", number(s.real("thesis.body_force") * scale));
+      u *= scale;
+    }
+    if (change.reynolds > 0.0 && change.mach > 0.0) {
+      // The scene's sound speed is set by the membrane's stresses (rho c^2 well above E_s / R), not
+      // by the flow: it stays, unless the flow at this Re needs a faster one for its Mach number.
+      s.set("sound_speed", number(std::max(base.physics.sound_speed, u / change.mach)));
+    } else if (change.mach > 0.0) {
+      s.set("sound_speed", number(u / change.mach));
+    }
     CellScene scene = make_cell_scene(CellSceneKind::parachute, "thesis", s);
-    const double u = scene.channel_velocity, c = scene.physics.sound_speed;
-    return {std::move(scene.fill.particles), scene.physics, scene.fill.domain, std::move(scene.membrane), u / c,
-            scene.groups.reynolds_number};
+    const double c = scene.physics.sound_speed;
+    return {std::move(scene.fill.particles), scene.physics, scene.fill.domain, std::move(scene.membrane),
+            scene.channel_velocity / c, scene.groups.reynolds_number};
   }
 
   static std::vector<Planned> plan(const ParameterSet& p) {
@@ -223,9 +252,13 @@ class StabilityMapStudy : public Study {
           add(flow, "resolution", "particles across", double(n), [&] { return poiseuille(int(n), mach, 0.0); });
       } else {
         for (double m : p.real_list("mach_numbers"))
-          add(flow, "mach", "", m, [&] { return parachute(m, 0.0); });
+          add(flow, "mach", "", m, [&] { return parachute({m, 0.0, 0.0, 0.0}); });
         for (double k : p.real_list("spring_constants"))
-          add(flow, "spring_constant", "N/m^2", k, [&] { return parachute(0.0, k); });
+          add(flow, "spring_constant", "N/m^2", k, [&] { return parachute({0.0, k, 0.0, 0.0}); });
+        for (double re : p.real_list("reynolds_numbers"))
+          add(flow, "reynolds", "", re, [&] { return parachute({p.real("parachute_mach"), 0.0, re, 0.0}); });
+        for (double dx : p.real_list("parachute_spacings"))
+          add(flow, "spacing", "m", dx, [&] { return parachute({0.0, 0.0, 0.0, dx}); });
       }
     }
     return planned;

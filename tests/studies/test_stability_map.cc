@@ -53,7 +53,8 @@ TEST(StabilityMapStudy, QuickVariantMapsEverySweepAndStatesItsBoundaries) {
     }
   }
   EXPECT_EQ(sweeps, (std::set<std::string>{"poiseuille/mach", "poiseuille/reynolds", "poiseuille/resolution",
-                                            "parachute/mach", "parachute/spring_constant"}));
+                                            "parachute/mach", "parachute/spring_constant", "parachute/reynolds",
+                                            "parachute/spacing"}));
   EXPECT_GT(stable, 0u);
   EXPECT_GT(unstable, 0u) << "4x the explicit viscous bound must break the Poiseuille start-up";
   // Poiseuille's step is bound by viscosity: 1x is stable at every Mach number, 4x at none.
