@@ -99,6 +99,12 @@ BoxMomentum box_momentum(const sph::Particles& p) {
   return b;
 }
 
+// The box's run: its momentum drift at each sample.
+struct BoxRun {
+  std::vector<double> steps, momentum_drift;
+  double wall_time = 0.0, particles = 0.0;
+};
+
 class LongRunStudy : public Study {
  public:
   std::string name() const override { return "long-run"; }
@@ -171,23 +177,22 @@ class LongRunStudy : public Study {
     sph::Simulation box = periodic_box();
     const double box_dt = box.next_time_step();
     const BoxMomentum box_start = box_momentum(box.particles());
-    std::vector<double> box_steps = {0.0}, box_drift = {0.0};
+    BoxRun box_run{{0.0}, {0.0}, 0.0, double(box.particles().size())};
     const auto box_begin = std::chrono::steady_clock::now();
     for (long k = 1; k <= samples; ++k) {
       box.advance_to(double(steps * k / samples) * box_dt);
       const BoxMomentum m = box_momentum(box.particles());
-      box_steps.push_back(double(box.steps()));
-      box_drift.push_back(std::hypot(m.x - box_start.x, m.y - box_start.y) / box_start.scale);
+      box_run.steps.push_back(double(box.steps()));
+      box_run.momentum_drift.push_back(std::hypot(m.x - box_start.x, m.y - box_start.y) / box_start.scale);
     }
-    const double box_wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - box_begin).count();
-    write_results(out, p, context, series, wall_time, particles, steady_momentum, dt);
-    write_box_results(out, box_steps, box_drift, box_wall_time, double(box.particles().size()));
+    box_run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - box_begin).count();
+    write_results(out, p, context, series, wall_time, particles, steady_momentum, dt, box_run);
   }
 
  private:
   void write_results(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
                      const std::vector<Sample>& series, double wall_time, double particles, double steady_momentum,
-                     double dt) const {
+                     double dt, const BoxRun& box) const {
     const Sample &first = series.front(), &last = series.back();
     // The second half of the run is steady: the momentum's drift over it.
     const Sample& middle = series[series.size() / 2];
@@ -219,6 +224,12 @@ class LongRunStudy : public Study {
     h5.write("poiseuille", "resident_kB", column([](const Sample& s) { return s.resident_kb; }));
     h5.attribute("poiseuille", "steady_momentum", steady_momentum);
     h5.close();
+    Hdf5File box_h5(out.file("box.h5"));
+    box_h5.write("box", "steps", box.steps);
+    box_h5.write("box", "momentum_drift", box.momentum_drift);
+    box_h5.close();
+    double box_drift = 0.0;
+    for (double d : box.momentum_drift) box_drift = std::max(box_drift, d);
 
     nlohmann::json j;
     j["study"] = name();
@@ -249,6 +260,12 @@ class LongRunStudy : public Study {
         {"momentum_against_steady_series", "P_x(end) / sum m u_steady(y) - 1"},
         {"cross_momentum_over_momentum", "max over samples |P_y| / |P_x(end)|"},
         {"resident_growth_kB", "resident memory at the end minus after the first sample"}};
+    j["box"] = {{"particles", box.particles},
+                {"steps", box.steps.back()},
+                {"wall_time_s", box.wall_time},
+                {"momentum_drift", box_drift},
+                {"definition", "max over samples |P(t) - P(0)| / sum m |v|(0): a doubly periodic box, no walls, "
+                               "no force"}};
     out.write_text("summary.json", j.dump(2) + "\n");
 
     Table table({"quantity", "value"});
@@ -265,33 +282,9 @@ class LongRunStudy : public Study {
     table.add_row({"resident memory after first sample [kB]", Table::fixed(after_first.resident_kb, 0)});
     table.add_row({"resident memory growth [kB]", Table::fixed(growth_kb, 0)});
     out.write_table("long_run", table, "long-run: conserved quantities and memory over the run");
-    std::cout << table.text() << "\n";
-  }
-
-  // Adds the box's momentum drift to results.h5 (box/{steps, momentum_drift}), summary.json and
-  // the table (written again with both).
-  void write_box_results(const OutputDirectory& out, const std::vector<double>& steps,
-                         const std::vector<double>& drift, double wall_time, double particles) const {
-    double largest = 0.0;
-    for (double d : drift) largest = std::max(largest, d);
-    {
-      Hdf5File h5(out.file("box.h5"));
-      h5.write("box", "steps", steps);
-      h5.write("box", "momentum_drift", drift);
-      h5.close();
-    }
-    std::ifstream in(out.file("summary.json"));
-    nlohmann::json j = nlohmann::json::parse(in);
-    j["box"] = {{"particles", particles},
-                {"steps", steps.back()},
-                {"wall_time_s", wall_time},
-                {"momentum_drift", largest},
-                {"definition", "max over samples |P(t) - P(0)| / sum m |v|(0): a doubly periodic box, no walls, "
-                               "no force"}};
-    out.write_text("summary.json", j.dump(2) + "\n");
-    std::cout << "periodic box (" << long(particles) << " particles, " << long(steps.back())
-              << " steps, " << Table::fixed(wall_time, 1) << " s): max |P - P(0)| / sum m|v| = "
-              << Table::scientific(largest, 2) << "\n"
+    std::cout << table.text() << "\nperiodic box (" << long(box.particles) << " particles, " << long(box.steps.back())
+              << " steps, " << Table::fixed(box.wall_time, 1) << " s): max |P - P(0)| / sum m|v| = "
+              << Table::scientific(box_drift, 2) << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, box.h5, tables/\n";
   }
 };

@@ -176,6 +176,7 @@ class StabilityMapStudy : public Study {
     std::string flow, axis, unit;
     double value = 0.0, factor = 0.0, work = 0.0;
     Scene scene;
+    sph::TimeStepBounds bounds{};  // at the start: what the factor multiplies
   };
 
   static Scene poiseuille(int across, double mach, double reynolds) {
@@ -228,16 +229,19 @@ class StabilityMapStudy : public Study {
     const long steps = p.integer("steps");
     auto add = [&](const std::string& flow, const std::string& axis, const std::string& unit, double value,
                    const std::function<Scene()>& make) {
+      // One scene per value, set up as its runs will be (what the solver refuses is refused here),
+      // and its bounds at the start; each factor runs a copy.
+      Scene scene;
+      sph::TimeStepBounds bounds{};
+      try {
+        scene = make();
+        bounds = sph::Simulation(scene.particles, scene.physics, scene.domain, scene.membrane).time_step_bounds_now();
+      } catch (const std::invalid_argument& e) {
+        throw InputError(std::string(e.what()) + " (" + flow + ", " + axis + " = " + number(value) + ")");
+      }
       for (double factor : factors) {
-        Scene scene;
-        try {
-          scene = make();
-          const sph::Simulation probe(scene.particles, scene.physics, scene.domain, scene.membrane);
-        } catch (const std::invalid_argument& e) {
-          throw InputError(std::string(e.what()) + " (" + flow + ", " + axis + " = " + number(value) + ")");
-        }
         const double work = double(scene.particles.size()) * double(steps) / factor;
-        planned.push_back({flow, axis, unit, value, factor, work, std::move(scene)});
+        planned.push_back({flow, axis, unit, value, factor, work, scene, bounds});
       }
     };
     for (const std::string& flow : p.text_list("flows")) {
@@ -270,12 +274,9 @@ class StabilityMapStudy : public Study {
     point.factor = s.factor;
     point.mach = s.scene.mach;
     point.reynolds = s.scene.reynolds;
+    point.bound = binding_bound(s.bounds);
+    point.end_time = double(steps) * s.bounds.smallest();
     sph::Physics physics = s.scene.physics;
-    physics.time_step_factor = 1.0;
-    const sph::Simulation at_start(s.scene.particles, physics, s.scene.domain, s.scene.membrane);
-    const double bound = at_start.next_time_step();
-    point.bound = binding_bound(at_start.time_step_bounds_now());
-    point.end_time = double(steps) * bound;
     physics.time_step_factor = s.factor;
     sph::Simulation simulation(std::move(s.scene.particles), physics, s.scene.domain, std::move(s.scene.membrane));
     point.particles = simulation.particles().size();
