@@ -16,13 +16,15 @@ std::string to_string(StartupFlowKind kind) {
 
 void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
   p.declare_real("channel_width", "1e-3", "m", "gap l between the plates", 0.0, false);
-  p.declare_real("channel_length", "0.6e-3", "m",
+  const bool couette = kind == StartupFlowKind::couette;
+  // Couette's period holds two quintic supports at h = 1.5 dx and 10 across (below).
+  p.declare_real("channel_length", couette ? "0.9e-3" : "0.6e-3", "m",
                  "periodic length along x (the thesis' 0.5e-3 is too short for the quintic support at 10 "
                  "particles across: the period must be >= 2 x 3h)",
                  0.0, false);
   p.declare_real("kinematic_viscosity", "1e-6", "m^2/s", "kinematic viscosity nu of the fluid", 0.0, false);
   p.declare_real("density", "1e3", "kg/m^3", "reference density rho0 of the fluid", 0.0, false);
-  if (kind == StartupFlowKind::poiseuille)
+  if (!couette)
     p.declare_real("body_force", "2e-4", "m/s^2", "body force F along x driving the flow from t = 0",
                    0.0, false);
   else
@@ -33,6 +35,15 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
   declare_sph_numerics_parameters(p, "2.5e-4", "Mach number U_ref / c <= 0.1 (physics.md section 1)");
   p.set_default("wall_model", "morris");
   p.set_default("equation_of_state", "absolute");
+  if (couette) {
+    // Sliding plates: the summation density of the wall layer changes as the wall lattice slides
+    // past the fluid's (a first-order error), the background pressure c^2 rho0 acts through the
+    // lattice error of the pressure gradient, and at h = dx the lattice error of the viscous sum is
+    // a resolution-independent 0.6% of the decay rate (README: Couette).
+    p.set_default("density_form", "continuity");
+    p.set_default("equation_of_state", "relative");
+    p.set_default("smoothing_ratio", "1.5");
+  }
   p.declare_real("viscous_regularisation", "1e-4", "",
                  "eta^2 / h^2 in the Morris viscous term's r^2 + eta^2 (Morris 1997: 0.01, which biases the "
                  "viscous term by about 0.7% at any resolution; see README)",

@@ -1,5 +1,5 @@
-// The scenes as the studies build them: the thesis' particle count, and a coarse Poiseuille run
-// whose error against the series stays under a bound and falls at second order.
+// The scenes as the studies build them: the thesis' particle count, a coarse Poiseuille run whose
+// error against the series stays under a bound and falls at second order, and Couette at t = 1 s.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -23,6 +23,7 @@ TEST(StartupScene, HasTheThesisParticleCountOnTheThesisDomain) {
   // Thesis section 4.1: 20 x 40 fluid particles and 60 wall particles on each side, 920 in all.
   auto p = scene_parameters(studies::StartupFlowKind::couette);
   p.set("channel_length", "0.5e-3");
+  p.set("smoothing_ratio", "1");  // the thesis' h = dx: three wall rows (the study's default is 1.5 dx)
   const auto scene = studies::make_startup_scene(studies::StartupFlowKind::couette, 40, p);
   EXPECT_EQ(scene.fill.particles.count(sph::Kind::fluid), 800u);
   EXPECT_EQ(scene.fill.particles.count(sph::Kind::wall), 120u);
@@ -79,6 +80,25 @@ TEST(StartupScene, CrankNicolsonViscosityReachesTheExplicitErrorInAQuarterOfTheS
     else  // first order in time: the same bound as the explicit run, not its error
       EXPECT_LT(implicit_run.l2, 3.0e-3) << implicit_run.l2;
   }
+}
+
+// L2 error of a Couette run at `across` particles at t = 1 s (the viscous time l^2 / nu), when
+// the slowest transient mode is down to 3.3e-5 of v0 and whatever the scheme leaves shows.
+double couette_error_at_one_second(int across, const std::vector<std::pair<std::string, std::string>>& changes = {}) {
+  auto p = scene_parameters(studies::StartupFlowKind::couette);
+  for (const auto& [name, value] : changes) p.set(name, value);
+  auto scene = studies::make_startup_scene(studies::StartupFlowKind::couette, across, p);
+  sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
+  simulation.advance_to(1.0);
+  return studies::compare_with_series(simulation, scene).errors.l2;
+}
+
+TEST(StartupScene, CouetteAtTheViscousTimeConvergesAtSecondOrder) {
+  // Measured (README, couette-convergence): 3.26e-6 at 10 and 7.89e-7 at 20 across, order 2.05.
+  const double coarse = couette_error_at_one_second(10), fine = couette_error_at_one_second(20);
+  EXPECT_LT(coarse, 4e-6);
+  EXPECT_LT(fine, 1e-6);
+  EXPECT_GT(coupling::observed_order(coarse, fine, 10, 20), 1.8);
 }
 
 TEST(StartupScene, RefusesImplicitViscosityWithTheStrainRateFormNamingBoth) {
