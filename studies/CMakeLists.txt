@@ -5,6 +5,7 @@ add_library(rbc_studies
   output_directory.cc
   hdf5_file.cc
   checkpoint.cc
+  rank_sweep.cc
   vtk_snapshot.cc
   table.cc
   progress.cc

@@ -1,4 +1,5 @@
 #include "cell_run.h"
+#include "rank_sweep.h"
 
 #include <algorithm>
 #include <chrono>
@@ -111,15 +112,53 @@ void restore_cell_run(const RunRecord& r, CellRunResult& run, CellDiagnostics& l
 
 }  // namespace
 
-CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
-                             Progress& progress) {
+namespace {
+
+CellRunResult describe_cell_run(const CellScene& scene, const std::string& tag) {
   CellRunResult run;
-  run.tag = options.tag;
+  run.tag = tag;
   run.set = scene.set;
   run.groups = scene.groups;
   run.membrane_modulus = scene.membrane_modulus;
   run.spring_constant = scene.spring_constant;
   run.channel_velocity = scene.channel_velocity;
+  return run;
+}
+
+RunRecord finished_cell_run_record(const CellRunResult& run) {
+  RunRecord r = cell_run_record(run, run.history.back(), run.wall_time);
+  r.numbers["particles"] = double(run.particles);
+  r.numbers["membrane_particles"] = double(run.membrane_particles);
+  r.numbers["first_time_step"] = run.first_time_step;
+  r.numbers["steps"] = double(run.steps);
+  r.numbers["pair_interactions"] = double(run.pair_interactions);
+  r.numbers["viscous_solves"] = double(run.viscous_solves);
+  r.numbers["viscous_iterations"] = double(run.viscous_iterations);
+  r.numbers["steady_change"] = run.steady_change;
+  r.numbers["parachute"] = run.parachute ? 1.0 : 0.0;
+  return r;
+}
+
+CellRunResult cell_run_from_record(const RunRecord& r, CellRunResult run) {
+  CellDiagnostics last;
+  restore_cell_run(r, run, last);
+  run.particles = static_cast<std::size_t>(r.number("particles"));
+  run.membrane_particles = static_cast<std::size_t>(r.number("membrane_particles"));
+  run.first_time_step = r.number("first_time_step");
+  run.steps = static_cast<std::uint64_t>(r.number("steps"));
+  run.pair_interactions = static_cast<std::uint64_t>(r.number("pair_interactions"));
+  run.viscous_solves = static_cast<std::uint64_t>(r.number("viscous_solves"));
+  run.viscous_iterations = static_cast<std::uint64_t>(r.number("viscous_iterations"));
+  run.steady_change = r.number("steady_change");
+  run.parachute = r.number("parachute") != 0.0;
+  return run;
+}
+
+}  // namespace
+
+CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
+                             Progress& progress) {
+  CellRunResult run = describe_cell_run(scene, options.tag);
   sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
   run.particles = simulation.particles().size();
   run.membrane_particles = simulation.membrane().size();
@@ -236,6 +275,30 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
   run.steady_change = std::abs(last.u_cell - earlier->u_cell) / std::abs(last.u_cell);
   run.parachute = is_parachute(last);
   return run;
+}
+
+std::vector<CellRunResult> run_cell_scenes(std::vector<PlannedCellRun> plan, Checkpoints& checkpoints,
+                                           const OutputDirectory& out, const RunContext& context,
+                                           const std::string& study) {
+  std::vector<double> work;
+  std::vector<CellRunResult> described;  // what rank 0 puts each run's record onto
+  for (const PlannedCellRun& planned : plan) {
+    work.push_back(planned.work);
+    described.push_back(describe_cell_run(planned.scene, planned.options.tag));
+  }
+  const RankSweep ranks(work, context);
+  Progress progress(ranks.my_work(), progress_label(study, context), context.rank == 0);
+  const std::vector<nlohmann::json> records = ranks.run([&](std::size_t k) {
+    CellRunOptions options = plan[k].options;
+    options.checkpoints = &checkpoints;
+    return to_json(finished_cell_run_record(run_cell_scene(std::move(plan[k].scene), options, out, progress)));
+  });
+  progress.finish();
+  std::vector<CellRunResult> runs;
+  if (context.rank != 0) return runs;
+  for (std::size_t k = 0; k < plan.size(); ++k)
+    runs.push_back(cell_run_from_record(record_from_json(records[k]), described[k]));
+  return runs;
 }
 
 void write_cell_run(Hdf5File& h5, const CellRunResult& run) {

@@ -15,6 +15,7 @@
 #include "hdf5_file.h"
 #include "output_directory.h"
 #include "progress.h"
+#include "study.h"
 
 namespace studies {
 
@@ -67,6 +68,19 @@ double estimated_work(const CellScene& scene, double end_time, const std::string
 // Interrupted after writing one when asked to stop.
 CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
                              Progress& progress);
+
+// A study's cell runs, independent of each other: run by run_cell_scenes, spread over the MPI
+// ranks of `context` (studies/rank_sweep.h; the costs are the runs' estimated_work), each rank
+// running its share with the study's checkpoints and a progress bar labelled `study` (rank 0's
+// shown). Returns every run's result, in plan order, on rank 0; nothing on the other ranks.
+struct PlannedCellRun {
+  CellScene scene;
+  CellRunOptions options;
+  double work = 0.0;
+};
+std::vector<CellRunResult> run_cell_scenes(std::vector<PlannedCellRun> plan, Checkpoints& checkpoints,
+                                           const OutputDirectory& out, const RunContext& context,
+                                           const std::string& study);
 
 void write_cell_run(Hdf5File& h5, const CellRunResult& run);
 // One row per run: the parameters and dimensionless groups; the drifts, leaks, steady state,

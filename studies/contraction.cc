@@ -75,28 +75,23 @@ class ContractionStudy : public Study {
     struct Planned {
       std::string set, variant;
       double modulus;
-      CellRunOptions options;
-      CellScene scene;
     };
     std::vector<Planned> plan;
-    double work = 0.0;
+    std::vector<PlannedCellRun> cell_runs;
     for (const std::string& set : chosen_parameter_sets(p))
       for (const Variant& v : variants(p, set))
         for (double modulus : p.real_list(set + ".moduli")) {
           CellScene scene = make_cell_scene(CellSceneKind::contraction, set, with(p, set, v, modulus));
-          work += estimated_work(scene, p.real("end_time"), tag(set, v, modulus));
+          const double work = estimated_work(scene, p.real("end_time"), tag(set, v, modulus));
           CellRunOptions options = cell_run_options(p, tag(set, v, modulus));
           options.stop_when = [exit](const CellDiagnostics& d) { return d.centroid_x >= exit; };
-          plan.push_back({set, v.name, modulus, std::move(options), std::move(scene)});
+          plan.push_back({set, v.name, modulus});
+          cell_runs.push_back({std::move(scene), std::move(options), work});
         }
-    Progress progress(work, name());
-    std::vector<CellRunResult> runs;
+    // The moduli and variants are independent runs: over MPI ranks, each rank runs its share.
     Checkpoints checkpoints(out, context.checkpoints);
-    for (Planned& planned : plan) {
-      planned.options.checkpoints = &checkpoints;
-      runs.push_back(run_cell_scene(std::move(planned.scene), planned.options, out, progress));
-    }
-    progress.finish();
+    const std::vector<CellRunResult> runs = run_cell_scenes(std::move(cell_runs), checkpoints, out, context, name());
+    if (context.rank != 0) return;  // rank 0 writes what collects the runs
 
     Hdf5File h5(out.file("results.h5"));
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
@@ -124,6 +119,7 @@ class ContractionStudy : public Study {
     summary["study"] = name();
     summary["quick"] = context.quick;
     summary["threads"] = omp_get_max_threads();
+    summary["ranks"] = context.ranks;
     summary["throat"] = {{"entry_x_m", entry}, {"exit_x_m", exit}};
     summary["transit_definition"] = "time between the centroid crossing the throat's entry and its exit";
     for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
@@ -160,6 +156,7 @@ class ContractionStudy : public Study {
   }
 
   bool restartable() const override { return true; }
+  bool distributed() const override { return true; }  // the runs over the ranks
 
  private:
   static std::vector<Variant> variants(const ParameterSet& p, const std::string& set) {

@@ -150,7 +150,7 @@ int run(const Command& c) {
   if (!study.distributed() && reference_fem::MpiSession::size() > 1)
     throw studies::InputError("study '" + study.name() + "' runs on one MPI rank; started on " +
                               std::to_string(reference_fem::MpiSession::size()) +
-                              " (the finite-element studies run distributed: see 'rbc-study list')");
+                              " (the studies that run on several ranks: README, 'Study sweeps over MPI ranks')");
   studies::RunContext context;
   context.rank = reference_fem::MpiSession::rank();
   context.ranks = reference_fem::MpiSession::size();
@@ -160,21 +160,27 @@ int run(const Command& c) {
   context.checkpoints.interval = c.checkpoint_interval;
   context.checkpoints.restart = !c.restart.empty();
   studies::check_output_directory_writable(context.output_directory);
-  if (context.rank == 0) studies::remove_partial_files(context.output_directory);
-  if (study.restartable()) {
-    if (c.restart.empty()) {
+  // Rank 0 clears what a killed run left and, starting afresh, the old checkpoints; the other
+  // ranks wait for it before they write theirs.
+  if (context.rank == 0) {
+    studies::remove_partial_files(context.output_directory);
+    if (study.restartable() && c.restart.empty()) {
       studies::CheckpointedCommand command{study.name(), quick, {}};
       for (const auto& p : parameters.all()) command.parameters[p.name] = p.value;
       studies::begin_checkpointed_run(studies::OutputDirectory(context.output_directory), command);
     }
-    studies::install_stop_handlers();
   }
+  reference_fem::MpiSession::barrier();
+  if (study.restartable()) studies::install_stop_handlers();
   try {
     study.run(parameters, context);
   } catch (const studies::Interrupted& e) {
-    std::cerr << "\nrbc-study: " << e.what() << "\n"
-              << "rbc-study: continue with: rbc-study run " << study.name() << " --restart " << context.output_directory
-              << (c.threads > 0 ? " --threads " + std::to_string(c.threads) : std::string()) << "\n";
+    if (context.rank == 0)
+      std::cerr << "\nrbc-study: " << e.what() << "\n"
+                << "rbc-study: continue with: "
+                << (context.ranks > 1 ? "mpirun -np " + std::to_string(context.ranks) + " " : std::string())
+                << "rbc-study run " << study.name() << " --restart " << context.output_directory
+                << (c.threads > 0 ? " --threads " + std::to_string(c.threads) : std::string()) << "\n";
     return 128 + e.signal();
   }
   if (c.plots && context.rank == 0) studies::make_plots(study, context.output_directory);

@@ -43,21 +43,16 @@ class ParachuteStudy : public Study {
   void run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     const std::vector<std::string> sets = chosen_parameter_sets(p);
-    std::vector<CellScene> scenes;
-    double work = 0.0;
+    std::vector<PlannedCellRun> plan;
     for (const std::string& set : sets) {
-      scenes.push_back(make_cell_scene(CellSceneKind::parachute, set, p));
-      work += estimated_work(scenes.back(), p.real("end_time"), set + " parameter set");
+      CellScene scene = make_cell_scene(CellSceneKind::parachute, set, p);
+      const double work = estimated_work(scene, p.real("end_time"), set + " parameter set");
+      plan.push_back({std::move(scene), cell_run_options(p, set), work});
     }
-    Progress progress(work, name());
-    std::vector<CellRunResult> runs;
+    // The parameter sets are independent runs: over MPI ranks, each rank runs its share.
     Checkpoints checkpoints(out, context.checkpoints);
-    for (std::size_t k = 0; k < sets.size(); ++k) {
-      CellRunOptions options = cell_run_options(p, sets[k]);
-      options.checkpoints = &checkpoints;
-      runs.push_back(run_cell_scene(std::move(scenes[k]), options, out, progress));
-    }
-    progress.finish();
+    const std::vector<CellRunResult> runs = run_cell_scenes(std::move(plan), checkpoints, out, context, name());
+    if (context.rank != 0) return;  // rank 0 writes what collects the runs
 
     Hdf5File h5(out.file("results.h5"));
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
@@ -67,6 +62,7 @@ class ParachuteStudy : public Study {
     summary["study"] = name();
     summary["quick"] = context.quick;
     summary["threads"] = omp_get_max_threads();
+    summary["ranks"] = context.ranks;
     for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
     for (const CellRunResult& r : runs) summary["runs"].push_back(cell_run_json(r));
     summary["criteria"] = {{"area_drift", "max |A/A0 - 1| over the run <= 0.005"},
@@ -87,6 +83,7 @@ class ParachuteStudy : public Study {
   }
 
   bool restartable() const override { return true; }
+  bool distributed() const override { return true; }  // the parameter sets over the ranks
 
  private:
   static Table shape_table(const std::vector<CellRunResult>& runs) {

@@ -71,25 +71,21 @@ class ParachuteSweepStudy : public Study {
     struct Planned {
       std::string set, tag;
       double value;
-      CellScene scene;
     };
     std::vector<Planned> plan;
-    double work = 0.0;
+    std::vector<PlannedCellRun> runs_planned;
     for (const std::string& set : chosen_parameter_sets(p))
       for (double v : p.real_list(set + ".sweep")) {
         CellScene scene = make_cell_scene(CellSceneKind::parachute, set, with_value(p, set, v));
-        work += estimated_work(scene, p.real("end_time"), where(set, v));
-        plan.push_back({set, set + "_" + d_.parameter + "_" + number(v), v, std::move(scene)});
+        const double work = estimated_work(scene, p.real("end_time"), where(set, v));
+        const std::string tag = set + "_" + d_.parameter + "_" + number(v);
+        plan.push_back({set, tag, v});
+        runs_planned.push_back({std::move(scene), cell_run_options(p, tag), work});
       }
-    Progress progress(work, name());
-    std::vector<CellRunResult> runs;
+    // The values are independent runs: over MPI ranks, each rank runs its share.
     Checkpoints checkpoints(out, context.checkpoints);
-    for (Planned& planned : plan) {
-      CellRunOptions options = cell_run_options(p, planned.tag);
-      options.checkpoints = &checkpoints;
-      runs.push_back(run_cell_scene(std::move(planned.scene), options, out, progress));
-    }
-    progress.finish();
+    const std::vector<CellRunResult> runs = run_cell_scenes(std::move(runs_planned), checkpoints, out, context, name());
+    if (context.rank != 0) return;  // rank 0 writes what collects the runs
 
     Hdf5File h5(out.file("results.h5"));
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
@@ -108,6 +104,7 @@ class ParachuteSweepStudy : public Study {
     summary["study"] = name();
     summary["quick"] = context.quick;
     summary["threads"] = omp_get_max_threads();
+    summary["ranks"] = context.ranks;
     summary["swept_parameter"] = d_.parameter;
     summary["thesis_figures"] = d_.figures;
     for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
@@ -136,6 +133,7 @@ class ParachuteSweepStudy : public Study {
   }
 
   bool restartable() const override { return true; }
+  bool distributed() const override { return true; }  // the values over the ranks
 
  private:
   static std::string number(double v) {

@@ -17,12 +17,13 @@ std::string duration(double seconds) {
 }
 }  // namespace
 
-Progress::Progress(double total_work, std::string label)
+Progress::Progress(double total_work, std::string label, bool shown)
     : total_(total_work > 0 ? total_work : 1.0),
       label_(std::move(label)),
       terminal_(::isatty(STDERR_FILENO) == 1),
       start_(Clock::now()),
-      last_draw_(start_) {}
+      last_draw_(start_),
+      shown_(shown) {}
 
 void Progress::advance(double work, const std::string& what) {
   done_ += work;
@@ -30,6 +31,7 @@ void Progress::advance(double work, const std::string& what) {
 }
 
 void Progress::draw(const std::string& what, bool force) {
+  if (!shown_) return;
   const auto now = Clock::now();
   const double since_draw = std::chrono::duration<double>(now - last_draw_).count();
   if (!force && since_draw < (terminal_ ? 0.2 : 5.0)) return;
@@ -54,7 +56,7 @@ void Progress::finish() {
   finished_ = true;
   done_ = total_;
   draw("done", true);
-  if (terminal_) std::fprintf(stderr, "\n");
+  if (terminal_ && shown_) std::fprintf(stderr, "\n");
 }
 
 }  // namespace studies

@@ -9,8 +9,9 @@ namespace studies {
 
 class Progress {
  public:
-  // total_work in any unit (particle-steps, say); label printed before the bar.
-  Progress(double total_work, std::string label);
+  // total_work in any unit (particle-steps, say); label printed before the bar. Not `shown`: counts
+  // and draws nothing (the ranks other than 0 of a study spread over MPI ranks).
+  Progress(double total_work, std::string label, bool shown = true);
   // Adds to the work done and redraws when due; `what` says what is running now.
   void advance(double work, const std::string& what);
   void finish();
@@ -22,7 +23,7 @@ class Progress {
   std::string label_;
   bool terminal_;
   Clock::time_point start_, last_draw_;
-  bool finished_ = false;
+  bool shown_ = true, finished_ = false;
 };
 
 }  // namespace studies

@@ -26,6 +26,7 @@
 #include "input_error.h"
 #include "output_directory.h"
 #include "progress.h"
+#include "rank_sweep.h"
 #include "sph/simulation.h"
 #include "startup_scene.h"
 #include "study.h"
@@ -80,6 +81,10 @@ struct Point {
   double mach = 0.0, reynolds = 0.0;
   std::string bound;  // the smallest stability bound at the start: what the factor multiplies
 };
+
+// A point as JSON and back (the points are spread over MPI ranks: studies/rank_sweep.h).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Point, value, factor, stable, check, message, end_time, wall_time, steps,
+                                   particles, mach, reynolds, bound)
 
 std::string binding_bound(const sph::TimeStepBounds& b) {
   const double smallest = b.smallest();
@@ -153,21 +158,29 @@ class StabilityMapStudy : public Study {
     (void)plan(p);  // every scene set up as the run will set it up: what it refuses is refused here
   }
 
+  bool distributed() const override { return true; }  // the points over the ranks
+
   void run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     std::vector<Planned> planned = plan(p);
-    double work = 0.0;
-    for (const Planned& s : planned) work += s.work;
-    Progress progress(work, name());
+    std::vector<double> work;
+    for (const Planned& s : planned) work.push_back(s.work);
+    // The points are independent runs: over MPI ranks, each rank runs its share.
+    const RankSweep ranks(work, context);
+    Progress progress(ranks.my_work(), progress_label(name(), context), context.rank == 0);
+    const std::vector<nlohmann::json> points =
+        ranks.run([&](std::size_t k) { return nlohmann::json(run_point(planned[k], p.integer("steps"), progress)); });
+    progress.finish();
+    if (context.rank != 0) return;  // rank 0 writes the map
     std::vector<Sweep> sweeps;
-    for (Planned& s : planned) {
+    for (std::size_t k = 0; k < planned.size(); ++k) {
+      const Planned& s = planned[k];
       if (sweeps.empty() || sweeps.back().flow != s.flow || sweeps.back().axis != s.axis)
         sweeps.push_back({s.flow, s.axis, s.unit, {}, p.real_list("time_step_factors"), {}});
       Sweep& sweep = sweeps.back();
       if (sweep.values.empty() || sweep.values.back() != s.value) sweep.values.push_back(s.value);
-      sweep.points.push_back(run_point(s, p.integer("steps"), progress));
+      sweep.points.push_back(points[k].get<Point>());
     }
-    progress.finish();
     write_results(out, p, context, sweeps);
   }
 
@@ -304,6 +317,7 @@ class StabilityMapStudy : public Study {
     summary["study"] = name();
     summary["quick"] = context.quick;
     summary["threads"] = omp_get_max_threads();
+    summary["ranks"] = context.ranks;
     for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
     summary["reference"] = "none: stability only, by the run-time checks of the SPH core";
     summary["stability"] = "a point is stable when it runs its whole time without a run-time check failing "

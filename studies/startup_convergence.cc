@@ -18,6 +18,7 @@
 #include "input_error.h"
 #include "output_directory.h"
 #include "progress.h"
+#include "rank_sweep.h"
 #include "sph/simulation.h"
 #include "startup_scene.h"
 #include "study.h"
@@ -81,87 +82,113 @@ class StartupConvergenceStudy : public Study {
     struct Run {
       StartupScene scene;
       std::unique_ptr<sph::Simulation> simulation;
+      std::size_t particles = 0, fluid_particles = 0;
+      double first_time_step = 0.0;
     };
     std::vector<Run> setups;
-    double total_work = 0.0;  // particle-steps
+    std::vector<double> work;  // particle-steps of each run
     for (long n : resolutions) {
       StartupScene scene = make_startup_scene(kind_, static_cast<int>(n), p);
       auto simulation =
           std::make_unique<sph::Simulation>(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
-      total_work += double(simulation->particles().size()) * std::ceil(times.back() / simulation->next_time_step());
-      setups.push_back({std::move(scene), std::move(simulation)});
+      work.push_back(double(simulation->particles().size()) * std::ceil(times.back() / simulation->next_time_step()));
+      const std::size_t particles = simulation->particles().size();
+      const std::size_t fluid = simulation->particles().count(sph::Kind::fluid);
+      const double first_step = simulation->next_time_step();
+      setups.push_back({std::move(scene), std::move(simulation), particles, fluid, first_step});
     }
-    Progress progress(total_work, name());
+    // The resolutions are independent runs: over MPI ranks, each rank runs its share.
+    const RankSweep sweep(work, context);
+    Progress progress(sweep.my_work(), progress_label(name(), context), context.rank == 0);
 
-    std::vector<RunResult> runs;
     Checkpoints checkpoints(out, context.checkpoints);
-    Hdf5File h5(out.file("results.h5"));
     const std::string scene_name = to_string(kind_);
-    for (Run& setup : setups) {
-      const StartupScene& scene = setup.scene;
-      sph::Simulation& simulation = *setup.simulation;
-      RunResult run;
-      run.resolution = scene.fill.particles_across;
-      run.particles = simulation.particles().size();
-      run.fluid_particles = simulation.particles().count(sph::Kind::fluid);
-      run.spacing = scene.fill.spacing_y;
-      run.smoothing_length = scene.physics.smoothing_length;
-      run.time_step = simulation.next_time_step();
-      const std::string tag = scene_name + "_" + resolution_tag(run.resolution);
-      const std::string what = scene_name + " " + std::to_string(run.resolution) + " across";
+    auto tag_of = [&](long resolution) { return scene_name + "_" + resolution_tag(resolution); };
+    // One run, to its record: the comparisons, the wall time and the counters.
+    auto run_one = [&](std::size_t index) {
+      const StartupScene& scene = setups[index].scene;
+      sph::Simulation& simulation = *setups[index].simulation;
+      std::vector<ComparisonAtTime> comparisons;
+      double wall_time = 0.0;
+      const std::string tag = tag_of(scene.fill.particles_across);
+      const std::string what = scene_name + " " + std::to_string(scene.fill.particles_across) + " across";
+      auto record = [&](double wall) {
+        RunRecord r;
+        add_to_record(r, comparisons);
+        r.numbers["wall_time"] = wall;
+        return r;
+      };
       // A restart continues the run from its checkpoint, with the comparisons made before it.
       RunRecord restored_record;
       const auto restored = checkpoints.restore(tag, simulation, restored_record);
       if (restored != Checkpoints::Restored::nothing) {
-        run.comparisons = comparisons_from_record(restored_record, scene);
-        run.wall_time = restored_record.number("wall_time");
+        comparisons = comparisons_from_record(restored_record, scene);
+        wall_time = restored_record.number("wall_time");
         progress.advance(double(simulation.particles().size()) * double(simulation.steps()), what);
       }
-      auto record = [&](double wall_time) {
-        RunRecord r;
-        add_to_record(r, run.comparisons);
-        r.numbers["wall_time"] = wall_time;
-        return r;
-      };
       PvdCollection pvd;
       if (snapshots) {  // the state at rest, so that ParaView shows the start of the run too
         if (restored == Checkpoints::Restored::nothing)
           write_particle_snapshot(out.file("vtk/" + tag + "_initial.vtp"), simulation.particles(), 0.0);
         pvd.add(0.0, tag + "_initial.vtp");
-        for (std::size_t k = 0; k < run.comparisons.size(); ++k)
-          pvd.add(run.comparisons[k].time, tag + "_t" + std::to_string(k) + ".vtp");
+        for (std::size_t k = 0; k < comparisons.size(); ++k)
+          pvd.add(comparisons[k].time, tag + "_t" + std::to_string(k) + ".vtp");
       }
-      for (std::size_t k = run.comparisons.size(); k < times.size(); ++k) {
+      for (std::size_t k = comparisons.size(); k < times.size(); ++k) {
         const auto start = std::chrono::steady_clock::now();
         auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
         try {
           simulation.advance_to(times[k], [&](const sph::Simulation& s) {
             progress.advance(double(s.particles().size()), what);
-            checkpoints.after_step(tag, s, [&] { return record(run.wall_time + elapsed()); });
+            checkpoints.after_step(tag, s, [&] { return record(wall_time + elapsed()); });
           });
         } catch (const sph::InstabilityError&) {  // the failing state, for a look in ParaView
           if (snapshots)
             write_particle_snapshot(out.file("vtk/" + tag + "_unstable.vtp"), simulation.particles(), simulation.time());
           throw;
         }
-        run.wall_time += elapsed();
-        run.comparisons.push_back(compare_with_series(simulation, scene));
+        wall_time += elapsed();
+        comparisons.push_back(compare_with_series(simulation, scene));
         if (snapshots) {
           const std::string file = "vtk/" + tag + "_t" + std::to_string(k) + ".vtp";
           write_particle_snapshot(out.file(file), simulation.particles(), simulation.time());
           pvd.add(simulation.time(), tag + "_t" + std::to_string(k) + ".vtp");
         }
       }
-      if (restored != Checkpoints::Restored::finished) checkpoints.finish(tag, simulation, record(run.wall_time));
+      if (restored != Checkpoints::Restored::finished) checkpoints.finish(tag, simulation, record(wall_time));
       if (snapshots) pvd.write(out.file("vtk/" + tag + ".pvd"));
-      run.steps = simulation.steps();
-      run.pair_interactions = simulation.pair_interactions();
-      run.viscous_solves = simulation.viscous_solves();
-      run.viscous_iterations = simulation.viscous_iterations();
+      RunRecord r = record(wall_time);
+      r.numbers["steps"] = double(simulation.steps());
+      r.numbers["pair_interactions"] = double(simulation.pair_interactions());
+      r.numbers["viscous_solves"] = double(simulation.viscous_solves());
+      r.numbers["viscous_iterations"] = double(simulation.viscous_iterations());
+      return to_json(r);
+    };
+    const std::vector<nlohmann::json> records = sweep.run(run_one);
+    progress.finish();
+    if (context.rank != 0) return;  // rank 0 writes what collects the runs
+
+    std::vector<RunResult> runs;
+    Hdf5File h5(out.file("results.h5"));
+    for (std::size_t index = 0; index < setups.size(); ++index) {
+      const StartupScene& scene = setups[index].scene;
+      const RunRecord r = record_from_json(records[index]);
+      RunResult run;
+      run.resolution = scene.fill.particles_across;
+      run.particles = setups[index].particles;
+      run.fluid_particles = setups[index].fluid_particles;
+      run.spacing = scene.fill.spacing_y;
+      run.smoothing_length = scene.physics.smoothing_length;
+      run.time_step = setups[index].first_time_step;
+      run.comparisons = comparisons_from_record(r, scene);
+      run.wall_time = r.number("wall_time");
+      run.steps = std::uint64_t(r.number("steps"));
+      run.pair_interactions = std::uint64_t(r.number("pair_interactions"));
+      run.viscous_solves = std::uint64_t(r.number("viscous_solves"));
+      run.viscous_iterations = std::uint64_t(r.number("viscous_iterations"));
       write_run_to_hdf5(h5, scene_name, run);
       runs.push_back(std::move(run));
     }
-    progress.finish();
     h5.close();
 
     const reference_fem::StartupFlow& exact = *setups.front().scene.exact;  // the same at every resolution
@@ -176,6 +203,7 @@ class StartupConvergenceStudy : public Study {
   }
 
   bool restartable() const override { return true; }
+  bool distributed() const override { return true; }  // the resolutions over the ranks
 
  private:
   static void write_run_to_hdf5(Hdf5File& h5, const std::string& scene, const RunResult& run) {
@@ -192,6 +220,7 @@ class StartupConvergenceStudy : public Study {
     j["study"] = name();
     j["quick"] = context.quick;
     j["threads"] = omp_get_max_threads();
+    j["ranks"] = context.ranks;
     j["reference"] = reference;
     j["reference_velocity_m_per_s"] = reference_velocity;
     j["error_definition"] = "L2 = sqrt(mean over fluid particles of (u - u_exact)^2) / U_ref; "

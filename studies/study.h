@@ -30,7 +30,8 @@ class Study {
   virtual void validate(const ParameterSet& parameters) const = 0;
   // Runs and writes results; prints where they are. Throws sph::InstabilityError (exit 3).
   virtual void run(const ParameterSet& parameters, const RunContext& context) const = 0;
-  // Whether the study runs distributed over MPI ranks (the finite-element studies); the others
+  // Whether the study runs on several MPI ranks: the finite-element studies distribute their
+  // meshes (deal.II), the sweeps spread their independent runs (studies/rank_sweep.h); the others
   // refuse to start on more than one rank.
   virtual bool distributed() const { return false; }
   // Whether the study keeps checkpoints of its runs and continues them with --restart

@@ -137,14 +137,6 @@ TEST(FemStudies, OneAndTwoMpiRanksGiveTheSameProbes) {
   }
 }
 
-TEST(FemStudies, ParticleStudiesRefuseToRunOnSeveralRanks) {
-  const std::string output = fresh_folder("fem_sph_two_ranks");
-  const Outcome o = rbc_study_on_two_ranks("run poiseuille-convergence --quick --output " + output);
-  EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_NE(o.output.find("runs on one MPI rank"), std::string::npos) << o.output;
-  EXPECT_FALSE(fs::exists(output));
-}
-
 TEST(FemStudies, QuickFemConvergenceHoldsTheStraightChannelExactly) {
   const std::string output = fresh_folder("fem_fem_convergence");
   const Outcome o = rbc_study("run fem-convergence --quick --output " + output);
