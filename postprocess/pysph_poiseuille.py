@@ -105,7 +105,7 @@ def run_rbc_study(executable, output, threads, name, extra):
                "--set", "channel_width=%r" % GAP, "--set", "channel_length=%r" % PERIOD,
                "--set", "kinematic_viscosity=%r" % NU, "--set", "density=%r" % RHO,
                "--set", "sound_speed=%r" % SOUND_SPEED, "--set", "body_force=%r" % BODY_FORCE,
-               "--set", "snapshots=false"] + extra
+               "--set", "snapshots=false", "--no-plots"] + extra
     wall = timed(command, os.path.join(output, name + ".log"))
     with open(os.path.join(folder, "summary.json")) as f:
         run = json.load(f)["runs"][0]

@@ -43,6 +43,11 @@ add_executable(test_channel_flow reference_fem/test_channel_flow.cc)
 target_link_libraries(test_channel_flow PRIVATE rbc_reference_fem GTest::gtest)
 rbc_use_deal_ii(test_channel_flow)
 gtest_discover_tests(test_channel_flow DISCOVERY_TIMEOUT 60)
+# The immersed-boundary capsule (serial deal.II): its own executable with an MPI-initialising main.
+add_executable(test_immersed_capsule reference_fem/test_immersed_capsule.cc)
+target_link_libraries(test_immersed_capsule PRIVATE rbc_reference_fem GTest::gtest)
+rbc_use_deal_ii(test_immersed_capsule)
+gtest_discover_tests(test_immersed_capsule DISCOVERY_TIMEOUT 60)
 # The same suite on two MPI ranks: every check must hold with the mesh distributed.
 add_test(NAME test_channel_flow_on_two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_channel_flow>)
