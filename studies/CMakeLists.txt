@@ -25,6 +25,7 @@ add_library(rbc_studies
   contraction.cc
   contraction_flow_scene.cc
   contraction_flow.cc
+  capsule_reference.cc
   work_precision.cc
   stability_map.cc
   long_run.cc

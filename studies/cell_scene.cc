@@ -253,19 +253,15 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   return scene;
 }
 
-CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene& scene, double previous_centroid_x) {
+CellDiagnostics shape_diagnostics(const sph::Contour& c, double rest_area, double rest_perimeter) {
   CellDiagnostics d;
-  d.time = simulation.time();
-  const sph::Contour c = simulation.membrane_contour();
-  const sph::Domain& domain = simulation.domain();
   d.area = c.area();
   d.perimeter = c.perimeter();
-  d.area_drift = d.area / scene.membrane.rest_area - 1.0;
-  d.perimeter_drift = d.perimeter / scene.membrane.rest_perimeter - 1.0;
+  d.area_drift = d.area / rest_area - 1.0;
+  d.perimeter_drift = d.perimeter / rest_perimeter - 1.0;
   double cx, cy;
   c.centroid(cx, cy);
-  const double reference = std::isnan(previous_centroid_x) ? scene.initial_centroid_x : previous_centroid_x;
-  d.centroid_x = reference + domain.minimum_image_dx(cx - reference);
+  d.centroid_x = cx;
   d.centroid_y = cy;
   d.length_x = c.extent_x();
   d.length_y = c.extent_y();
@@ -284,6 +280,16 @@ CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene
   const double x_min = *std::min_element(c.x.begin(), c.x.end()), x_max = *std::max_element(c.x.begin(), c.x.end());
   d.rear_dimple = rear - x_min;
   d.front_dimple = x_max - front;
+  return d;
+}
+
+CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene& scene, double previous_centroid_x) {
+  const sph::Contour c = simulation.membrane_contour();
+  CellDiagnostics d = shape_diagnostics(c, scene.membrane.rest_area, scene.membrane.rest_perimeter);
+  d.time = simulation.time();
+  const sph::Domain& domain = simulation.domain();
+  const double reference = std::isnan(previous_centroid_x) ? scene.initial_centroid_x : previous_centroid_x;
+  d.centroid_x = reference + domain.minimum_image_dx(d.centroid_x - reference);
 
   const sph::Particles& p = simulation.particles();
   double cell_mass = 0.0, cell_mx = 0.0, cell_my = 0.0, volume = 0.0, flux = 0.0;

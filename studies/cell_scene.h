@@ -81,6 +81,10 @@ struct CellDiagnostics {
   double velocity_ratio() const { return u_mean != 0.0 ? u_cell / u_mean : 0.0; }
 };
 
+// What the membrane contour alone says: area, perimeter and their drifts from the rest values,
+// centroid (of the contour as it is), extents, both deformation indices, dimples.
+CellDiagnostics shape_diagnostics(const sph::Contour& contour, double rest_area, double rest_perimeter);
+
 // `previous_centroid_x` continues the centroid across the periodic seam (NaN for the first).
 CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene& scene,
                               double previous_centroid_x);

@@ -28,7 +28,7 @@ rbc_test(test_studies
           studies/test_startup_comparison.cc studies/test_verify.cc
           studies/test_determinism.cc studies/test_checkpoint.cc studies/test_run_time_checks.cc
           studies/test_stability_map.cc studies/test_long_run.cc
-          studies/test_rank_sweep.cc
+          studies/test_rank_sweep.cc studies/test_capsule_reference.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
