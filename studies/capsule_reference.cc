@@ -133,11 +133,6 @@ class CapsuleReferenceStudy : public Study {
   }
 
  private:
-  static std::string number(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  }
 
   // The capsule of `scene`'s cell on a mesh of n cells across.
   static reference_fem::CapsuleParameters capsule_parameters(const ParameterSet& p, const CellScene& scene, int n) {

@@ -136,11 +136,6 @@ class ParachuteSweepStudy : public Study {
   bool distributed() const override { return true; }  // the values over the ranks
 
  private:
-  static std::string number(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  }
   std::string where(const std::string& set, double value) const {
     return set + " set, " + d_.parameter + " = " + number(value);
   }

@@ -49,12 +49,6 @@ bool parse_integer(const std::string& text, long& value) {
   return errno == 0 && end == s.c_str() + s.size();
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 ParameterSet::Parameter make(const std::string& name, const std::string& default_value,
                              const std::string& unit, const std::string& meaning) {
   ParameterSet::Parameter p;
@@ -72,6 +66,12 @@ ParameterSet::Parameter make(const std::string& name, const std::string& default
 }
 
 }  // namespace
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 std::string ParameterSet::Parameter::allowed() const {
   std::string range;

@@ -9,6 +9,9 @@
 
 namespace studies {
 
+// A value as the messages and tags print it: the stream's shortest default form (1e-06, 0.5).
+std::string number(double value);
+
 class ParameterSet {
  public:
   enum class Type { real, integer, real_list, integer_list, choice, flag, text };

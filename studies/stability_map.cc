@@ -56,12 +56,6 @@ long check_code(const std::string& label) {
   return long(check_codes.size() - 1);
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // One scene at one point of a sweep, ready to run.
 struct Scene {
   sph::Particles particles;
