@@ -40,6 +40,7 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
   ASSERT_EQ(summary["size_flatness"].size(), 2u);
   EXPECT_GE(summary["size_flatness"][0]["max_over_min"].get<double>(), 1.0);
   EXPECT_TRUE(fs::exists(output + "/tables/throughput.md"));
+  EXPECT_TRUE(fs::exists(output + "/plots/bench.png")) << o.output;  // postprocess/plot_bench.py
 }
 
 const std::string parachute = "run parachute --quick ";

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""Plot of the study `bench` (issue 6): throughput of the SPH step.
+
+    postprocess/plot_bench.py RESULTS_DIR
+
+reads RESULTS_DIR/summary.json (bench writes its measurements there, no results.h5) and writes
+RESULTS_DIR/plots/bench.{png,pdf}: the median time per particle-step against the particle count
+for each scene and thread count, with the spread of the repeated measurements as error bars (the
+flatness issue 6 asks is the ratio of the largest to the smallest on one line), and the speedup
+of the most threads over the fewest.
+"""
+import json
+import os
+import sys
+
+import numpy as np
+
+from plotting import plt, save
+
+
+def main(results):
+    with open(os.path.join(results, "summary.json")) as f:
+        summary = json.load(f)
+    measurements = summary["measurements"]
+    scenes = sorted({m["scene"] for m in measurements})
+    threads = sorted({m["threads"] for m in measurements})
+    figure, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    markers = {"channel": "o-", "parachute": "s", "parachute_implicit": "^"}
+    for scene in scenes:
+        for t in threads:
+            rows = sorted((m for m in measurements if m["scene"] == scene and m["threads"] == t),
+                          key=lambda m: m["particles"])
+            if not rows:
+                continue
+            n = np.array([m["particles"] for m in rows], dtype=float)
+            ns = np.array([1e9 / m["median_particle_steps_per_s"] for m in rows])
+            low = ns - np.array([1e9 / max(m["particle_steps_per_s"]) for m in rows])
+            high = np.array([1e9 / min(m["particle_steps_per_s"]) for m in rows]) - ns
+            axes[0].errorbar(n, ns, yerr=[low, high], fmt=markers.get(scene, "o-"), capsize=3,
+                             label="%s, %d thread%s" % (scene, t, "" if t == 1 else "s"))
+        if len(threads) > 1:
+            fewest = {m["particles"]: m for m in measurements if m["scene"] == scene and m["threads"] == threads[0]}
+            most = sorted((m for m in measurements if m["scene"] == scene and m["threads"] == threads[-1]),
+                          key=lambda m: m["particles"])
+            n = [m["particles"] for m in most if m["particles"] in fewest]
+            speedup = [m["median_particle_steps_per_s"] / fewest[m["particles"]]["median_particle_steps_per_s"]
+                       for m in most if m["particles"] in fewest]
+            axes[1].plot(n, speedup, markers.get(scene, "o-"), label=scene)
+    axes[0].set_xscale("log")
+    axes[0].set_xlabel("particles")
+    axes[0].set_ylabel("ns per particle-step")
+    axes[0].set_title("time per particle-step (median; bars: fastest and slowest repeat)", fontsize=9)
+
+    axes[1].set_xscale("log")
+    if len(threads) > 1:
+        axes[1].axhline(threads[-1] / threads[0], color="grey", lw=0.8, ls="--", label="ideal")
+    axes[1].set_xlabel("particles")
+    axes[1].set_ylabel("speedup, %d over %d thread(s)" % (threads[-1], threads[0]))
+    axes[1].set_title("thread scaling", fontsize=9)
+    for axis in axes:
+        axis.grid(True, alpha=0.3)
+        axis.legend(fontsize=7)
+    figure.tight_layout()
+    save(figure, os.path.join(results, "plots"), "bench")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
