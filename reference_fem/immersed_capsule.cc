@@ -315,11 +315,11 @@ struct ImmersedCapsule::Implementation {
     (void)membrane_forces(contour, &k_eff);
     if (!(k_eff > 0.0)) return 1e300;  // no membrane law: the markers just follow the flow
     double mobility = 0.0;
+    const Vector<double> without = solve(contour, std::vector<std::array<double, 2>>(contour.size(), {0.0, 0.0}));
     for (int direction = 0; direction < dim; ++direction) {
       std::vector<std::array<double, 2>> unit(contour.size(), {0.0, 0.0});
       unit[0][direction] = 1.0;
       Vector<double> with = solve(contour, unit);
-      Vector<double> without = solve(contour, std::vector<std::array<double, 2>>(contour.size(), {0.0, 0.0}));
       with -= without;  // the response to the unit force alone
       mobility = std::max(mobility, std::abs(velocities(with, {wrapped(contour.x[0], contour.y[0])}, 1)[0][direction]));
     }

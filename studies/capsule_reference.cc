@@ -147,29 +147,14 @@ class CapsuleReferenceStudy : public Study {
     const coupling::EvansFungShape shape;
     const double spacing = p.real("marker_spacing_ratio") * c.width / n;
     const int markers = std::max(16, int(std::lround(shape.perimeter() / spacing)));
-    double cx = 0.0, cy = 0.0;  // the SPH cell's centre, where the capsule starts too
-    scene_contour(scene).centroid(cx, cy);
-    c.rest = shape.contour(markers, cx, cy, p.real("cell_angle") * M_PI / 180.0);
+    // Centred where the SPH cell starts.
+    c.rest = shape.contour(markers, scene.initial_centroid_x, scene.initial_centroid_y,
+                           p.real("cell_angle") * M_PI / 180.0);
     c.laws = scene.membrane.laws;
     c.laws.spring_constant = scene.membrane_modulus / (c.rest.perimeter() / markers);
     c.laws.area_modulus = 0.0;
     c.laws.repulsion_strength = 0.0;
     c.laws.repulsion_range = 0.0;
-    return c;
-  }
-
-  // The SPH scene's membrane at rest, as its contour.
-  static sph::Contour scene_contour(const CellScene& scene) {
-    sph::Contour c;
-    std::vector<std::pair<std::int32_t, std::size_t>> ring;
-    const sph::Particles& particles = scene.fill.particles;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-      if (particles.ring[i] >= 0) ring.emplace_back(particles.ring[i], i);
-    std::sort(ring.begin(), ring.end());
-    for (const auto& [position, i] : ring) {
-      c.x.push_back(particles.x[i]);
-      c.y.push_back(particles.y[i]);
-    }
     return c;
   }
 
@@ -201,12 +186,7 @@ class CapsuleReferenceStudy : public Study {
     pvd.add(0.0, tag + "_initial.vtp");
     const double end = p.real("end_time"), interval = p.real("diagnostics_interval");
     const std::vector<double> snapshots = p.real_list("snapshot_times");
-    std::vector<double> stops;
-    for (long k = 1; k * interval < end * (1.0 - 1e-12); ++k) stops.push_back(k * interval);
-    stops.insert(stops.end(), snapshots.begin(), snapshots.end());
-    std::sort(stops.begin(), stops.end());
-    stops.erase(std::unique(stops.begin(), stops.end(), [&](double a, double b) { return std::abs(a - b) <= 1e-12 * end; }),
-                stops.end());
+    const std::vector<double> stops = cell_run_stops(end, interval, snapshots);
     const double work = double(n) * double(n) * double(n);
     double done = 0.0;
     for (double stop : stops) {

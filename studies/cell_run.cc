@@ -156,6 +156,19 @@ CellRunResult cell_run_from_record(const RunRecord& r, CellRunResult run) {
 
 }  // namespace
 
+std::vector<double> cell_run_stops(double end_time, double diagnostics_interval,
+                                   const std::vector<double>& snapshot_times) {
+  std::vector<double> stops;
+  for (long k = 1; k * diagnostics_interval < end_time * (1.0 - 1e-12); ++k) stops.push_back(k * diagnostics_interval);
+  stops.insert(stops.end(), snapshot_times.begin(), snapshot_times.end());
+  stops.push_back(end_time);
+  std::sort(stops.begin(), stops.end());
+  stops.erase(std::unique(stops.begin(), stops.end(),
+                          [&](double a, double b) { return std::abs(a - b) <= 1e-12 * end_time; }),
+              stops.end());
+  return stops;
+}
+
 CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, const OutputDirectory& out,
                              Progress& progress) {
   CellRunResult run = describe_cell_run(scene, options.tag);
@@ -164,16 +177,8 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
   run.membrane_particles = simulation.membrane().size();
   run.first_time_step = simulation.next_time_step();
 
-  // The times to stop at: every diagnostics interval and every snapshot time, in order.
-  std::vector<double> stops;
+  const std::vector<double> stops = cell_run_stops(options.end_time, options.diagnostics_interval, options.snapshot_times);
   const double interval = options.diagnostics_interval;
-  for (long k = 1; k * interval < options.end_time * (1.0 - 1e-12); ++k) stops.push_back(k * interval);
-  stops.insert(stops.end(), options.snapshot_times.begin(), options.snapshot_times.end());
-  stops.push_back(options.end_time);
-  std::sort(stops.begin(), stops.end());
-  stops.erase(std::unique(stops.begin(), stops.end(),
-                          [&](double a, double b) { return std::abs(a - b) <= 1e-12 * options.end_time; }),
-              stops.end());
 
   PvdCollection particles_pvd, membrane_pvd;
   std::size_t snapshot = 0;

@@ -57,6 +57,11 @@ struct CellRunResult {
 // The time the centroid first crosses x (linear between diagnostics); NaN if it never does.
 double crossing_time(const std::vector<CellDiagnostics>& history, double x);
 
+// The times a cell run stops at, in order: every diagnostics interval, every snapshot time and the
+// end time (times within 1e-12 of the end time of each other once).
+std::vector<double> cell_run_stops(double end_time, double diagnostics_interval,
+                                   const std::vector<double>& snapshot_times);
+
 // Work of a run in particle-steps (for the progress bar), estimated from its first time step; the
 // scene is set up as the run will set it up, so that what the solver refuses (a period below two
 // supports, say) is refused here, as an InputError that ends with " (WHERE)".
