@@ -1,5 +1,7 @@
 #include "immersed_capsule.h"
 
+#include "sparse_lu.h"
+
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -17,12 +19,14 @@
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -41,12 +45,34 @@ namespace {
   throw std::invalid_argument(message.str());
 }
 
+// The distance from (px, py) to the polygon, > 0 inside.
+double signed_distance(const sph::Contour& polygon, double px, double py) {
+  double nearest = 1e300;
+  const std::size_t N = polygon.size();
+  for (std::size_t k = 0; k < N; ++k) {
+    const double ax = polygon.x[k], ay = polygon.y[k];
+    const double ex = polygon.x[(k + 1) % N] - ax, ey = polygon.y[(k + 1) % N] - ay;
+    const double s = std::clamp(((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    nearest = std::min(nearest, std::hypot(px - ax - s * ex, py - ay - s * ey));
+  }
+  return polygon.contains(px, py) ? nearest : -nearest;
+}
+
+// The smoothed Heaviside of the viscosity jump: 0 outside the band, 1 inside it, C1 across.
+double smoothed_heaviside(double d, double eps) {
+  if (d <= -eps) return 0.0;
+  if (d >= eps) return 1.0;
+  return 0.5 * (1.0 + d / eps + std::sin(M_PI * d / eps) / M_PI);
+}
+
 }  // namespace
 
 void CapsuleParameters::check() const {
   if (!(period > 0.0)) fail("period", period, "> 0 m");
   if (!(width > 0.0)) fail("width", width, "> 0 m");
   if (!(viscosity > 0.0)) fail("viscosity", viscosity, "> 0 Pa s");
+  if (!(viscosity_ratio > 0.0 && std::isfinite(viscosity_ratio))) fail("viscosity_ratio", viscosity_ratio, "> 0");
+  if (!(viscosity_band >= 0.5 && viscosity_band <= 4.0)) fail("viscosity_band", viscosity_band, "0.5 to 4 mesh cells");
   if (!std::isfinite(body_force_density)) fail("body_force_density", body_force_density, "a finite number");
   if (rest.size() < 3) fail("rest contour size", double(rest.size()), "at least 3 markers");
   if (!(rest.area() > 0.0)) fail("rest contour area", rest.area(), "> 0 (counterclockwise)");
@@ -74,9 +100,14 @@ struct ImmersedCapsule::Implementation {
   std::unique_ptr<GridTools::Cache<dim>> cache;
   AffineConstraints<double> constraints;
   SparsityPattern sparsity;
-  SparseMatrix<double> stokes;
-  SparseDirectUMFPACK factorisation;
+  SparseMatrix<double> stokes;        // the operator of (1) at the membrane's current place
+  SparseMatrix<double> outer_stokes;  // with a contrast: the operator with mu_out everywhere
+  SparseLu factorisation;             // of stokes, or with a contrast of an earlier one
   Vector<double> body_force_rhs;  // (rho F e_x, v), constant
+  // With a viscosity contrast (lambda != 1): the last solution (GMRES's first guess) and counts.
+  bool contrast = false;
+  Vector<double> last_solution;
+  long krylov_iterations = 0;
 
   sph::Membrane membrane;
   sph::Particles markers;  // the membrane as particles of unit mass: their "acceleration" is G_k
@@ -89,10 +120,11 @@ struct ImmersedCapsule::Implementation {
   explicit Implementation(const CapsuleParameters& p)
       : parameters(p), fe(FE_Q<dim>(p.degree), dim, FE_DGP<dim>(p.degree - 1), 1), dof_handler(triangulation) {
     p.check();
+    contrast = p.viscosity_ratio != 1.0;
     make_grid();
     setup_system();
-    assemble_stokes();
     set_up_membrane();
+    assemble_stokes();
     time_step = p.time_step_factor * explicit_bound();
   }
 
@@ -139,7 +171,9 @@ struct ImmersedCapsule::Implementation {
     body_force_rhs.reinit(dof_handler.n_dofs());
   }
 
-  // mu (grad u, grad v) - (p, div v) - (q, div u) = (rho F e_x, v): symmetric, factorised once.
+  // 2 mu_out (e(u), e(v)) - (p, div v) - (q, div u) = (rho F e_x, v): symmetric; factorised once
+  // when mu is one value, and with a contrast the outer part of the operator, the contrast added at
+  // each solve (add_viscosity_contrast).
   void assemble_stokes() {
     const QGauss<dim> quadrature(parameters.degree + 1);
     FEValues<dim> fe_values(mapping, fe, quadrature, update_values | update_gradients | update_JxW_values);
@@ -150,6 +184,9 @@ struct ImmersedCapsule::Implementation {
     const FEValuesExtractors::Vector velocities(0);
     const FEValuesExtractors::Scalar pressure(dim);
     const double mu = parameters.viscosity, f = parameters.body_force_density;
+    // The pressure unknowns are p / scale, scale = mu / h, so that the divergence blocks are of the
+    // viscous block's size (unscaled, B is h / mu times smaller and the LU loses four digits).
+    const double scale = mu * parameters.cells_across / parameters.width;
     for (const auto& cell : dof_handler.active_cell_iterators()) {
       fe_values.reinit(cell);
       local_matrix = 0.0;
@@ -157,19 +194,96 @@ struct ImmersedCapsule::Implementation {
       for (unsigned int q = 0; q < quadrature.size(); ++q) {
         const double dx = fe_values.JxW(q);
         for (unsigned int i = 0; i < n; ++i) {
-          const Tensor<2, dim> grad_v = fe_values[velocities].gradient(i, q);
+          const SymmetricTensor<2, dim> e_v = fe_values[velocities].symmetric_gradient(i, q);
           const double div_v = fe_values[velocities].divergence(i, q), q_i = fe_values[pressure].value(i, q);
           for (unsigned int j = 0; j < n; ++j)
-            local_matrix(i, j) += (mu * scalar_product(grad_v, fe_values[velocities].gradient(j, q)) -
-                                   fe_values[pressure].value(j, q) * div_v -
-                                   q_i * fe_values[velocities].divergence(j, q)) * dx;
+            local_matrix(i, j) += (2.0 * mu * (e_v * fe_values[velocities].symmetric_gradient(j, q)) -
+                                   scale * (fe_values[pressure].value(j, q) * div_v +
+                                            q_i * fe_values[velocities].divergence(j, q))) * dx;
           local_rhs(i) += f * fe_values[velocities].value(i, q)[0] * dx;
         }
       }
       cell->get_dof_indices(indices);
       constraints.distribute_local_to_global(local_matrix, local_rhs, indices, stokes, body_force_rhs);
     }
-    factorisation.initialize(stokes);
+    if (contrast) {
+      outer_stokes.reinit(sparsity);
+      outer_stokes.copy_from(stokes);
+      add_viscosity_contrast(contour);
+      last_solution.reinit(dof_handler.n_dofs());
+    }
+    factorisation.factorise(stokes);
+  }
+
+  // stokes = outer_stokes + 2 (mu_in - mu_out) (H e(u), e(v)), H the smoothed indicator of the
+  // inside of the polygon `at` (header): only the cells within the band of the membrane change.
+  // x of a quadrature point is taken at its periodic image nearest the polygon's centre.
+  void add_viscosity_contrast(const sph::Contour& at) {
+    stokes.copy_from(outer_stokes);
+    const double h = parameters.width / parameters.cells_across, eps = parameters.viscosity_band * h;
+    const double reach = eps + 2.0 * h;  // a cell any of whose points is in the band is within this of the polygon
+    double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+    for (std::size_t k = 0; k < at.size(); ++k) {
+      x_lo = std::min(x_lo, at.x[k]), x_hi = std::max(x_hi, at.x[k]);
+      y_lo = std::min(y_lo, at.y[k]), y_hi = std::max(y_hi, at.y[k]);
+    }
+    const double centre = 0.5 * (x_lo + x_hi), L = parameters.period;
+    auto image = [&](double x) { return x + L * std::round((centre - x) / L); };
+    const QGauss<dim> quadrature(parameters.degree + 1);
+    FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients | update_quadrature_points | update_JxW_values);
+    const unsigned int n = fe.n_dofs_per_cell();
+    FullMatrix<double> local_matrix(n, n);
+    std::vector<types::global_dof_index> indices(n);
+    const FEValuesExtractors::Vector velocities(0);
+    const double jump = parameters.viscosity * (parameters.viscosity_ratio - 1.0);
+    std::vector<SymmetricTensor<2, dim>> e(n);
+    for (const auto& cell : dof_handler.active_cell_iterators()) {
+      const Point<dim> c = cell->center();
+      const double cx = image(c[0]);
+      if (cx < x_lo - reach || cx > x_hi + reach || c[1] < y_lo - reach || c[1] > y_hi + reach) continue;
+      fe_values.reinit(cell);
+      local_matrix = 0.0;
+      bool touched = false;
+      for (unsigned int q = 0; q < quadrature.size(); ++q) {
+        const Point<dim>& x = fe_values.quadrature_point(q);
+        const double H = smoothed_heaviside(signed_distance(at, image(x[0]), x[1]), eps);
+        if (H == 0.0) continue;
+        touched = true;
+        const double weight = 2.0 * jump * H * fe_values.JxW(q);
+        for (unsigned int i = 0; i < n; ++i) e[i] = fe_values[velocities].symmetric_gradient(i, q);
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j) local_matrix(i, j) += weight * (e[i] * e[j]);
+      }
+      if (!touched) continue;
+      cell->get_dof_indices(indices);
+      constraints.distribute_local_to_global(local_matrix, indices, stokes);
+    }
+  }
+
+  // With a contrast: the operator at the polygon `at`, solved by GMRES (right-preconditioned, so
+  // that the tolerance is on the true residual) with the factorisation of an earlier operator as
+  // preconditioner, from the last solution; refactorised when that takes more than a few
+  // iterations (for the next solves) or fails to converge (then solved directly).
+  Vector<double> solve_with_contrast(const sph::Contour& at, const Vector<double>& rhs) {
+    add_viscosity_contrast(at);
+    constexpr unsigned int refactorise_after = 5, most = 40;
+    Vector<double> solution(last_solution);
+    constraints.set_zero(solution);
+    SolverControl control(most, 1e-8 * rhs.l2_norm(), false, false);
+    SolverGMRES<Vector<double>> gmres(control, SolverGMRES<Vector<double>>::AdditionalData(most + 2, true));
+    bool converged = true;
+    try {
+      gmres.solve(stokes, solution, rhs, factorisation);
+    } catch (const SolverControl::NoConvergence&) {
+      converged = false;
+    }
+    krylov_iterations += control.last_step();
+    if (!converged || control.last_step() > refactorise_after) {
+      factorisation.factorise(stokes);
+      if (!converged) factorisation.solve(solution, rhs);
+    }
+    last_solution = solution;
+    return solution;
   }
 
   void set_up_membrane() {
@@ -236,7 +350,7 @@ struct ImmersedCapsule::Implementation {
   // `spreading_points` Gauss points per edge; 0: at the markers only, sum_k G_k . v(X_k). The
   // velocity shape functions at a point are their values on the reference cell (the element is
   // primitive and the mapping does not enter values).
-  Vector<double> solve(const sph::Contour& at, const std::vector<std::array<double, 2>>& forces) const {
+  Vector<double> solve(const sph::Contour& at, const std::vector<std::array<double, 2>>& forces) {
     Vector<double> rhs(body_force_rhs);
     const unsigned int n = fe.n_dofs_per_cell();
     std::vector<types::global_dof_index> indices(n);
@@ -272,7 +386,10 @@ struct ImmersedCapsule::Implementation {
       }
     }
     Vector<double> solution(rhs.size());
-    factorisation.vmult(solution, rhs);
+    if (contrast)
+      solution = solve_with_contrast(at, rhs);
+    else
+      factorisation.solve(solution, rhs);
     constraints.distribute(solution);
     return solution;
   }
@@ -363,6 +480,8 @@ long ImmersedCapsule::steps() const { return implementation_->steps; }
 double ImmersedCapsule::time_step() const { return implementation_->time_step; }
 const sph::Contour& ImmersedCapsule::contour() const { return implementation_->contour; }
 unsigned long ImmersedCapsule::unknowns() const { return implementation_->dof_handler.n_dofs(); }
+long ImmersedCapsule::factorisations() const { return implementation_->factorisation.factorisations(); }
+long ImmersedCapsule::krylov_iterations() const { return implementation_->krylov_iterations; }
 
 std::vector<std::array<double, 2>> ImmersedCapsule::marker_velocities() const {
   return implementation_->marker_velocities(implementation_->contour);

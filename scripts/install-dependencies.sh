@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev            # sph/ (dense/sparse linear algebra)
   libdeal.ii-dev           # reference_fem/ (brings OpenMPI and the OpenMPI build of HDF5)
+  libsuitesparse-dev       # reference_fem/sparse_lu (UMFPACK; deal.II brings it too)
   libsundials-dev          # reference_fem/ startup flows (CVODE/ARKode)
   libhdf5-openmpi-dev      # results.h5: the same HDF5 build deal.II links (architecture.md)
   libvtk9-dev              # particle snapshots (.vtp/.pvd)

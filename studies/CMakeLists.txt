@@ -25,7 +25,9 @@ add_library(rbc_studies
   contraction.cc
   contraction_flow_scene.cc
   contraction_flow.cc
+  capsule_run.cc
   capsule_reference.cc
+  cell_shape.cc
   work_precision.cc
   stability_map.cc
   long_run.cc

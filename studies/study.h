@@ -56,6 +56,7 @@ std::unique_ptr<Study> make_parachute_viscosity_ratio_study();
 std::unique_ptr<Study> make_contraction_study();
 std::unique_ptr<Study> make_contraction_flow_study();
 std::unique_ptr<Study> make_capsule_reference_study();
+std::unique_ptr<Study> make_cell_shape_study();
 std::unique_ptr<Study> make_work_precision_study();
 std::unique_ptr<Study> make_stability_map_study();
 std::unique_ptr<Study> make_long_run_study();

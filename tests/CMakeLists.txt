@@ -28,7 +28,7 @@ rbc_test(test_studies
           studies/test_startup_comparison.cc studies/test_verify.cc
           studies/test_determinism.cc studies/test_checkpoint.cc studies/test_run_time_checks.cc
           studies/test_stability_map.cc studies/test_long_run.cc
-          studies/test_rank_sweep.cc studies/test_capsule_reference.cc
+          studies/test_rank_sweep.cc studies/test_capsule_reference.cc studies/test_cell_shape.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -43,8 +43,9 @@ add_executable(test_channel_flow reference_fem/test_channel_flow.cc)
 target_link_libraries(test_channel_flow PRIVATE rbc_reference_fem GTest::gtest)
 rbc_use_deal_ii(test_channel_flow)
 gtest_discover_tests(test_channel_flow DISCOVERY_TIMEOUT 60)
-# The immersed-boundary capsule (serial deal.II): its own executable with an MPI-initialising main.
-add_executable(test_immersed_capsule reference_fem/test_immersed_capsule.cc)
+# The immersed-boundary capsule and its sparse LU (serial deal.II): their own executable with an
+# MPI-initialising main.
+add_executable(test_immersed_capsule reference_fem/test_immersed_capsule.cc reference_fem/test_sparse_lu.cc)
 target_link_libraries(test_immersed_capsule PRIVATE rbc_reference_fem GTest::gtest)
 rbc_use_deal_ii(test_immersed_capsule)
 gtest_discover_tests(test_immersed_capsule DISCOVERY_TIMEOUT 60)

@@ -2,10 +2,13 @@
 // forces the channel flow is the exact Poiseuille profile; a capsule stretched at rest relaxes back
 // towards its rest shape in place, keeping its area; an inflated one holds its area, leaking less on
 // finer meshes; a small stiff capsule on the centreline of Poiseuille flow moves at nearly the
-// centreline velocity; bad parameters are refused by name.
+// centreline velocity; bad parameters are refused by name. With a viscosity contrast: a very
+// viscous drop moves almost rigidly (its strain rate falls as 1/lambda), the GMRES solves from an
+// earlier factorisation give the direct solve's velocity, and a viscous capsule relaxes more slowly.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -144,6 +147,96 @@ TEST(ImmersedCapsule, ASmallStiffCapsuleOnTheCentrelineMovesAtNearlyTheCentrelin
   EXPECT_NEAR(u[1], 0.0, 1e-6 * u_max);
 }
 
+// The strain rate (e_xx, e_xy) at (x, y) from central differences of the FE velocity.
+std::array<double, 2> strain_rate(const reference_fem::ImmersedCapsule& capsule, double x, double y, double d) {
+  const auto u = capsule.velocity_at({{x + d, y}, {x - d, y}, {x, y + d}, {x, y - d}});
+  const double dudx = (u[0][0] - u[1][0]) / (2 * d), dudy = (u[2][0] - u[3][0]) / (2 * d);
+  const double dvdx = (u[0][1] - u[1][1]) / (2 * d);
+  return {dudx, 0.5 * (dudy + dvdx)};
+}
+
+TEST(ImmersedCapsule, AVeryViscousDropInPoiseuilleFlowMovesAlmostRigidly) {
+  // A force-free circle of radius 1.5 um centred 1.5 um below the centreline, where the
+  // undisturbed shear strain rate e_xy is rho F (W - 2 y) / (4 mu) = 6.25 1/s. Inside a drop lambda
+  // times as viscous as its surroundings in a linear flow the strain rate is uniform and 2 / (1 +
+  // lambda) of the undisturbed one (the 2D circular inclusion, incompressible), so at lambda = 50
+  // it is 3.9% and the drop nearly moves as a rigid body. Measured at the centre, 16 cells across:
+  // lambda = 1 gives 6.25 1/s (exact), lambda = 50 gives 0.2455 (3.93%; the Poiseuille flow's
+  // curvature and the walls hardly enter at the centre).
+  reference_fem::CapsuleParameters p = channel(1e4);
+  p.laws = sph::MembraneLaws{};
+  p.laws.spring = sph::SpringLaw::none;
+  p.rest = ellipse(10e-6, 3.5e-6, 1.5e-6, 1.5e-6, 24);
+  const double undisturbed = p.body_force_density * (p.width - 2 * 3.5e-6) / (4.0 * p.viscosity);
+  const reference_fem::ImmersedCapsule plain(p);
+  const auto e1 = strain_rate(plain, 10e-6, 3.5e-6, 0.2e-6);
+  EXPECT_NEAR(e1[1], undisturbed, 1e-6 * undisturbed);
+  EXPECT_NEAR(e1[0], 0.0, 1e-6 * undisturbed);
+  p.viscosity_ratio = 50.0;
+  const reference_fem::ImmersedCapsule viscous(p);
+  const auto e50 = strain_rate(viscous, 10e-6, 3.5e-6, 0.2e-6);
+  EXPECT_NEAR(e50[1], 2.0 / (1.0 + 50.0) * undisturbed, 0.1 * 2.0 / (1.0 + 50.0) * undisturbed) << e50[1];
+  EXPECT_LT(std::abs(e50[0]), 0.02 * undisturbed) << e50[0];
+}
+
+TEST(ImmersedCapsule, WithAContrastTheKrylovSolvesFromAnEarlierFactorisationGiveTheDirectSolve) {
+  // A capsule advected 1 ms (29 solves, each from a factorisation of an earlier operator:
+  // measured 101 GMRES iterations and one refactorisation) against a new capsule started at its
+  // contour, whose first solve is preconditioned by the factorisation of its own operator: they
+  // differ by 5.1e-9 of the largest velocity (GMRES stops at a residual of 1e-8 of the
+  // right-hand side's).
+  reference_fem::CapsuleParameters p = channel(1e4);
+  p.viscosity_ratio = 5.0;
+  p.cells_across = 12;
+  p.rest = ellipse(10e-6, 4e-6, 2e-6, 1.5e-6, 24);
+  reference_fem::ImmersedCapsule moving(p);
+  moving.advance_to(1e-3);
+  EXPECT_GT(moving.krylov_iterations(), moving.steps());
+  EXPECT_GE(moving.factorisations(), 1);
+  reference_fem::CapsuleParameters q = p;
+  q.initial = moving.contour();
+  const double period = q.period;
+  for (double& x : q.initial.x) x -= period * std::floor(x / period);  // markers inside the period
+  reference_fem::ImmersedCapsule fresh(q);
+  const auto a = moving.marker_velocities(), b = fresh.marker_velocities();
+  double largest = 0.0, difference = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    largest = std::max(largest, std::hypot(b[k][0], b[k][1]));
+    difference = std::max(difference, std::hypot(a[k][0] - b[k][0], a[k][1] - b[k][1]));
+  }
+  EXPECT_LT(difference, 1e-8 * largest) << "factorisations " << moving.factorisations() << ", iterations "
+                                        << moving.krylov_iterations() << " in " << moving.steps() << " steps";
+}
+
+TEST(ImmersedCapsule, AMoreViscousCapsuleRelaxesMoreSlowly) {
+  // The stretched capsule above, inside 5x as viscous as outside: the relaxation rate of a 2D
+  // drop's shape mode goes with 1 / (mu_out + mu_in) (about), so after the same 0.5 ms the viscous
+  // capsule is further from the circle, and both keep their area and place. Measured: aspect
+  // ratio - 1 from 0.440 to 0.175 (lambda = 1) and to 0.292 (lambda = 5).
+  reference_fem::CapsuleParameters p = channel(0.0);
+  p.laws.bending_modulus *= 100.0;
+  p.cells_across = 12;
+  p.rest = ellipse(10e-6, 5e-6, 2e-6, 2e-6, 16);
+  p.initial = ellipse_equal_arcs(10e-6, 5e-6, 2.4e-6, 1.667e-6, 16);
+  auto relaxed = [](const reference_fem::CapsuleParameters& parameters, double t) {
+    reference_fem::ImmersedCapsule capsule(parameters);
+    capsule.advance_to(t);
+    const sph::Contour& c = capsule.contour();
+    EXPECT_LT(std::abs(c.area() / parameters.initial.area() - 1.0), 5e-3);
+    double cx = 0.0, cy = 0.0;
+    c.centroid(cx, cy);
+    EXPECT_NEAR(cx, 10e-6, 1e-9);
+    EXPECT_NEAR(cy, 5e-6, 1e-9);
+    return c.extent_x() / c.extent_y() - 1.0;
+  };
+  const double stretch = p.initial.extent_x() / p.initial.extent_y() - 1.0;
+  const double plain = relaxed(p, 5e-4);
+  p.viscosity_ratio = 5.0;
+  const double viscous = relaxed(p, 5e-4);
+  EXPECT_LT(plain, viscous) << "lambda = 1: " << plain << ", lambda = 5: " << viscous;
+  EXPECT_LT(viscous, stretch) << "it relaxes";
+}
+
 TEST(ImmersedCapsule, RefusesBadParametersNamingThem) {
   auto refused = [](reference_fem::CapsuleParameters p, const std::string& name) {
     try {
@@ -158,6 +251,12 @@ TEST(ImmersedCapsule, RefusesBadParametersNamingThem) {
   auto p = good;
   p.viscosity = 0.0;
   refused(p, "viscosity");
+  p = good;
+  p.viscosity_ratio = 0.0;
+  refused(p, "viscosity_ratio");
+  p = good;
+  p.viscosity_band = 0.1;
+  refused(p, "viscosity_band");
   p = good;
   p.rest = ellipse(10e-6, 5e-6, 2e-6, 2e-6, 2);
   refused(p, "rest contour size");

@@ -1,0 +1,140 @@
+#include "capsule_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "cell_run.h"
+#include "coupling/red_cell_shape.h"
+#include "vtk_snapshot.h"
+
+namespace studies {
+
+const char* const capsule_differences =
+    "no area penalty (incompressible flow); the spring constant E_s / l0 at the markers' rest spacing; the "
+    "viscosity jump smoothed over a band of the mesh cells around the membrane; the body force rho_plasma F on "
+    "all the fluid; Stokes flow (no inertia)";
+
+reference_fem::CapsuleParameters capsule_parameters(const ParameterSet& p, const CellScene& scene, int cells_across,
+                                                    double marker_spacing_ratio, double viscosity_band) {
+  reference_fem::CapsuleParameters c;
+  const coupling::ChannelGeometry& channel = scene.channel;
+  c.period = channel.period;
+  c.width = channel.narrowest_width();
+  c.y_min = channel.lower_wall(0.0);
+  c.viscosity = scene.plasma_viscosity;
+  c.viscosity_ratio = scene.groups.viscosity_ratio;
+  c.viscosity_band = viscosity_band;
+  c.body_force_density = scene.plasma_density * scene.physics.body_force.x;
+  c.cells_across = cells_across;
+  const coupling::EvansFungShape shape;
+  const double spacing = marker_spacing_ratio * c.width / cells_across;
+  const int markers = std::max(16, int(std::lround(shape.perimeter() / spacing)));
+  // Centred where the SPH cell starts.
+  c.rest = shape.contour(markers, scene.initial_centroid_x, scene.initial_centroid_y,
+                         p.real("cell_angle") * M_PI / 180.0);
+  c.laws = scene.membrane.laws;
+  c.laws.spring_constant = scene.membrane_modulus / (c.rest.perimeter() / markers);
+  c.laws.area_modulus = 0.0;
+  c.laws.repulsion_strength = 0.0;
+  c.laws.repulsion_range = 0.0;
+  return c;
+}
+
+CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const CellScene& scene, double end_time,
+                       double diagnostics_interval, const std::vector<double>& snapshot_times,
+                       const OutputDirectory& out, Progress& progress, double work) {
+  CapsuleRun run;
+  run.set = scene.set;
+  run.cells_across = parameters.cells_across;
+  run.markers = parameters.rest.size();
+  run.viscosity_ratio = parameters.viscosity_ratio;
+  const auto start = std::chrono::steady_clock::now();
+  reference_fem::ImmersedCapsule capsule(parameters);
+  run.unknowns = capsule.unknowns();
+  run.time_step = capsule.time_step();
+  const double rest_area = parameters.rest.area(), rest_perimeter = parameters.rest.perimeter();
+  auto diagnose = [&] {
+    CellDiagnostics d = shape_diagnostics(capsule.contour(), rest_area, rest_perimeter);
+    d.time = capsule.time();
+    const auto u = capsule.mean_velocity();
+    d.u_cell = u[0];
+    d.v_cell = u[1];
+    d.u_mean = scene.channel_velocity / 1.5;  // the mean flow without the cell: U_max / 1.5
+    return d;
+  };
+  const std::string tag = run.set + "_c" + std::to_string(run.cells_across);
+  const std::string what = run.set + " set, capsule, " + std::to_string(run.cells_across) + " cells across";
+  PvdCollection pvd;
+  run.history.push_back(diagnose());
+  write_contour_snapshot(out.file("vtk/" + tag + "_initial.vtp"), capsule.contour(), 0.0);
+  pvd.add(0.0, tag + "_initial.vtp");
+  double done = 0.0;
+  for (double stop : cell_run_stops(end_time, diagnostics_interval, snapshot_times)) {
+    capsule.advance_to(stop);
+    const CellDiagnostics d = diagnose();
+    run.history.push_back(d);
+    for (double t : snapshot_times)
+      if (std::abs(t - stop) <= 1e-12 * end_time) {
+        const std::string file = tag + "_t" + std::to_string(run.contours.size()) + ".vtp";
+        write_contour_snapshot(out.file("vtk/" + file), capsule.contour(), stop);
+        pvd.add(stop, file);
+        run.at_snapshots.push_back(d);
+        run.contours.push_back(capsule.contour());
+      }
+    progress.advance(work * stop / end_time - done, what);
+    done = work * stop / end_time;
+  }
+  pvd.write(out.file("vtk/" + tag + ".pvd"));
+  run.steps = capsule.steps();
+  run.factorisations = capsule.factorisations();
+  run.krylov_iterations = capsule.krylov_iterations();
+  run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const CellDiagnostics& last = run.history.back();
+  const CellDiagnostics* earlier = &run.history.front();
+  for (const CellDiagnostics& d : run.history) {
+    if (d.time <= 0.8 * last.time * (1.0 + 1e-12)) earlier = &d;
+    run.max_area_drift = std::max(run.max_area_drift, std::abs(d.area_drift));
+    run.max_perimeter_drift = std::max(run.max_perimeter_drift, std::abs(d.perimeter_drift));
+  }
+  run.steady_change = std::abs(last.u_cell - earlier->u_cell) / std::abs(last.u_cell);
+  run.parachute = is_parachute(last);
+  return run;
+}
+
+void write_capsule_run(Hdf5File& h5, const std::string& group, const CapsuleRun& run) {
+  std::vector<double> t, x, y, u, area, perimeter, di_e, di_a, rear, front;
+  for (const CellDiagnostics& d : run.history) {
+    t.push_back(d.time);
+    x.push_back(d.centroid_x);
+    y.push_back(d.centroid_y);
+    u.push_back(d.u_cell);
+    area.push_back(d.area_drift);
+    perimeter.push_back(d.perimeter_drift);
+    di_e.push_back(d.di_extents);
+    di_a.push_back(d.di_axes);
+    rear.push_back(d.rear_dimple);
+    front.push_back(d.front_dimple);
+  }
+  h5.write(group, "time", t);
+  h5.write(group, "centroid_x", x);
+  h5.write(group, "centroid_y", y);
+  h5.write(group, "u_cell", u);
+  h5.write(group, "area_drift", area);
+  h5.write(group, "perimeter_drift", perimeter);
+  h5.write(group, "di_extents", di_e);
+  h5.write(group, "di_axes", di_a);
+  h5.write(group, "rear_dimple", rear);
+  h5.write(group, "front_dimple", front);
+  for (std::size_t k = 0; k < run.contours.size(); ++k) {
+    const std::string snapshot = group + "/t" + std::to_string(k);
+    h5.write(snapshot, "x", run.contours[k].x);
+    h5.write(snapshot, "y", run.contours[k].y);
+    h5.attribute(snapshot, "time_s", run.at_snapshots[k].time);
+  }
+  h5.attribute(group, "cells_across", double(run.cells_across));
+  h5.attribute(group, "markers", double(run.markers));
+  h5.attribute(group, "viscosity_ratio", run.viscosity_ratio);
+}
+
+}  // namespace studies
