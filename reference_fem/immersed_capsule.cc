@@ -185,7 +185,7 @@ struct ImmersedCapsule::Implementation {
     const FEValuesExtractors::Scalar pressure(dim);
     const double mu = parameters.viscosity, f = parameters.body_force_density;
     // The pressure unknowns are p / scale, scale = mu / h, so that the divergence blocks are of the
-    // viscous block's size (unscaled, B is h / mu times smaller and the LU loses four digits).
+    // viscous block's size (unscaled they are h / mu times it; only the velocity is read).
     const double scale = mu * parameters.cells_across / parameters.width;
     for (const auto& cell : dof_handler.active_cell_iterators()) {
       fe_values.reinit(cell);

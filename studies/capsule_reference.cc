@@ -137,7 +137,7 @@ class CapsuleReferenceStudy : public Study {
     for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
     summary["reference"] = "the finest mesh of each parameter set (the others are compared with it)";
     summary["differs_from_the_sph_scene"] = capsule_differences;
-    Table table({"set", "cells across", "markers", "unknowns", "steps", "dt [s]", "U_cell [mm/s]", "DI (extents)",
+    Table table({"set", "cells across", "markers", "unknowns", "steps", "dt [s]", "U_cell [mm/s]", "U_cell/U_mean", "DI (extents)",
                  "rear dimple [um]", "front dimple [um]", "parachute", "steady change", "area drift",
                  "Hausdorff to finest [um]", "mean distance [um]", "factorisations", "GMRES iterations", "wall [s]"});
     for (const LadderRun& ladder : runs) {
@@ -145,6 +145,7 @@ class CapsuleReferenceStudy : public Study {
       const CellDiagnostics& end = r.history.back();
       table.add_row({r.set, std::to_string(r.cells_across), std::to_string(r.markers), std::to_string(r.unknowns),
                      std::to_string(r.steps), Table::scientific(r.time_step, 2), Table::fixed(end.u_cell * 1e3, 4),
+                     Table::fixed(end.velocity_ratio(), 3),
                      Table::fixed(end.di_extents, 3), Table::fixed(end.rear_dimple * 1e6, 3),
                      Table::fixed(end.front_dimple * 1e6, 3), r.parachute ? "yes" : "no",
                      Table::scientific(r.steady_change, 2), Table::scientific(end.area_drift, 2),
@@ -163,6 +164,8 @@ class CapsuleReferenceStudy : public Study {
       j["time_step_s"] = r.time_step;
       j["wall_time_s"] = r.wall_time;
       j["u_cell_m_per_s"] = end.u_cell;
+      j["u_mean_m_per_s"] = end.u_mean;
+      j["velocity_ratio"] = end.velocity_ratio();
       j["centroid_m"] = {end.centroid_x, end.centroid_y};
       j["di_extents"] = end.di_extents;
       j["di_axes"] = end.di_axes;

@@ -1,6 +1,7 @@
 #include "capsule_run.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -54,13 +55,24 @@ CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const
   run.unknowns = capsule.unknowns();
   run.time_step = capsule.time_step();
   const double rest_area = parameters.rest.area(), rest_perimeter = parameters.rest.perimeter();
+  // U_mean of the same run: the flow rate through the cross-section half a period from the cell
+  // (midpoint rule, 200 points; the flow is incompressible, so any section gives it) over W.
+  auto mean_flow = [&](double centroid_x) {
+    constexpr int points = 200;
+    std::vector<std::array<double, 2>> section;
+    for (int k = 0; k < points; ++k)
+      section.push_back({centroid_x + 0.5 * parameters.period, parameters.y_min + parameters.width * (k + 0.5) / points});
+    double sum = 0.0;
+    for (const auto& u : capsule.velocity_at(section)) sum += u[0];
+    return sum / points;
+  };
   auto diagnose = [&] {
     CellDiagnostics d = shape_diagnostics(capsule.contour(), rest_area, rest_perimeter);
     d.time = capsule.time();
     const auto u = capsule.mean_velocity();
     d.u_cell = u[0];
     d.v_cell = u[1];
-    d.u_mean = scene.channel_velocity / 1.5;  // the mean flow without the cell: U_max / 1.5
+    d.u_mean = mean_flow(d.centroid_x);
     return d;
   };
   const std::string tag = run.set + "_c" + std::to_string(run.cells_across);

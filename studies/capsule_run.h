@@ -44,8 +44,8 @@ struct CapsuleRun {
 };
 
 // Runs the capsule to `end_time`, with diagnostics every interval and contours at the snapshot
-// times (vtk/TAG_tK.vtp and vtk/TAG.pvd, TAG = SET_cN); U_mean is the channel's without the
-// cell. `work` is this run's share of `progress`.
+// times (vtk/TAG_tK.vtp and vtk/TAG.pvd, TAG = SET_cN); U_mean is the flow rate over the width
+// of the same run, through the section half a period from the cell. `work` is this run's share of `progress`.
 CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const CellScene& scene, double end_time,
                        double diagnostics_interval, const std::vector<double>& snapshot_times,
                        const OutputDirectory& out, Progress& progress, double work);

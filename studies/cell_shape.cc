@@ -33,7 +33,7 @@ struct ShapeComparison {
   double time = 0.0;
   coupling::ShapeDistance to_capsule, to_finest;
   double centroid_x_difference = 0.0;  // x_c(SPH) - x_c(capsule), m
-  double u_cell = 0.0, u_cell_capsule = 0.0, di = 0.0, di_capsule = 0.0;
+  double u_cell = 0.0, u_cell_capsule = 0.0, u_mean = 0.0, u_mean_capsule = 0.0, di = 0.0, di_capsule = 0.0;
 };
 
 class CellShapeStudy : public Study {
@@ -173,6 +173,8 @@ class CellShapeStudy : public Study {
     c.centroid_x_difference = d.centroid_x - reference.centroid_x;
     c.u_cell = d.u_cell;
     c.u_cell_capsule = reference.u_cell;
+    c.u_mean = d.u_mean;
+    c.u_mean_capsule = reference.u_mean;
     c.di = d.di_extents;
     c.di_capsule = reference.di_extents;
     return c;
@@ -220,7 +222,8 @@ class CellShapeStudy : public Study {
     summary["criteria"] = {{"within_one_spacing", "Hausdorff distance to the capsule at the end time <= the spacing"},
                            {"closer_at_finer", "that distance falls from each spacing to the next finer one"}};
     Table table({"set", "spacing [um]", "t [s]", "Hausdorff to capsule [um]", "mean distance [um]",
-                 "x_c - x_c(capsule) [um]", "U_cell [mm/s]", "U_cell capsule [mm/s]", "DI", "DI capsule",
+                 "x_c - x_c(capsule) [um]", "U_cell [mm/s]", "U_cell capsule [mm/s]", "U_mean [mm/s]",
+                 "U_mean capsule [mm/s]", "DI", "DI capsule",
                  "Hausdorff to finest [um]"});
     for (std::size_t s = 0; s < capsules.size(); ++s) {
       nlohmann::json set;
@@ -230,6 +233,8 @@ class CellShapeStudy : public Study {
                         {"steps", c.steps}, {"viscosity_ratio", c.viscosity_ratio},
                         {"factorisations", c.factorisations}, {"gmres_iterations", c.krylov_iterations},
                         {"wall_time_s", c.wall_time}, {"u_cell_m_per_s", c.history.back().u_cell},
+                        {"u_mean_m_per_s", c.history.back().u_mean},
+                        {"velocity_ratio", c.history.back().velocity_ratio()},
                         {"di_extents", c.history.back().di_extents}, {"parachute", c.parachute},
                         {"steady_change", c.steady_change}, {"max_area_drift", c.max_area_drift},
                         {"max_perimeter_drift", c.max_perimeter_drift}};
@@ -240,7 +245,8 @@ class CellShapeStudy : public Study {
           table.add_row({run.set, Table::fixed(spacings[k] * 1e6, 3), Table::fixed(cmp.time, 4),
                          Table::fixed(cmp.to_capsule.hausdorff * 1e6, 3), Table::fixed(cmp.to_capsule.mean * 1e6, 3),
                          Table::fixed(cmp.centroid_x_difference * 1e6, 3), Table::fixed(cmp.u_cell * 1e3, 4),
-                         Table::fixed(cmp.u_cell_capsule * 1e3, 4), Table::fixed(cmp.di, 3),
+                         Table::fixed(cmp.u_cell_capsule * 1e3, 4), Table::fixed(cmp.u_mean * 1e3, 4),
+                         Table::fixed(cmp.u_mean_capsule * 1e3, 4), Table::fixed(cmp.di, 3),
                          Table::fixed(cmp.di_capsule, 3), Table::fixed(cmp.to_finest.hausdorff * 1e6, 3)});
         const ShapeComparison& end = comparisons[r].back();
         nlohmann::json j = cell_run_json(run);
@@ -249,7 +255,8 @@ class CellShapeStudy : public Study {
                            {"area_difference", end.to_capsule.area_difference},
                            {"di_extents_difference", end.to_capsule.di_extents_difference},
                            {"centroid_x_difference_m", end.centroid_x_difference},
-                           {"u_cell_relative_difference", end.u_cell / end.u_cell_capsule - 1.0}};
+                           {"u_cell_relative_difference", end.u_cell / end.u_cell_capsule - 1.0},
+                           {"u_mean_relative_difference", end.u_mean / end.u_mean_capsule - 1.0}};
         j["to_finest"] = {{"hausdorff_m", end.to_finest.hausdorff}, {"mean_m", end.to_finest.mean}};
         j["within_one_spacing"] = end.to_capsule.hausdorff <= spacings[k];
         set["runs"].push_back(j);

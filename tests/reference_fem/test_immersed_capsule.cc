@@ -98,7 +98,7 @@ TEST(ImmersedCapsule, AStretchedCapsuleAtRestRelaxesInPlace) {
   capsule.advance_to(2e-3);
   const sph::Contour& c = capsule.contour();
   const double relaxed = c.extent_x() / c.extent_y();
-  // Measured: 1.440 -> 1.050 in 302 steps of 6.6e-6 s, the area 9e-4 larger (Q2/Q1: 2.6%).
+  // Measured: 1.440 -> 1.050 in 298 steps of 6.7e-6 s, the area 1.0e-3 larger (Q2/Q1: 2.6%).
   EXPECT_LT(relaxed - 1.0, 0.2 * (stretch - 1.0)) << "aspect ratio " << stretch << " -> " << relaxed;
   EXPECT_GT(relaxed, 0.99) << "not past the circle";
   EXPECT_LT(std::abs(c.area() / p.initial.area() - 1.0), 5e-3);
@@ -123,8 +123,9 @@ double inflated_capsule_leak(int cells_across, int markers) {
 TEST(ImmersedCapsule, AnInflatedCapsuleHoldsItsAreaAgainstItsTensionAndLeaksLessOnFinerMeshes) {
   // The springs pull inwards, the pressure inside takes the tension (Laplace: the jump is T / R)
   // and nothing should move; what the area loses is the immersed boundary method's leak through
-  // the discrete velocity. Measured at 1 ms: 7.1e-4 at 12 cells across (32 markers) and 5.6e-5 at
-  // 24 (64 markers): the leak falls at about third order in h (Q2/P1disc; Q2/Q1 leaked 1.5e-3).
+  // the discrete velocity. Measured at 1 ms: 4.3e-4 at 12 cells across (32 markers) and 3.6e-5 at
+  // 24 (64 markers): the leak falls at about third order in h (Q2/P1disc, the strain-rate form
+  // 2 mu e(u):e(v); with mu grad u:grad v it leaked 7.1e-4 and 5.6e-5, and Q2/Q1 1.5e-3).
   const double coarse = inflated_capsule_leak(12, 32), fine = inflated_capsule_leak(24, 64);
   EXPECT_GT(coarse, 0.0);
   EXPECT_LT(coarse, 1e-3);

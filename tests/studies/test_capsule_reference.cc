@@ -40,6 +40,9 @@ TEST(CapsuleReferenceStudy, AShortRunOnTwoMeshesWritesItsResultsAndConverges) {
   for (const auto& run : s["runs"]) {
     EXPECT_LT(run["max_area_drift"].get<double>(), 0.02) << run.dump();
     EXPECT_GT(run["u_cell_m_per_s"].get<double>(), 0.0);
+    // The cell outruns the mean flow of its own channel (U_cell / U_mean 1.22-1.23 at 0.05 s).
+    EXPECT_GT(run["velocity_ratio"].get<double>(), 1.0) << run.dump();
+    EXPECT_LT(run["velocity_ratio"].get<double>(), 1.5) << run.dump();
   }
   EXPECT_EQ(read_dataset(folder + "/results.h5", "physiological/c8/time").size(), 5u);
   EXPECT_FALSE(read_dataset(folder + "/results.h5", "physiological/c8/t1/x").empty());

@@ -31,6 +31,8 @@ TEST(CellShapeStudy, AShortRunComparesTwoSpacingsWithTheCapsule) {
   const auto& set = s["sets"][0];
   EXPECT_EQ(set["set"], "physiological");
   EXPECT_EQ(set["capsule"]["viscosity_ratio"].get<double>(), 5.0);
+  EXPECT_GT(set["capsule"]["velocity_ratio"].get<double>(), 1.0);
+  EXPECT_LT(set["capsule"]["velocity_ratio"].get<double>(), 1.5);
   ASSERT_EQ(set["runs"].size(), 2u);
   const auto& fine = set["runs"][0];
   const auto& coarse = set["runs"][1];
