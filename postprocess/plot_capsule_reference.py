@@ -14,13 +14,7 @@ import sys
 import h5py
 import numpy as np
 
-from plotting import plt, save
-
-
-def centroid(x, y):
-    cross = x * np.roll(y, -1) - np.roll(x, -1) * y
-    area = 0.5 * cross.sum()
-    return ((x + np.roll(x, -1)) * cross).sum() / (6 * area), ((y + np.roll(y, -1)) * cross).sum() / (6 * area)
+from plotting import centroid, last_snapshot, plt, save
 
 
 def main(results):
@@ -29,12 +23,11 @@ def main(results):
         figure, axes = plt.subplots(len(sets), 2, figsize=(12, 4 * len(sets)), squeeze=False)
         for row, name in enumerate(sets):
             meshes = sorted(f[name].keys(), key=lambda k: int(k[1:]))
-            last = lambda g: g[max((k for k in g.keys() if k[0] == "t" and k[1:].isdigit()), key=lambda k: int(k[1:]))]
-            fx, fy = (last(f[name][meshes[-1]])[c][()] for c in ("x", "y"))
+            fx, fy = (last_snapshot(f[name][meshes[-1]])[c][()] for c in ("x", "y"))
             cx, cy = centroid(fx, fy)
             for mesh in meshes:
                 g = f[name][mesh]
-                x, y = (last(g)[c][()] for c in ("x", "y"))
+                x, y = (last_snapshot(g)[c][()] for c in ("x", "y"))
                 mx, my = centroid(x, y)
                 label = "%d cells across, %d markers" % (g.attrs["cells_across"], g.attrs["markers"])
                 axes[row][0].plot(np.append(x, x[0]) - mx + cx, np.append(y, y[0]) - my + cy, "-", lw=1, label=label)
@@ -43,7 +36,7 @@ def main(results):
             axes[row][0].set_xlabel("x [m]")
             axes[row][0].set_ylabel("y [m]")
             axes[row][0].set_title("%s set: contours at t = %.3g s, centred on the finest" %
-                                   (name, last(f[name][meshes[-1]]).attrs["time_s"]), fontsize=9)
+                                   (name, last_snapshot(f[name][meshes[-1]]).attrs["time_s"]), fontsize=9)
             axes[row][1].set_xlabel("t [ms]")
             axes[row][1].set_ylabel("U_cell [mm/s]")
             axes[row][1].set_title("%s set: the capsule's velocity" % name, fontsize=9)

@@ -14,17 +14,7 @@ import sys
 import h5py
 import numpy as np
 
-from plotting import plt, save
-
-
-def centroid(x, y):
-    cross = x * np.roll(y, -1) - np.roll(x, -1) * y
-    area = 0.5 * cross.sum()
-    return ((x + np.roll(x, -1)) * cross).sum() / (6 * area), ((y + np.roll(y, -1)) * cross).sum() / (6 * area)
-
-
-def last_snapshot(group):
-    return group[max((k for k in group.keys() if k[0] == "t" and k[1:].isdigit()), key=lambda k: int(k[1:]))]
+from plotting import centroid, last_snapshot, plt, save
 
 
 def closed(x, y):

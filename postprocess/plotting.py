@@ -1,11 +1,25 @@
-"""What every plot script of postprocess/ shares: matplotlib without a display, and saving a figure
-as PNG and PDF under a temporary name renamed into place (no reader sees a half-written plot)."""
+"""What every plot script of postprocess/ shares: matplotlib without a display, saving a figure as
+PNG and PDF under a temporary name renamed into place (no reader sees a half-written plot), and the
+cell contours' geometry the capsule and cell-shape plots both need."""
 import os
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402,F401  (the scripts take pyplot from here)
+import numpy as np  # noqa: E402
+
+
+def centroid(x, y):
+    """The centroid of the area a closed polygon (vertices x, y in order) encloses."""
+    cross = x * np.roll(y, -1) - np.roll(x, -1) * y
+    area = 0.5 * cross.sum()
+    return ((x + np.roll(x, -1)) * cross).sum() / (6 * area), ((y + np.roll(y, -1)) * cross).sum() / (6 * area)
+
+
+def last_snapshot(group):
+    """The contour group tK of the largest K under an HDF5 group."""
+    return group[max((k for k in group.keys() if k[0] == "t" and k[1:].isdigit()), key=lambda k: int(k[1:]))]
 
 
 def save(figure, directory, stem):

@@ -104,8 +104,7 @@ struct ImmersedCapsule::Implementation {
   SparseMatrix<double> outer_stokes;  // with a contrast: the operator with mu_out everywhere
   SparseLu factorisation;             // of stokes, or with a contrast of an earlier one
   Vector<double> body_force_rhs;  // (rho F e_x, v), constant
-  // With a viscosity contrast (lambda != 1): the last solution (GMRES's first guess) and counts.
-  bool contrast = false;
+  // With a viscosity contrast: the last solution (GMRES's first guess) and the iterations taken.
   Vector<double> last_solution;
   long krylov_iterations = 0;
 
@@ -120,13 +119,14 @@ struct ImmersedCapsule::Implementation {
   explicit Implementation(const CapsuleParameters& p)
       : parameters(p), fe(FE_Q<dim>(p.degree), dim, FE_DGP<dim>(p.degree - 1), 1), dof_handler(triangulation) {
     p.check();
-    contrast = p.viscosity_ratio != 1.0;
     make_grid();
     setup_system();
     set_up_membrane();
     assemble_stokes();
     time_step = p.time_step_factor * explicit_bound();
   }
+
+  bool contrast() const { return parameters.viscosity_ratio != 1.0; }
 
   // [0, L] x [y_min, y_min + W] in square cells, periodic in x: boundary ids 0 (x = 0), 1
   // (x = L), 2 (lower wall), 3 (upper wall).
@@ -206,7 +206,7 @@ struct ImmersedCapsule::Implementation {
       cell->get_dof_indices(indices);
       constraints.distribute_local_to_global(local_matrix, local_rhs, indices, stokes, body_force_rhs);
     }
-    if (contrast) {
+    if (contrast()) {
       outer_stokes.reinit(sparsity);
       outer_stokes.copy_from(stokes);
       add_viscosity_contrast(contour);
@@ -386,7 +386,7 @@ struct ImmersedCapsule::Implementation {
       }
     }
     Vector<double> solution(rhs.size());
-    if (contrast)
+    if (contrast())
       solution = solve_with_contrast(at, rhs);
     else
       factorisation.solve(solution, rhs);

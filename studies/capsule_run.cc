@@ -55,24 +55,25 @@ CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const
   run.unknowns = capsule.unknowns();
   run.time_step = capsule.time_step();
   const double rest_area = parameters.rest.area(), rest_perimeter = parameters.rest.perimeter();
-  // U_mean of the same run: the flow rate through the cross-section half a period from the cell
-  // (midpoint rule, 200 points; the flow is incompressible, so any section gives it) over W.
-  auto mean_flow = [&](double centroid_x) {
-    constexpr int points = 200;
-    std::vector<std::array<double, 2>> section;
-    for (int k = 0; k < points; ++k)
-      section.push_back({centroid_x + 0.5 * parameters.period, parameters.y_min + parameters.width * (k + 0.5) / points});
-    double sum = 0.0;
-    for (const auto& u : capsule.velocity_at(section)) sum += u[0];
-    return sum / points;
-  };
+  // U_cell, the markers' mean velocity, and U_mean of the same run, the flow rate through the
+  // cross-section half a period from the cell (midpoint rule, 200 points; the flow is
+  // incompressible, so any section gives it) over W: both from one solve.
   auto diagnose = [&] {
-    CellDiagnostics d = shape_diagnostics(capsule.contour(), rest_area, rest_perimeter);
+    const sph::Contour& markers = capsule.contour();
+    CellDiagnostics d = shape_diagnostics(markers, rest_area, rest_perimeter);
     d.time = capsule.time();
-    const auto u = capsule.mean_velocity();
-    d.u_cell = u[0];
-    d.v_cell = u[1];
-    d.u_mean = mean_flow(d.centroid_x);
+    constexpr int section = 200;
+    std::vector<std::array<double, 2>> points;
+    for (std::size_t k = 0; k < markers.size(); ++k) points.push_back({markers.x[k], markers.y[k]});
+    for (int k = 0; k < section; ++k)
+      points.push_back({d.centroid_x + 0.5 * parameters.period,
+                        parameters.y_min + parameters.width * (k + 0.5) / section});
+    const auto u = capsule.velocity_at(points);
+    for (std::size_t k = 0; k < markers.size(); ++k) d.u_cell += u[k][0], d.v_cell += u[k][1];
+    d.u_cell /= double(markers.size());
+    d.v_cell /= double(markers.size());
+    for (std::size_t k = markers.size(); k < u.size(); ++k) d.u_mean += u[k][0];
+    d.u_mean /= double(section);
     return d;
   };
   const std::string tag = run.set + "_c" + std::to_string(run.cells_across);
@@ -115,29 +116,7 @@ CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const
 }
 
 void write_capsule_run(Hdf5File& h5, const std::string& group, const CapsuleRun& run) {
-  std::vector<double> t, x, y, u, area, perimeter, di_e, di_a, rear, front;
-  for (const CellDiagnostics& d : run.history) {
-    t.push_back(d.time);
-    x.push_back(d.centroid_x);
-    y.push_back(d.centroid_y);
-    u.push_back(d.u_cell);
-    area.push_back(d.area_drift);
-    perimeter.push_back(d.perimeter_drift);
-    di_e.push_back(d.di_extents);
-    di_a.push_back(d.di_axes);
-    rear.push_back(d.rear_dimple);
-    front.push_back(d.front_dimple);
-  }
-  h5.write(group, "time", t);
-  h5.write(group, "centroid_x", x);
-  h5.write(group, "centroid_y", y);
-  h5.write(group, "u_cell", u);
-  h5.write(group, "area_drift", area);
-  h5.write(group, "perimeter_drift", perimeter);
-  h5.write(group, "di_extents", di_e);
-  h5.write(group, "di_axes", di_a);
-  h5.write(group, "rear_dimple", rear);
-  h5.write(group, "front_dimple", front);
+  write_cell_diagnostics(h5, group, run.history);
   for (std::size_t k = 0; k < run.contours.size(); ++k) {
     const std::string snapshot = group + "/t" + std::to_string(k);
     h5.write(snapshot, "x", run.contours[k].x);

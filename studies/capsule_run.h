@@ -50,8 +50,8 @@ CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const
                        double diagnostics_interval, const std::vector<double>& snapshot_times,
                        const OutputDirectory& out, Progress& progress, double work);
 
-// /GROUP/{time, centroid_x, centroid_y, u_cell, area_drift, perimeter_drift, di_extents, di_axes,
-// rear_dimple, front_dimple} and /GROUP/tK/{x, y} with attribute time_s.
+// The diagnostics' time series as the SPH runs' (write_cell_diagnostics, at /GROUP; `leaked` is 0,
+// the capsule has no particles to leak) and /GROUP/tK/{x, y} with attribute time_s.
 void write_capsule_run(Hdf5File& h5, const std::string& group, const CapsuleRun& run);
 
 }  // namespace studies

@@ -306,6 +306,30 @@ std::vector<CellRunResult> run_cell_scenes(std::vector<PlannedCellRun> plan, Che
   return runs;
 }
 
+void write_cell_diagnostics(Hdf5File& h5, const std::string& group, const std::vector<CellDiagnostics>& history) {
+  auto column = [&](const std::string& name, auto field) {
+    std::vector<double> values;
+    for (const CellDiagnostics& d : history) values.push_back(field(d));
+    h5.write(group, name, values);
+  };
+  column("time", [](const CellDiagnostics& d) { return d.time; });
+  column("centroid_x", [](const CellDiagnostics& d) { return d.centroid_x; });
+  column("centroid_y", [](const CellDiagnostics& d) { return d.centroid_y; });
+  column("u_cell", [](const CellDiagnostics& d) { return d.u_cell; });
+  column("v_cell", [](const CellDiagnostics& d) { return d.v_cell; });
+  column("u_mean", [](const CellDiagnostics& d) { return d.u_mean; });
+  column("velocity_ratio", [](const CellDiagnostics& d) { return d.velocity_ratio(); });
+  column("area", [](const CellDiagnostics& d) { return d.area; });
+  column("perimeter", [](const CellDiagnostics& d) { return d.perimeter; });
+  column("area_drift", [](const CellDiagnostics& d) { return d.area_drift; });
+  column("perimeter_drift", [](const CellDiagnostics& d) { return d.perimeter_drift; });
+  column("di_extents", [](const CellDiagnostics& d) { return d.di_extents; });
+  column("di_axes", [](const CellDiagnostics& d) { return d.di_axes; });
+  column("rear_dimple", [](const CellDiagnostics& d) { return d.rear_dimple; });
+  column("front_dimple", [](const CellDiagnostics& d) { return d.front_dimple; });
+  column("leaked", [](const CellDiagnostics& d) { return double(d.leaked); });
+}
+
 void write_cell_run(Hdf5File& h5, const CellRunResult& run) {
   const std::string g = run.tag;
   h5.attribute(g, "parameter_set", run.set);
@@ -317,31 +341,8 @@ void write_cell_run(Hdf5File& h5, const CellRunResult& run) {
   h5.attribute(g, "reynolds_number", run.groups.reynolds_number);
   h5.attribute(g, "membrane_modulus_N_per_m", run.membrane_modulus);
   h5.attribute(g, "spring_constant_N_per_m2", run.spring_constant);
-  auto series = [&](const std::string& group, const std::vector<CellDiagnostics>& history) {
-    auto column = [&](const std::string& name, auto field) {
-      std::vector<double> values;
-      for (const CellDiagnostics& d : history) values.push_back(field(d));
-      h5.write(group, name, values);
-    };
-    column("time", [](const CellDiagnostics& d) { return d.time; });
-    column("centroid_x", [](const CellDiagnostics& d) { return d.centroid_x; });
-    column("centroid_y", [](const CellDiagnostics& d) { return d.centroid_y; });
-    column("u_cell", [](const CellDiagnostics& d) { return d.u_cell; });
-    column("v_cell", [](const CellDiagnostics& d) { return d.v_cell; });
-    column("u_mean", [](const CellDiagnostics& d) { return d.u_mean; });
-    column("velocity_ratio", [](const CellDiagnostics& d) { return d.velocity_ratio(); });
-    column("area", [](const CellDiagnostics& d) { return d.area; });
-    column("perimeter", [](const CellDiagnostics& d) { return d.perimeter; });
-    column("area_drift", [](const CellDiagnostics& d) { return d.area_drift; });
-    column("perimeter_drift", [](const CellDiagnostics& d) { return d.perimeter_drift; });
-    column("di_extents", [](const CellDiagnostics& d) { return d.di_extents; });
-    column("di_axes", [](const CellDiagnostics& d) { return d.di_axes; });
-    column("rear_dimple", [](const CellDiagnostics& d) { return d.rear_dimple; });
-    column("front_dimple", [](const CellDiagnostics& d) { return d.front_dimple; });
-    column("leaked", [](const CellDiagnostics& d) { return double(d.leaked); });
-  };
-  series(g + "/diagnostics", run.history);
-  series(g + "/snapshots", run.at_snapshots);
+  write_cell_diagnostics(h5, g + "/diagnostics", run.history);
+  write_cell_diagnostics(h5, g + "/snapshots", run.at_snapshots);
   for (std::size_t k = 0; k < run.contours.size(); ++k) {
     const std::string c = g + "/contours/t" + std::to_string(k);
     h5.attribute(c, "time_s", run.at_snapshots[k].time);

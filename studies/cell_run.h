@@ -88,6 +88,10 @@ std::vector<CellRunResult> run_cell_scenes(std::vector<PlannedCellRun> plan, Che
                                            const std::string& study);
 
 void write_cell_run(Hdf5File& h5, const CellRunResult& run);
+// A cell's diagnostics as time series, /GROUP/{time, centroid_x, centroid_y, u_cell, v_cell, u_mean,
+// velocity_ratio, area, perimeter, area_drift, perimeter_drift, di_extents, di_axes, rear_dimple,
+// front_dimple, leaked}: the SPH runs' (write_cell_run) and the capsule's (capsule_run.h).
+void write_cell_diagnostics(Hdf5File& h5, const std::string& group, const std::vector<CellDiagnostics>& history);
 // One row per run: the parameters and dimensionless groups; the drifts, leaks, steady state,
 // shape and cost.
 class Table;
