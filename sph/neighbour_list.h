@@ -17,14 +17,23 @@ class NeighbourList {
   // skin: extra search distance (m), reduced if the period cannot hold 2 (support + skin).
   NeighbourList(const Domain& domain, double support_radius, double skin);
 
-  // True when some particle moved more than skin / 2 since the last build (or there was none).
+  // When the lists must be rebuilt. They hold every pair within support + skin at the build, and
+  // the distance of two particles has changed since by at most |d_i - d_j| <= |d_i - c| + |d_j - c|
+  // for any vector c (d the displacements since the build). With c the centre of the displacements'
+  // bounding box the lists stay valid while its half-diagonal is at most skin / 2: a rebuild when
+  // the particles move apart, not when they move together (a uniform translation never needs one;
+  // a channel flow, walls at rest, half as often as with c = 0).
   bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
-  // The same test for one particle at (x, y), for a sweep that moves the particles anyway (after
-  // a build, for the particles it was built with; NaN counts as moved).
-  bool moved_too_far(std::size_t i, double x, double y) const {
-    const double dx = domain_.minimum_image_dx(x - x_built_[i]);
-    const double dy = domain_.minimum_image_dy(y - y_built_[i]);
-    return !(dx * dx + dy * dy <= 0.25 * skin_ * skin_);
+  // The displacement of particle i at (x, y) since the last build (minimum image), for a sweep
+  // that moves the particles anyway; its bounding box, and whether that asks for a rebuild (a
+  // non-finite displacement does).
+  void displacement(std::size_t i, double x, double y, double& dx, double& dy) const {
+    dx = domain_.minimum_image_dx(x - x_built_[i]);
+    dy = domain_.minimum_image_dy(y - y_built_[i]);
+  }
+  bool displacements_exceed_skin(double lo_x, double hi_x, double lo_y, double hi_y) const {
+    const double half_x = 0.5 * (hi_x - lo_x), half_y = 0.5 * (hi_y - lo_y);
+    return !(half_x * half_x + half_y * half_y <= 0.25 * skin_ * skin_);
   }
   // Bins the particles into cells; the cell order is what a reorder by cell uses.
   void bin(const std::vector<double>& x, const std::vector<double>& y) { cells_.build(x, y); }

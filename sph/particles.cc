@@ -17,7 +17,8 @@ template <class F>
 void for_each_double_array(Particles& p, F&& f) {
   for (auto* a : {&p.x, &p.y, &p.vx, &p.vy, &p.ax, &p.ay, &p.rho, &p.drho, &p.p, &p.m, &p.mu, &p.rho0,
                   &p.xsph_vx, &p.xsph_vy, &p.wall_nx, &p.wall_ny, &p.wall_depth, &p.ghost_vx,
-                  &p.ghost_vy, &p.strain_xx, &p.strain_xy, &p.strain_yy})
+                  &p.ghost_vy, &p.strain_xx, &p.strain_xy, &p.strain_yy, &p.prior_ax, &p.prior_ay, &p.shift_x, &p.shift_y,
+                  &p.correction_xx, &p.correction_xy, &p.correction_yy})
     f(*a);
 }
 }  // namespace
@@ -32,6 +33,7 @@ std::size_t Particles::add(Kind k, double px, double py, double mass, double den
   rho[index] = density;
   rho0[index] = density;
   mu[index] = viscosity;
+  correction_xx[index] = correction_yy[index] = 1.0;
   kind.push_back(k);
   id.push_back(static_cast<std::int64_t>(index));
   ring.push_back(-1);

@@ -30,6 +30,14 @@ struct Particles {
   std::vector<double> ghost_vx, ghost_vy;
   // Strain-rate viscosity form: the deviatoric strain rate (1/s), xx, xy, yy.
   std::vector<double> strain_xx, strain_xy, strain_yy;
+  // Dual time stepping: the viscous acceleration of the last advection step, held over its
+  // acoustic sub-steps (m/s^2; zero with single time stepping).
+  std::vector<double> prior_ax, prior_ay;
+  // Particle shifting: the displacement the next drift adds (m), computed once per advection step.
+  std::vector<double> shift_x, shift_y;
+  // Kernel-gradient correction: the symmetric matrix B (xx, xy, yy), computed once per advection
+  // step; the identity when the correction is off.
+  std::vector<double> correction_xx, correction_xy, correction_yy;
   std::vector<Kind> kind;
   std::vector<std::int64_t> id;
   // Membrane particles: the position on the membrane ring (0 .. N-1, counterclockwise); -1 for

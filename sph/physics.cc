@@ -90,6 +90,13 @@ ViscousIntegration viscous_integration_from_string(const std::string& s) {
   return from_string(s, all);
 }
 
+std::string to_string(TimeStepping t) { return t == TimeStepping::dual ? "dual" : "single"; }
+
+TimeStepping time_stepping_from_string(const std::string& s) {
+  const TimeStepping all[] = {TimeStepping::single, TimeStepping::dual};
+  return from_string(s, all);
+}
+
 InterfaceViscosity interface_viscosity_from_string(const std::string& s) {
   const InterfaceViscosity all[] = {InterfaceViscosity::arithmetic, InterfaceViscosity::harmonic};
   return from_string(s, all);

@@ -43,6 +43,14 @@ enum class EquationOfState {
 // order in time; backward Euler (theta = 1) first order but damps every mode (L-stable).
 enum class ViscousIntegration { explicit_step, crank_nicolson, backward_euler };
 
+// How the step is organised in time. Single: every step evaluates every force (kick-drift-kick).
+// Dual (Zhang, Hu & Adams 2017, as SPHinXsys does): acoustic sub-steps, bound by 0.25 h/c, advance
+// pressure, body force and membrane forces, while the viscous force, the density by its form
+// (summation: a reinitialisation) and the particle regularity (kernel correction, shifting) are
+// evaluated once per advection step, 0.25 min(h / |v|_max, h^2 / nu_max), and held in between
+// (the sub-steps' density follows the continuity equation).
+enum class TimeStepping { single, dual };
+
 // The viscosity a pair of particles of two phases shares (Hu & Adams 2006).
 enum class InterfaceViscosity {
   arithmetic,  // (mu_i + mu_j) / 2
@@ -55,6 +63,7 @@ std::string to_string(WallModel);
 std::string to_string(EquationOfState);
 std::string to_string(InterfaceViscosity);
 std::string to_string(ViscousIntegration);  // explicit, crank_nicolson, backward_euler
+std::string to_string(TimeStepping);        // single, dual
 // Each throws std::invalid_argument whose message lists the allowed names.
 DensityForm density_form_from_string(const std::string&);
 ViscosityForm viscosity_form_from_string(const std::string&);
@@ -62,6 +71,7 @@ WallModel wall_model_from_string(const std::string&);
 EquationOfState equation_of_state_from_string(const std::string&);
 InterfaceViscosity interface_viscosity_from_string(const std::string&);
 ViscousIntegration viscous_integration_from_string(const std::string&);
+TimeStepping time_stepping_from_string(const std::string&);
 
 // F(t) = F0 (1 + amplitude sin(angular_frequency t)), m/s^2, on every particle but the walls.
 struct BodyForce {
@@ -99,6 +109,19 @@ struct Physics {
   // wall slip by O(dx); 10 keeps it exact for fluid particles at least dx/2 from the wall line.
   double morris_beta_max = 10.0;
   double xsph_epsilon = 0.0;  // XSPH off when 0
+  // Kernel-gradient correction of the Morris viscous term (Bonet & Lok 1999): the pair's
+  // x_ij . grad W_ij becomes x_ij . B grad W_ij, B_i = (sum_j V_j x_ji (x) grad_i W_ij)^-1, the
+  // pair's mean (B_i + B_j) / 2 (a wall neighbour: B_i). On a lattice the plain sum misses the
+  // Laplacian by a kernel- and h-dependent constant (3.6% short for Wendland C2 at h = 1.3 dx,
+  // 0.07% long for the quintic spline at h = dx), which B removes; on other arrangements it rescales
+  // each pair by the neighbourhood's second moment. B is computed once per advection step.
+  bool kernel_correction = false;
+  // Particle shifting against the clustering a shear flow leaves (Xu et al. 2009, Lind et al.
+  // 2012; SPHinXsys's transport-velocity correction): once per advection step every fluid particle
+  // moves by dr_i = -shifting_coefficient h^2 sum_j V_j grad_i W_ij (walls included), at most
+  // 0.1 h, toward a uniform arrangement; 0: off. Not with a cell (the membrane's sides must stay).
+  double shifting_coefficient = 0.0;
+  TimeStepping time_stepping = TimeStepping::single;
   // Implicit viscosity: the integration, and the conjugate-gradient stop, |residual| <=
   // tolerance |right-hand side| (the right-hand side is the velocity increment's, so the
   // tolerance is relative to the change a sub-step makes) within max_iterations.

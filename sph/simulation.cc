@@ -78,6 +78,19 @@ inline double viscous_pair_coefficient(const Particles& p, std::size_t i, std::s
   }
 }
 
+// The kernel-gradient correction of a viscous pair (Physics::kernel_correction): x_ij . B grad_i W_ij
+// over x_ij . grad_i W_ij, e^T B e with e = x_ij / r, B the pair's mean (B_i + B_j) / 2, symmetric
+// in i and j; B_i alone for a wall neighbour (walls have none of their own).
+inline double correction_factor(const Particles& p, std::size_t i, std::size_t j, double dx, double dy, double r2) {
+  double bxx = p.correction_xx[i], bxy = p.correction_xy[i], byy = p.correction_yy[i];
+  if (!is_wall(p.kind[j])) {
+    bxx = 0.5 * (bxx + p.correction_xx[j]);
+    bxy = 0.5 * (bxy + p.correction_xy[j]);
+    byy = 0.5 * (byy + p.correction_yy[j]);
+  }
+  return (bxx * dx * dx + 2.0 * bxy * dx * dy + byy * dy * dy) / r2;
+}
+
 // Equation of state (thesis eq. 3.51): p = c^2 rho, or p = c^2 (rho - rho0) + p_b. Where phases of
 // different rest density rho0_i meet, each phase has its own sound speed, c_i^2 = c^2 rho0 / rho0_i,
 // so that every phase is at the same pressure at its own rest density: p = c^2 rho0 (rho / rho0_i),
@@ -111,6 +124,23 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
     throw std::invalid_argument(message.str());
   }
   if (physics_.speed_limit <= 0.0) physics_.speed_limit = 0.5 * physics.sound_speed;
+  dual_ = physics.time_stepping == TimeStepping::dual;
+  if (dual_ && physics.viscous_integration != ViscousIntegration::explicit_step)
+    throw std::invalid_argument("time_stepping = dual needs viscous_integration = explicit (with " +
+                                to_string(physics.viscous_integration) +
+                                " the viscous term no longer bounds the step); allowed: single");
+  if (physics.kernel_correction && physics.viscosity != ViscosityForm::morris)
+    throw std::invalid_argument("kernel_correction needs viscosity_form = morris (it corrects the Morris "
+                                "viscous term); allowed with strain_rate: off");
+  if (!(physics.shifting_coefficient >= 0.0 && physics.shifting_coefficient <= 1.0)) {
+    std::ostringstream message;
+    message << "shifting_coefficient = " << physics.shifting_coefficient
+            << " is not allowed; allowed: 0 <= coefficient <= 1 (0: off)";
+    throw std::invalid_argument(message.str());
+  }
+  if (physics.shifting_coefficient > 0.0 && !membrane_.empty())
+    throw std::invalid_argument("particle shifting is not allowed in a scene with a cell (it would move fluid "
+                                "across the membrane); allowed: shifting_coefficient = 0");
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     if (is_wall(particles_.kind[i])) continue;
     max_kinematic_viscosity_ = std::max(max_kinematic_viscosity_, particles_.mu[i] / particles_.rho[i]);
@@ -152,7 +182,13 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   }
   choose_step_functions();
   update_neighbours(true);
+  ends_advection_step_ = true;  // the first evaluation is a whole one
   (this->*rates_function_)(0.0);
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (!is_wall(particles_.kind[i]))
+      max_speed_ = std::max(max_speed_, std::hypot(particles_.vx[i], particles_.vy[i]));
+  advection_elapsed_ = 0.0;
+  advection_interval_ = advection_interval_now();
   if (physics.forced_time_step > 0.0) {
     const double bound = time_step_bounds_now().smallest();
     if (physics.forced_time_step > bound) {
@@ -173,6 +209,9 @@ SimulationState Simulation::state() const {
   s.rates_time = rates_time_;
   s.max_acceleration = max_acceleration_;
   s.membrane_stiffness = membrane_stiffness_;
+  s.advection_interval = advection_interval_;
+  s.advection_elapsed = advection_elapsed_;
+  s.advection_steps = advection_steps_;
   s.steps = steps_;
   s.pair_interactions = pair_interactions_;
   s.neighbour_builds = neighbours_.builds();
@@ -194,7 +233,8 @@ void Simulation::restore(const SimulationState& s) {
   if (q.size() != n) refuse(std::to_string(q.size()) + " particles, the scene has " + std::to_string(n));
   for (const auto* a : {&q.y, &q.vx, &q.vy, &q.ax, &q.ay, &q.rho, &q.drho, &q.p, &q.m, &q.mu, &q.rho0, &q.xsph_vx,
                         &q.xsph_vy, &q.wall_nx, &q.wall_ny, &q.wall_depth, &q.ghost_vx, &q.ghost_vy, &q.strain_xx,
-                        &q.strain_xy, &q.strain_yy})
+                        &q.strain_xy, &q.strain_yy, &q.prior_ax, &q.prior_ay, &q.shift_x, &q.shift_y,
+                        &q.correction_xx, &q.correction_xy, &q.correction_yy})
     if (a->size() != n) refuse("its particle arrays have different lengths");
   if (q.kind.size() != n || q.id.size() != n || q.ring.size() != n || s.built_x.size() != n || s.built_y.size() != n)
     refuse("its particle arrays have different lengths");
@@ -217,6 +257,9 @@ void Simulation::restore(const SimulationState& s) {
   rates_time_ = s.rates_time;
   max_acceleration_ = s.max_acceleration;
   membrane_stiffness_ = s.membrane_stiffness;
+  advection_interval_ = s.advection_interval;
+  advection_elapsed_ = s.advection_elapsed;
+  advection_steps_ = s.advection_steps;
   steps_ = s.steps;
   pair_interactions_ = s.pair_interactions;
   neighbours_.restore(s.built_x, s.built_y, s.neighbour_builds);
@@ -291,9 +334,10 @@ void Simulation::choose_step_functions() {
 }
 
 TimeStepBounds Simulation::time_step_bounds_now() const {
-  // With implicit viscosity the viscous bound does not apply.
+  // With implicit viscosity the viscous bound does not apply; with dual time stepping it bounds
+  // the advection step instead (advection_interval_now).
   TimeStepBounds bounds = time_step_bounds(physics_.smoothing_length, max_sound_speed_,
-                                           implicit_viscosity_ ? 0.0 : max_kinematic_viscosity_,
+                                           implicit_viscosity_ || dual_ ? 0.0 : max_kinematic_viscosity_,
                                            max_acceleration_, membrane_mass_, membrane_stiffness_);
   bounds.membrane *= physics_.membrane_time_step_factor;
   return bounds;
@@ -301,7 +345,32 @@ TimeStepBounds Simulation::time_step_bounds_now() const {
 
 double Simulation::next_time_step() const {
   if (physics_.forced_time_step > 0.0) return physics_.forced_time_step;
-  return physics_.time_step_factor * time_step_bounds_now().smallest();
+  const double dt = physics_.time_step_factor * time_step_bounds_now().smallest();
+  // Dual time stepping: an acoustic sub-step never outlasts its advection step.
+  return dual_ ? std::min(dt, advection_interval_) : dt;
+}
+
+// The advection step (Zhang, Hu & Adams 2017; SPHinXsys's advection criteria): 0.25 h / |v|_max,
+// and 0.25 h^2 / nu_max, the bound of a viscous force held over it.
+double Simulation::advection_interval_now() const {
+  const double h = physics_.smoothing_length;
+  double interval = std::numeric_limits<double>::infinity();
+  if (max_speed_ > 0.0) interval = 0.25 * h / max_speed_;
+  if (max_kinematic_viscosity_ > 0.0) interval = std::min(interval, 0.25 * h * h / max_kinematic_viscosity_);
+  // Nothing moves and nothing is viscous: every step ends an advection step until something moves.
+  return std::isfinite(interval) ? interval : 0.0;
+}
+
+// Whether the step of length dt ends an advection step: the last step of advance_to, or the one
+// after which another step would overrun the advection step.
+bool Simulation::advection_step_ends(double dt) const {
+  return last_step_ || advection_elapsed_ + 2.0 * dt > advection_interval_ * (1.0 + 1e-12);
+}
+
+void Simulation::end_advection_step() {
+  ++advection_steps_;
+  advection_elapsed_ = 0.0;
+  advection_interval_ = advection_interval_now();
 }
 
 void Simulation::advance_to(double t_end, const std::function<void(const Simulation&)>& after_step) {
@@ -319,6 +388,7 @@ void Simulation::advance_to(double t_end, const std::function<void(const Simulat
     const double increment = dt - time_error_;
     const double next = time_ + increment;
     step_end_time_ = last ? t_end : next;
+    last_step_ = last;
     (this->*step_function_)(dt);
     time_error_ = last ? 0.0 : (next - time_) - increment;
     time_ = step_end_time_;
@@ -332,10 +402,13 @@ void Simulation::advance_to(double t_end, const std::function<void(const Simulat
 
 // Kick-drift-kick; with implicit viscosity each kick is a theta step of the viscous term with the
 // other accelerations as a source (implicit_viscosity.h), at the positions of its end of the step.
+// With dual time stepping a step that does not end its advection step is an acoustic sub-step
+// (acoustic_rates).
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
 void Simulation::step(double dt) {
   constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
-  bool moved;  // some particle has moved half the Verlet skin: a new neighbour search is due
+  ends_advection_step_ = advection_step_ends(dt);
+  bool moved;  // the particles have moved apart by the Verlet skin: a new neighbour search is due
   if constexpr (implicit) {
     implicit_kick(0.5 * dt);
     moved = kick_and_drift(0.0, dt);
@@ -344,20 +417,38 @@ void Simulation::step(double dt) {
   }
   update_neighbours(moved);
   rates_time_ = step_end_time_;
-  compute_rates<Kernel, viscous, wall, multiphase>(dt);
+  if (dual_ && !ends_advection_step_) acoustic_rates<Kernel, wall, multiphase>(dt);
+  else compute_rates<Kernel, viscous, wall, multiphase>(dt);
   implicit ? implicit_kick(0.5 * dt) : kick(0.5 * dt);
+  if (ends_advection_step_) end_advection_step();
+  else advection_elapsed_ += dt;
 }
 
+// Every rate: the density by its form, at the end of an advection step the regularity pass
+// (kernel correction, shifting), the accelerations.
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
 void Simulation::compute_rates(double dt) {
-  density_passes<Kernel, wall>(dt);
+  density_passes<Kernel, wall>(dt, physics_.density);
+  if (ends_advection_step_ && (physics_.kernel_correction || physics_.shifting_coefficient > 0.0))
+    regularity_pass<Kernel>();
   force_passes<Kernel, viscous, wall, multiphase>();
+}
+
+// An acoustic sub-step's rates (dual time stepping): the density by the continuity equation, the
+// walls' states, pressure, body force and membrane forces; the viscous acceleration is held.
+template <class Kernel, WallModel wall, bool multiphase>
+void Simulation::acoustic_rates(double dt) {
+  density_passes<Kernel, wall>(dt, DensityForm::continuity);
+  momentum_pass<Kernel, ViscousTerm::none, wall, multiphase>();
+  if constexpr (multiphase) {
+    if (has_cell()) membrane_pass();
+  }
 }
 
 // Density and pressure (density_pass), and the walls' states from them.
 template <class Kernel, WallModel wall>
-void Simulation::density_passes(double dt) {
-  density_pass<Kernel>(dt);
+void Simulation::density_passes(double dt, DensityForm form) {
+  density_pass<Kernel>(dt, form);
   if constexpr (wall == WallModel::adami) adami_wall_states<Kernel>();
 }
 
@@ -375,7 +466,7 @@ void Simulation::run_neighbour_search() {
   neighbours_.bin(particles_.x, particles_.y);
   neighbours_.build(particles_.x, particles_.y);
 }
-void Simulation::run_density_passes() { (this->*density_passes_function_)(0.0); }
+void Simulation::run_density_passes() { (this->*density_passes_function_)(0.0, physics_.density); }
 void Simulation::run_force_passes() { (this->*force_passes_function_)(); }
 
 // A kick with implicit viscosity: the theta scheme of implicit_viscosity.h over tau.
@@ -390,35 +481,57 @@ void Simulation::implicit_kick(double tau) {
   }
 }
 
+// With dual time stepping the kicks add the held viscous acceleration (prior_ax) to the rest.
 void Simulation::kick(double half_dt) {
   Particles& p = particles_;
   const std::size_t n = p.size();
+  const bool dual = dual_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_wall(p.kind[i])) continue;
-    p.vx[i] += half_dt * p.ax[i];
-    p.vy[i] += half_dt * p.ay[i];
+    p.vx[i] += half_dt * (dual ? p.ax[i] + p.prior_ax[i] : p.ax[i]);
+    p.vy[i] += half_dt * (dual ? p.ay[i] + p.prior_ay[i] : p.ay[i]);
   }
 }
 
 // The first kick and the drift in one sweep (one thread team instead of three with the rebuild
-// test); returns whether some particle has moved half the Verlet skin since the last search.
+// test); returns whether the particles have moved apart far enough for a new search
+// (NeighbourList::needs_rebuild).
+// A pending particle shift (shifting_coefficient) is added to the drift once. Also records the
+// largest speed, which sets the next advection step.
 bool Simulation::kick_and_drift(double half_dt, double dt) {
   Particles& p = particles_;
   const std::size_t n = p.size();
-  bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved)
+  const bool dual = dual_, shifting = physics_.shifting_coefficient > 0.0;
+  const double infinity = std::numeric_limits<double>::infinity();
+  double lo_x = infinity, hi_x = -infinity, lo_y = infinity, hi_y = -infinity;  // the displacements' box
+  double max_v2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(min : lo_x, lo_y) reduction(max : hi_x, hi_y, max_v2)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_wall(p.kind[i])) {
-      p.vx[i] += half_dt * p.ax[i];
-      p.vy[i] += half_dt * p.ay[i];
+      p.vx[i] += half_dt * (dual ? p.ax[i] + p.prior_ax[i] : p.ax[i]);
+      p.vy[i] += half_dt * (dual ? p.ay[i] + p.prior_ay[i] : p.ay[i]);
+      max_v2 = std::max(max_v2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
     }
     // XSPH (thesis eq. 3.52): dx/dt = v + dv_XSPH; walls move with their own velocity.
-    p.x[i] = domain_.wrap_x(p.x[i] + dt * (p.vx[i] + p.xsph_vx[i]));
-    p.y[i] = domain_.wrap_y(p.y[i] + dt * (p.vy[i] + p.xsph_vy[i]));
-    if (neighbours_.moved_too_far(i, p.x[i], p.y[i])) moved = true;
+    double x = p.x[i] + dt * (p.vx[i] + p.xsph_vx[i]), y = p.y[i] + dt * (p.vy[i] + p.xsph_vy[i]);
+    if (shifting) {
+      x += p.shift_x[i];
+      y += p.shift_y[i];
+      p.shift_x[i] = p.shift_y[i] = 0.0;
+    }
+    p.x[i] = domain_.wrap_x(x);
+    p.y[i] = domain_.wrap_y(y);
+    double dx, dy;
+    neighbours_.displacement(i, p.x[i], p.y[i], dx, dy);
+    lo_x = std::min(lo_x, dx);
+    hi_x = std::max(hi_x, dx);
+    lo_y = std::min(lo_y, dy);
+    hi_y = std::max(hi_y, dy);
+    if (!(std::isfinite(dx) && std::isfinite(dy))) hi_x = infinity;  // counts as moved
   }
-  return moved;
+  max_speed_ = std::sqrt(max_v2);
+  return neighbours_.displacements_exceed_skin(lo_x, hi_x, lo_y, hi_y);
 }
 
 // A new neighbour search only when some particle has moved half the skin; every few searches
@@ -437,13 +550,15 @@ void Simulation::update_neighbours(bool due) {
 // Density (physics.md section 1). Summation forms: thesis eq. 3.42 and 3.43, Hu & Adams 2006;
 // continuity, thesis eq. 3.45, integrated as rho^{n+1} = rho^n + dt (d rho/dt)(x^{n+1}, v^{n+1/2}).
 // With Adami walls the wall densities come from the wall pressure instead (adami_wall_states).
+// `form` is the run's density form, or continuity in dual time stepping's acoustic sub-steps: for
+// a run whose form is the number density, the rate of that, d rho_i/dt = m_i sum_j v_ij . grad_i W_ij.
 template <class Kernel>
-void Simulation::density_pass(double dt) {
+void Simulation::density_pass(double dt, DensityForm form) {
   Particles& p = particles_;
   const Kernel kernel(physics_.smoothing_length);
   const double w0 = kernel.value(0.0);
   const std::size_t n = p.size();
-  const DensityForm form = physics_.density;
+  const bool number_density_rate = physics_.density == DensityForm::number_density;
   const bool skip_walls = physics_.wall_model == WallModel::adami;
   std::vector<double>& result = p.drho;  // new densities, or the rate for the continuity form
 #pragma omp parallel for schedule(static)
@@ -479,9 +594,10 @@ void Simulation::density_pass(double dt) {
         neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
           const double r = std::sqrt(r2);
           const double f = kernel.derivative(r) / r;  // grad_i W_ij = (x_ij / r) W'(r)
-          sum += p.m[j] * ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) * f;
+          const double rate = ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) * f;
+          sum += number_density_rate ? rate : p.m[j] * rate;
         });
-        result[i] = sum;
+        result[i] = number_density_rate ? p.m[i] * sum : sum;
         break;
     }
   }
@@ -495,6 +611,57 @@ void Simulation::density_pass(double dt) {
     if (form == DensityForm::continuity) p.rho[i] += dt * result[i];
     else p.rho[i] = result[i];
     p.p[i] = pressure(p.rho[i], p.rho0[i], c2, rho0, pb, absolute);
+  }
+}
+
+// Once per advection step, from the moments of every particle's neighbourhood (walls included),
+// V_j = m_j / rho_j: the kernel-gradient correction B_i = M_i^-1, M_i = sum_j V_j x_ji (x)
+// grad_i W_ij = -sum_j V_j x_ij x_ij^T W'(r) / r (Bonet & Lok 1999; the identity where M_i is
+// near singular), and the particle shift dr_i = -C h^2 sum_j V_j grad_i W_ij (Xu et al. 2009,
+// Lind et al. 2012), at most 0.1 h, which the next drift adds: where the particles are uniform
+// the sum vanishes, where they cluster it points toward the cluster.
+template <class Kernel>
+void Simulation::regularity_pass() {
+  Particles& p = particles_;
+  const Kernel kernel(physics_.smoothing_length);
+  const double h = physics_.smoothing_length;
+  const bool correct = physics_.kernel_correction;
+  const double shift = physics_.shifting_coefficient * h * h, max_shift = 0.1 * h;
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_wall(p.kind[i])) continue;
+    double mxx = 0.0, mxy = 0.0, myy = 0.0, gx = 0.0, gy = 0.0;
+    neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
+      const double r = std::sqrt(r2);
+      const double f = p.m[j] / p.rho[j] * kernel.derivative(r) / r;  // V_j grad_i W_ij = (dx, dy) f
+      mxx -= f * dx * dx;
+      mxy -= f * dx * dy;
+      myy -= f * dy * dy;
+      gx += f * dx;
+      gy += f * dy;
+    });
+    if (correct) {
+      const double det = mxx * myy - mxy * mxy, trace = mxx + myy;
+      if (det > 1e-2 * trace * trace) {  // condition number below about 100
+        p.correction_xx[i] = myy / det;
+        p.correction_xy[i] = -mxy / det;
+        p.correction_yy[i] = mxx / det;
+      } else {
+        p.correction_xx[i] = p.correction_yy[i] = 1.0;
+        p.correction_xy[i] = 0.0;
+      }
+    }
+    if (shift > 0.0) {
+      double sx = -shift * gx, sy = -shift * gy;
+      const double length = std::hypot(sx, sy);
+      if (length > max_shift) {
+        sx *= max_shift / length;
+        sy *= max_shift / length;
+      }
+      p.shift_x[i] = sx;
+      p.shift_y[i] = sy;
+    }
   }
 }
 
@@ -577,7 +744,8 @@ void Simulation::strain_rate_pass() {
 //           / (r^2 + eta^2) v_ij], p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j),
 // mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
 // pressure exerts no force across a density jump. Membrane particles also repel every particle
-// within r0 that is not their ring neighbour (membrane.h).
+// within r0 that is not their ring neighbour (membrane.h). With dual time stepping the viscous
+// part goes to prior_ax, held over the advection step; ViscousTerm::none leaves it out.
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
 void Simulation::momentum_pass() {
   Particles& p = particles_;
@@ -594,6 +762,8 @@ void Simulation::momentum_pass() {
   const std::int32_t ring_size = static_cast<std::int32_t>(membrane_.size());
   const std::size_t n = p.size();
   constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
+  constexpr bool viscous_in_sum = viscous == ViscousTerm::morris || viscous == ViscousTerm::strain_rate;
+  const bool dual = dual_, correct = physics_.kernel_correction;
   ViscousOperator& op = viscous_operator_;
   if constexpr (implicit) op.resize(n, neighbours_.entries());
   const double radius2 = neighbours_.radius_squared();
@@ -606,6 +776,7 @@ void Simulation::momentum_pass() {
     const double v_i = p.m[i] / p.rho[i], inv_m_i = 1.0 / p.m[i];
     const bool membrane_i = multiphase && p.kind[i] == Kind::membrane;
     double ax = 0.0, ay = 0.0, xsph_x = 0.0, xsph_y = 0.0;
+    double viscous_x = 0.0, viscous_y = 0.0;
     double wall_diagonal = 0.0, wall_source_x = 0.0, wall_source_y = 0.0;  // implicit viscosity
     std::uint64_t my_pairs = 0;
     auto pair = [&](std::uint32_t k, std::uint32_t j, double dx, double dy, double r2) {
@@ -643,24 +814,26 @@ void Simulation::momentum_pass() {
         // Morris 1997: m_j (mu_i + mu_j) x_ij . grad_i W_ij / (rho_i rho_j (r^2 + eta^2)) v_ij
         double vx, vy;
         viscous_velocity_difference<wall>(p, i, j, dx, dy, beta_max, vx, vy);
-        const double coefficient = viscous_pair_coefficient<multiphase>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
-        ax += coefficient * vx;
-        ay += coefficient * vy;
+        double coefficient = viscous_pair_coefficient<multiphase>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
+        if (correct) coefficient *= correction_factor(p, i, j, dx, dy, r2);
+        viscous_x += coefficient * vx;
+        viscous_y += coefficient * vy;
       } else if constexpr (viscous == ViscousTerm::strain_rate) {
         // Thesis eq. 3.47-3.48: sum_j m_j (mu_i eps_i / rho_i^2 + mu_j eps_j / rho_j^2) . grad_i W_ij
         const double si = p.mu[i] / (p.rho[i] * p.rho[i]), sj = p.mu[j] / (p.rho[j] * p.rho[j]);
         const double sxx = si * p.strain_xx[i] + sj * p.strain_xx[j];
         const double sxy = si * p.strain_xy[i] + sj * p.strain_xy[j];
         const double syy = si * p.strain_yy[i] + sj * p.strain_yy[j];
-        ax += p.m[j] * (sxx * dx + sxy * dy) * f;
-        ay += p.m[j] * (sxy * dx + syy * dy) * f;
-      } else {
+        viscous_x += p.m[j] * (sxx * dx + sxy * dy) * f;
+        viscous_y += p.m[j] * (sxy * dx + syy * dy) * f;
+      } else if constexpr (implicit) {
         // Implicit: not in the sum, but the pair's part of the viscous operator (implicit_viscosity.h)
         // at these positions: w_ij = -m_i c_ij for a neighbour that is not a wall; a wall neighbour
         // adds -m_i c_ij (beta_ij v_i - g_ij) with beta = 1, g = v_j (dummy walls), beta = 1,
         // g = 2 v_w - v~ (Adami: v~ of this step, so the extrapolation lags the solve by a half
         // step), or Morris 1997's beta and g = beta v_w (Morris walls).
-        const double w = -p.m[i] * viscous_pair_coefficient<multiphase>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
+        double w = -p.m[i] * viscous_pair_coefficient<multiphase>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
+        if (correct) w *= correction_factor(p, i, j, dx, dy, r2);
         if (!is_wall(p.kind[j])) {
           op.weight[k] = w;
         } else if constexpr (wall == WallModel::morris) {
@@ -700,12 +873,20 @@ void Simulation::momentum_pass() {
     const double force_scale = multiphase && per_unit_volume ? rho0 / p.rho0[i] : 1.0;
     ax += fx * force_scale;
     ay += fy * force_scale;
+    if (viscous_in_sum && dual) {
+      p.prior_ax[i] = viscous_x;
+      p.prior_ay[i] = viscous_y;
+    } else {
+      ax += viscous_x;
+      ay += viscous_y;
+    }
     p.ax[i] = ax;
     p.ay[i] = ay;
     p.xsph_vx[i] = xsph * xsph_x;
     p.xsph_vy[i] = xsph * xsph_y;
     pairs += my_pairs;
-    max_a2 = std::max(max_a2, ax * ax + ay * ay);
+    const double total_x = dual ? ax + p.prior_ax[i] : ax, total_y = dual ? ay + p.prior_ay[i] : ay;
+    max_a2 = std::max(max_a2, total_x * total_x + total_y * total_y);
   }
   pair_interactions_ += pairs;
   max_acceleration_ = std::max(std::sqrt(max_a2), physics_.body_force.magnitude_bound());

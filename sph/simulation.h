@@ -12,6 +12,14 @@
 // theta scheme with the other accelerations as a source (implicit_viscosity.h), and the step is
 // no longer bound by h^2 / nu.
 //
+// With dual time stepping (Physics::time_stepping; Zhang, Hu & Adams 2017) the steps above are
+// acoustic sub-steps of an advection step of 0.25 min(h / |v|_max, h^2 / nu_max): the last
+// sub-step of each advection step evaluates everything (the density by its form, the viscous
+// acceleration, which is then held as Particles::prior_ax over the next advection step); the
+// others only the density by the continuity equation, the pressure, body force and membrane
+// forces. The kernel correction and particle shifting are evaluated once per advection step in
+// either mode.
+//
 // The kernel, the viscosity form, the wall model and whether the scene has several phases are
 // template parameters of the step, chosen once in the constructor; the other options are whole
 // passes that run or not. A scene with several phases (a cell: a membrane ring between plasma and
@@ -41,9 +49,10 @@ class InstabilityError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The viscous term a step evaluates in its pair loop: Morris 1997, the strain-rate form, or none
-// (Morris, integrated implicitly after the pair loop).
-enum class ViscousTerm { morris, strain_rate, implicit_morris };
+// The viscous term a step evaluates in its pair loop: Morris 1997, the strain-rate form, Morris
+// integrated implicitly after the pair loop (only its operator is built), or none (the acoustic
+// sub-steps of dual time stepping, which hold the viscous acceleration of the advection step).
+enum class ViscousTerm { morris, strain_rate, implicit_morris, none };
 
 // Everything a run's next steps depend on beyond its scene (issue 7, checkpoint and restart): the
 // particles in their present order, the clock and the counters, the positions the neighbour lists
@@ -53,7 +62,8 @@ enum class ViscousTerm { morris, strain_rate, implicit_morris };
 struct SimulationState {
   Particles particles;
   double time = 0.0, time_error = 0.0, rates_time = 0.0, max_acceleration = 0.0, membrane_stiffness = 0.0;
-  std::uint64_t steps = 0, pair_interactions = 0, neighbour_builds = 0;
+  double advection_interval = 0.0, advection_elapsed = 0.0;  // the advection step, and how far into it
+  std::uint64_t steps = 0, pair_interactions = 0, neighbour_builds = 0, advection_steps = 0;
   std::vector<double> built_x, built_y;
   ViscousOperator viscous_operator;  // implicit viscosity only
   ImplicitViscosity::State implicit_viscosity;
@@ -80,6 +90,10 @@ class Simulation {
 
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
+  // Advection steps completed: with dual time stepping the steps that evaluated the viscous
+  // force (steps() counts the acoustic sub-steps); with single time stepping those that
+  // evaluated the kernel correction and the shifting.
+  std::uint64_t advection_steps() const { return advection_steps_; }
   // Ordered pairs (i, j) within the support evaluated by the momentum pass, summed over steps.
   std::uint64_t pair_interactions() const { return pair_interactions_; }
   // Implicit viscosity: the conjugate-gradient solves (one per velocity component and half step)
@@ -114,9 +128,11 @@ class Simulation {
   template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
   void compute_rates(double dt);
 
-  template <class Kernel, WallModel wall> void density_passes(double dt);
+  template <class Kernel, WallModel wall, bool multiphase> void acoustic_rates(double dt);
+  template <class Kernel, WallModel wall> void density_passes(double dt, DensityForm form);
   template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase> void force_passes();
-  template <class Kernel> void density_pass(double dt);
+  template <class Kernel> void density_pass(double dt, DensityForm form);
+  template <class Kernel> void regularity_pass();
   template <class Kernel> void adami_wall_states();
   template <class Kernel, WallModel wall> void strain_rate_pass();
   template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase> void momentum_pass();
@@ -125,6 +141,9 @@ class Simulation {
 
   void kick(double half_dt);
   bool kick_and_drift(double half_dt, double dt);
+  bool advection_step_ends(double dt) const;
+  double advection_interval_now() const;
+  void end_advection_step();
   void update_neighbours(bool due);
   void check_stability() const;
   void check_membrane() const;
@@ -147,7 +166,7 @@ class Simulation {
   bool multiphase_ = false;
   StepFunction step_function_ = nullptr;
   RatesFunction rates_function_ = nullptr;
-  void (Simulation::*density_passes_function_)(double) = nullptr;
+  void (Simulation::*density_passes_function_)(double, DensityForm) = nullptr;
   void (Simulation::*force_passes_function_)() = nullptr;
 
   double time_ = 0.0;
@@ -158,6 +177,15 @@ class Simulation {
   std::uint64_t pair_interactions_ = 0;
   double max_acceleration_ = 0.0;
   double max_kinematic_viscosity_ = 0.0;
+  // Advection steps (dual time stepping, kernel correction, shifting): their length, the time
+  // since the last one ended, how many have ended, whether the step being taken ends one, and the
+  // largest speed of the last drift.
+  bool dual_ = false;
+  double advection_interval_ = 0.0, advection_elapsed_ = 0.0;
+  std::uint64_t advection_steps_ = 0;
+  bool ends_advection_step_ = true;
+  bool last_step_ = false;
+  double max_speed_ = 0.0;
 };
 
 }  // namespace sph

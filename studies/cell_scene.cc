@@ -188,6 +188,10 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
     throw InputError("parameter 'membrane_time_step_factor' = '" + p.text("membrane_time_step_factor") +
                      "' needs implicit viscosity (viscous_integration = crank_nicolson or backward_euler); allowed "
                      "with explicit viscosity: <= 1");
+  if (physics.shifting_coefficient > 0.0)
+    throw InputError("parameter 'shifting_coefficient' = '" + p.text("shifting_coefficient") +
+                     "' is not allowed in a scene with a cell (shifting would move fluid across the membrane); "
+                     "allowed: 0");
   physics.body_force.x = real("body_force");
   physics.body_force.per_unit_volume = p.flag(set_name(set, "force_per_unit_volume"));
   const double support = sph::support_factor(physics.kernel) * physics.smoothing_length;

@@ -28,7 +28,7 @@ const std::vector<double>& RunRecord::array(const std::string& name) const {
 
 namespace {
 
-constexpr const char* format_name = "rbc-study checkpoint 1";
+constexpr const char* format_name = "rbc-study checkpoint 2";
 
 // The particle arrays by name: one list for writing and reading.
 using RealArray = std::vector<double> sph::Particles::*;
@@ -44,7 +44,11 @@ const std::vector<std::pair<const char*, RealArray>>& particle_arrays() {
       {"wall_nx", &sph::Particles::wall_nx}, {"wall_ny", &sph::Particles::wall_ny},
       {"wall_depth", &sph::Particles::wall_depth}, {"ghost_vx", &sph::Particles::ghost_vx},
       {"ghost_vy", &sph::Particles::ghost_vy}, {"strain_xx", &sph::Particles::strain_xx},
-      {"strain_xy", &sph::Particles::strain_xy}, {"strain_yy", &sph::Particles::strain_yy}};
+      {"strain_xy", &sph::Particles::strain_xy}, {"strain_yy", &sph::Particles::strain_yy},
+      {"prior_ax", &sph::Particles::prior_ax}, {"prior_ay", &sph::Particles::prior_ay},
+      {"shift_x", &sph::Particles::shift_x},   {"shift_y", &sph::Particles::shift_y},
+      {"correction_xx", &sph::Particles::correction_xx}, {"correction_xy", &sph::Particles::correction_xy},
+      {"correction_yy", &sph::Particles::correction_yy}};
   return arrays;
 }
 
@@ -75,6 +79,9 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   h5.attribute("state", "rates_time", s.rates_time);
   h5.attribute("state", "max_acceleration", s.max_acceleration);
   h5.attribute("state", "membrane_stiffness", s.membrane_stiffness);
+  h5.attribute("state", "advection_interval", s.advection_interval);
+  h5.attribute("state", "advection_elapsed", s.advection_elapsed);
+  h5.attribute("state", "advection_steps", as_real(s.advection_steps));
   h5.attribute("state", "steps", as_real(s.steps));
   h5.attribute("state", "pair_interactions", as_real(s.pair_interactions));
   h5.attribute("state", "neighbour_builds", as_real(s.neighbour_builds));
@@ -114,6 +121,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   s.rates_time = h5.real_attribute("state", "rates_time");
   s.max_acceleration = h5.real_attribute("state", "max_acceleration");
   s.membrane_stiffness = h5.real_attribute("state", "membrane_stiffness");
+  s.advection_interval = h5.real_attribute("state", "advection_interval");
+  s.advection_elapsed = h5.real_attribute("state", "advection_elapsed");
+  s.advection_steps = as_count(h5.real_attribute("state", "advection_steps"));
   s.steps = as_count(h5.real_attribute("state", "steps"));
   s.pair_interactions = as_count(h5.real_attribute("state", "pair_interactions"));
   s.neighbour_builds = as_count(h5.real_attribute("state", "neighbour_builds"));

@@ -31,6 +31,22 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
   p.declare_real("implicit_viscosity_tolerance", "1e-6", "",
                  "implicit viscosity: conjugate-gradient stop, residual over the right-hand side", 0.0, false, 1e-2,
                  true);
+  p.declare_choice("time_stepping", "single",
+                   "single: every step evaluates every force; dual (Zhang, Hu & Adams 2017, as SPHinXsys): "
+                   "acoustic sub-steps hold the viscous force of an advection step of 0.25 min(h/|v|, h^2/nu) "
+                   "(sph/simulation.h; explicit viscosity only)",
+                   {"single", "dual"});
+  p.declare_flag("kernel_correction", false,
+                 "Morris viscous term with the kernel-gradient correction B = (sum V x (x) grad W)^-1 (Bonet & Lok "
+                 "1999): exact Laplacian of quadratic fields on any arrangement (Morris viscosity only)");
+  p.declare_real("shifting_coefficient", "0", "",
+                 "particle shifting once per advection step, dr = -C h^2 sum V grad W, at most 0.1 h (0: off; "
+                 "not with a cell)",
+                 0.0, true, 1.0, true);
+  p.declare_real("neighbour_skin", "0.1", "",
+                 "Verlet skin of the neighbour lists over the support radius: a longer list per particle, rebuilt "
+                 "less often (sph/neighbour_list.h)",
+                 0.0, true, 1.0, true);
 }
 
 void read_sph_numerics(const ParameterSet& p, double spacing, sph::Physics& physics) {
@@ -45,6 +61,17 @@ void read_sph_numerics(const ParameterSet& p, double spacing, sph::Physics& phys
   physics.time_step_factor = p.real("time_step_factor");
   physics.viscous_integration = sph::viscous_integration_from_string(p.choice("viscous_integration"));
   physics.implicit_viscosity_tolerance = p.real("implicit_viscosity_tolerance");
+  physics.time_stepping = sph::time_stepping_from_string(p.choice("time_stepping"));
+  physics.kernel_correction = p.flag("kernel_correction");
+  physics.shifting_coefficient = p.real("shifting_coefficient");
+  physics.neighbour_skin = p.real("neighbour_skin");
+  if (physics.time_stepping == sph::TimeStepping::dual &&
+      physics.viscous_integration != sph::ViscousIntegration::explicit_step)
+    throw InputError("parameter 'time_stepping' = 'dual' needs viscous_integration = explicit (viscous_integration = '" +
+                     p.choice("viscous_integration") + "'); allowed with implicit viscosity: single");
+  if (physics.kernel_correction && physics.viscosity != sph::ViscosityForm::morris)
+    throw InputError("parameter 'kernel_correction' = 'true' needs viscosity_form = morris (viscosity_form = '" +
+                     p.choice("viscosity_form") + "'); allowed with strain_rate: false");
   if (physics.viscous_integration != sph::ViscousIntegration::explicit_step &&
       physics.viscosity != sph::ViscosityForm::morris)
     throw InputError("parameter 'viscous_integration' = '" + p.choice("viscous_integration") +

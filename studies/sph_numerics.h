@@ -20,7 +20,8 @@ void declare_sph_numerics_parameters(ParameterSet& parameters, const std::string
                                      const std::string& sound_speed_meaning);
 
 // The viscous time integration (explicit in the step, or implicit: Crank-Nicolson or backward
-// Euler) and the implicit solver's tolerance; the same defaults in every scene.
+// Euler) and the implicit solver's tolerance, the time stepping (single or dual), the kernel
+// correction and particle shifting; the same defaults in every scene.
 void declare_viscous_integration_parameters(ParameterSet& parameters);
 
 // h = smoothing_ratio x spacing. Throws InputError for an implicit viscous integration with the

@@ -54,6 +54,11 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
                  1.0, true);
   p.declare_real("xsph_epsilon", "0", "", "XSPH factor eps (0: off)", 0.0, true, 1.0, true);
   p.declare_real("time_step", "0", "s", "forced time step (0: from the stability bounds)", 0.0, true);
+  p.declare_choice("particle_mass", "rho0_dx2",
+                   "rho0_dx2: m = rho0 dx^2, the lattice starts at rho0 sum_j W_ij dx^2 (1.0105 rho0 for Wendland "
+                   "C2 at h = 1.3 dx, 1.00006 rho0 for the quintic at h = dx); number_density: m = rho0 / sum_j W_ij "
+                   "of the lattice (Hu & Adams 2006), every particle starts at rho0",
+                   {"rho0_dx2", "number_density"});
 }
 
 StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, const ParameterSet& p) {
@@ -92,6 +97,19 @@ StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, cons
   scene.fill = sph::fill_straight_channel(scene.channel.straight_channel(0.0, wall_velocity), particles_across,
                                           sph::wall_rows_for_support(support, spacing),
                                           {rho0, nu * rho0});
+  if (p.choice("particle_mass") == "number_density") {
+    // The lattice's number density sigma = sum_j W_ij (the particle itself included), the same for
+    // every particle of the fill's lattice, walls included; m = rho0 / sigma.
+    const double dx = scene.fill.spacing_x, dy = scene.fill.spacing_y;
+    const double sigma = sph::with_kernel(physics.kernel, physics.smoothing_length, [&](const auto& kernel) {
+      const int reach = static_cast<int>(std::ceil(kernel.radius() / std::min(dx, dy)));
+      double sum = 0.0;
+      for (int k = -reach; k <= reach; ++k)
+        for (int l = -reach; l <= reach; ++l) sum += kernel.value(std::hypot(k * dx, l * dy));
+      return sum;
+    });
+    for (double& m : scene.fill.particles.m) m = rho0 / sigma;
+  }
   return scene;
 }
 

@@ -1,7 +1,8 @@
 // Checkpoint and restart at the core (issue 7): a simulation restored from another's state
 // (Simulation::state/restore) continues bit for bit as the one it was taken from, through
 // neighbour rebuilds and reorders, for every density form, both viscosity forms, implicit
-// viscosity and the wall models; a state of another scene is refused.
+// viscosity, dual time stepping with the kernel correction and shifting (saved inside an
+// advection step) and the wall models; a state of another scene is refused.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -19,6 +20,7 @@ struct Case {
   sph::ViscosityForm viscosity;
   sph::ViscousIntegration integration;
   bool channel;  // walls (Adami's model) and a body force; otherwise a periodic box
+  bool dual = false;  // dual time stepping with the kernel correction and particle shifting
 };
 
 void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
@@ -56,6 +58,12 @@ Scene make_scene(const Case& c) {
   s.physics.viscosity = c.viscosity;
   s.physics.viscous_integration = c.integration;
   s.physics.reorder_interval = 2;  // reorders often, so that the continuation meets them
+  if (c.dual) {
+    s.physics.time_stepping = sph::TimeStepping::dual;
+    s.physics.kernel_correction = true;
+    s.physics.shifting_coefficient = 0.2;
+    s.physics.sound_speed = 1.0;  // acoustic sub-steps a tenth of the advection step
+  }
   return s;
 }
 
@@ -72,13 +80,24 @@ TEST_P(ContinuationFromState, IsBitwiseTheUninterruptedRun) {
   Scene scene = make_scene(GetParam());
   sph::Simulation uninterrupted(scene.particles, scene.physics, scene.domain);
   const double dt = uninterrupted.next_time_step();
-  uninterrupted.advance_to(150 * dt);
-  const sph::SimulationState saved = uninterrupted.state();
-  uninterrupted.advance_to(400 * dt);
+  const double steps = GetParam().dual ? 10.0 : 1.0;  // the dual scene's sub-steps are ten times shorter
+  sph::SimulationState saved;
+  if (GetParam().dual) {
+    // The end of advance_to ends an advection step; save after a sub-step inside one instead.
+    uninterrupted.advance_to(155 * steps * dt, [&](const sph::Simulation& s) {
+      if (s.steps() == 1234) saved = s.state();
+    });
+    EXPECT_GT(saved.advection_elapsed, 0.0) << "saved inside an advection step";
+  } else {
+    uninterrupted.advance_to(155 * steps * dt);
+    saved = uninterrupted.state();
+  }
+  uninterrupted.advance_to(400 * steps * dt);
 
   sph::Simulation restarted(scene.particles, scene.physics, scene.domain);
   restarted.restore(saved);
-  restarted.advance_to(400 * dt);
+  if (GetParam().dual) restarted.advance_to(155 * steps * dt);  // the end of that call, as above
+  restarted.advance_to(400 * steps * dt);
 
   const sph::SimulationState a = uninterrupted.state(), b = restarted.state();
   ASSERT_GT(a.neighbour_builds, saved.neighbour_builds + 2) << "the continuation must rebuild the lists";
@@ -86,6 +105,8 @@ TEST_P(ContinuationFromState, IsBitwiseTheUninterruptedRun) {
   EXPECT_EQ(a.time, b.time);
   EXPECT_EQ(a.pair_interactions, b.pair_interactions);
   EXPECT_EQ(a.neighbour_builds, b.neighbour_builds);
+  EXPECT_EQ(a.advection_steps, b.advection_steps);
+  EXPECT_EQ(a.advection_elapsed, b.advection_elapsed);
   EXPECT_EQ(a.particles.id, b.particles.id);
   expect_bitwise_equal(a.particles.x, b.particles.x, "x");
   expect_bitwise_equal(a.particles.y, b.particles.y, "y");
@@ -94,6 +115,8 @@ TEST_P(ContinuationFromState, IsBitwiseTheUninterruptedRun) {
   expect_bitwise_equal(a.particles.ax, b.particles.ax, "ax");
   expect_bitwise_equal(a.particles.rho, b.particles.rho, "rho");
   expect_bitwise_equal(a.particles.p, b.particles.p, "p");
+  expect_bitwise_equal(a.particles.prior_ax, b.particles.prior_ax, "prior_ax");
+  expect_bitwise_equal(a.particles.correction_xx, b.particles.correction_xx, "correction_xx");
   EXPECT_EQ(a.implicit_viscosity.solves, b.implicit_viscosity.solves);
   EXPECT_EQ(a.implicit_viscosity.iterations, b.implicit_viscosity.iterations);
   // Something happened: the flow moved on from the saved state.
@@ -114,7 +137,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"channel_adami_continuity_strain_rate", sph::DensityForm::continuity, sph::ViscosityForm::strain_rate,
              sph::ViscousIntegration::explicit_step, true},
         Case{"channel_adami_backward_euler", sph::DensityForm::summation, sph::ViscosityForm::morris,
-             sph::ViscousIntegration::backward_euler, true}),
+             sph::ViscousIntegration::backward_euler, true},
+        Case{"channel_adami_dual_corrected_shifted", sph::DensityForm::summation, sph::ViscosityForm::morris,
+             sph::ViscousIntegration::explicit_step, true, true}),
     [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(SimulationState, OfAnotherSceneIsRefused) {

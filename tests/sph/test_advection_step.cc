@@ -1,0 +1,231 @@
+// What the core evaluates once per advection step (sph/simulation.h, Physics::time_stepping,
+// kernel_correction, shifting_coefficient): the kernel-gradient correction makes the Morris
+// Laplacian of a shear wave exact on a lattice where the plain sum misses by the lattice constant;
+// shifting leaves a lattice alone and evens out a jittered one; dual time stepping conserves
+// momentum, gives the single-step Poiseuille start-up, and is refused where it does not apply.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "periodic_box.h"
+#include "sph/channel_fill.h"
+#include "sph/simulation.h"
+
+namespace {
+
+using sph_test::Box;
+
+// The Laplacian's projection on a shear wave u = U sin(k y) in a doubly periodic lattice of 48 x 48
+// (Wendland C2, h = 1.3 dx, masses m = rho0 / sum_j W_ij so that the lattice is at rest density),
+// over the exact -k^2 nu U: 1 for an exact operator.
+double laplacian_of_shear_wave(bool kernel_correction) {
+  const int n = 48;
+  const double dx = 1e-5, speed = 1e-3, nu = 1e-6;
+  Box b = sph_test::jittered_periodic_box(n, dx, 0.0, 0.0, 1);
+  b.physics.kernel = sph::KernelType::wendland_c2;
+  b.physics.smoothing_length = 1.3 * dx;
+  b.physics.sound_speed = 1e-1;
+  b.physics.equation_of_state = sph::EquationOfState::relative;
+  b.physics.kernel_correction = kernel_correction;
+  sph::set_masses_from_number_density(b.particles, b.domain, b.physics.kernel, b.physics.smoothing_length);
+  const double k = 2.0 * M_PI / (n * dx);
+  for (std::size_t i = 0; i < b.particles.size(); ++i) b.particles.vx[i] = speed * std::sin(k * b.particles.y[i]);
+  const sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
+  const sph::Particles& p = simulation.particles();
+  double projection = 0.0, norm = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double exact = -k * k * nu * speed * std::sin(k * p.y[i]);
+    projection += p.ax[i] * exact;
+    norm += exact * exact;
+  }
+  return projection / norm;
+}
+
+TEST(KernelCorrection, MakesTheMorrisLaplacianExactOnALattice) {
+  // The plain Morris sum on this lattice is 3.6% short: its second moment sum_j y_j^2 W'(r_j) / r_j
+  // is 0.974 of the integral's and the volumes V_j = 1 / sum_k W_jk are dx^2 / 1.0105. Corrected,
+  // what is left is the wave's own O((k h)^2) = 2.9%-times-a-small-constant, 0.22% measured.
+  const double plain = laplacian_of_shear_wave(false), corrected = laplacian_of_shear_wave(true);
+  EXPECT_NEAR(plain, 0.964 * 0.9978, 1e-3) << plain;
+  EXPECT_NEAR(corrected, 1.0, 3e-3) << corrected;
+  EXPECT_LT(std::abs(corrected - 1.0), 0.1 * std::abs(plain - 1.0));
+}
+
+TEST(KernelCorrection, NeedsTheMorrisViscousTerm) {
+  Box b = sph_test::jittered_periodic_box(16, 1e-5, 0.0, 0.0, 1);
+  b.physics.kernel = sph::KernelType::quintic_spline;
+  b.physics.smoothing_length = 1e-5;
+  b.physics.sound_speed = 1e-2;
+  b.physics.viscosity = sph::ViscosityForm::strain_rate;
+  b.physics.kernel_correction = true;
+  EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
+}
+
+// The rms of h sum_j V_j grad_i W_ij over the particles: zero on a lattice, what shifting drives
+// down where the particles are uneven.
+double unevenness(const sph::Particles& p, const sph::Domain& domain, double h) {
+  const sph::QuinticSpline kernel(h);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double gx = 0.0, gy = 0.0;
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const double dx = domain.minimum_image_dx(p.x[i] - p.x[j]), dy = domain.minimum_image_dy(p.y[i] - p.y[j]);
+      const double r = std::hypot(dx, dy);
+      if (j == i || r >= kernel.radius()) continue;
+      const double f = p.m[j] / p.rho[j] * kernel.derivative(r) / r;
+      gx += f * dx;
+      gy += f * dy;
+    }
+    sum += h * h * (gx * gx + gy * gy);
+  }
+  return std::sqrt(sum / double(p.size()));
+}
+
+Box box_at_rest(double jitter) {
+  Box b = sph_test::jittered_periodic_box(20, 1e-5, jitter, 0.0, 5);
+  b.physics.kernel = sph::KernelType::quintic_spline;
+  b.physics.smoothing_length = 1e-5;
+  b.physics.sound_speed = 1e-2;
+  b.physics.equation_of_state = sph::EquationOfState::relative;
+  return b;
+}
+
+TEST(Shifting, LeavesALatticeAtRestAlone) {
+  Box b = box_at_rest(0.0);
+  b.physics.shifting_coefficient = 0.2;
+  sph::Simulation simulation(b.particles, b.physics, b.domain);
+  simulation.advance_to(200 * simulation.next_time_step());
+  ASSERT_GT(simulation.advection_steps(), 10u);
+  // The particles may be reordered: compare by id.
+  double moved = 0.0;
+  std::vector<double> x0(b.particles.size()), y0(b.particles.size());
+  for (std::size_t i = 0; i < b.particles.size(); ++i) {
+    x0[std::size_t(b.particles.id[i])] = b.particles.x[i];
+    y0[std::size_t(b.particles.id[i])] = b.particles.y[i];
+  }
+  const sph::Particles& p = simulation.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t id = std::size_t(p.id[i]);
+    moved = std::max(moved, std::hypot(b.domain.minimum_image_dx(p.x[i] - x0[id]), p.y[i] - y0[id]));
+  }
+  EXPECT_LT(moved, 1e-9 * 1e-5);
+}
+
+TEST(Shifting, EvensOutAJitteredBox) {
+  // 8% jitter, fluid at rest: the pressure alone evens the particles out slowly; with shifting
+  // over the same time they end up more even.
+  Box plain = box_at_rest(0.08), shifted = box_at_rest(0.08);
+  shifted.physics.shifting_coefficient = 0.2;
+  const double h = plain.physics.smoothing_length;
+  const double before = unevenness(plain.particles, plain.domain, h);
+  sph::Simulation a(plain.particles, plain.physics, plain.domain), b(shifted.particles, shifted.physics, shifted.domain);
+  const double t = 100 * a.next_time_step();
+  try {
+    a.advance_to(t);
+    b.advance_to(t);
+  } catch (const std::exception& e) {
+    FAIL() << e.what();
+  }
+  const double without = unevenness(a.particles(), a.domain(), h), with = unevenness(b.particles(), b.domain(), h);
+  EXPECT_LT(with, 0.5 * without) << "before " << before << ", without shifting " << without << ", with " << with;
+  EXPECT_LT(with, 0.5 * before);
+}
+
+TEST(Shifting, IsRefusedOutOfRange) {
+  Box b = box_at_rest(0.0);
+  b.physics.shifting_coefficient = -0.1;
+  EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
+  b.physics.shifting_coefficient = 1.5;
+  EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
+}
+
+TEST(DualTimeStepping, ConservesMomentumToRoundOff) {
+  // Random velocities in a jittered box, nu = 3e-7 m^2/s: an advection step (0.25 h^2 / nu) of
+  // four acoustic sub-steps. (At nu = 1e-7, twelve sub-steps and a cell Reynolds number c h / nu
+  // of 12, the same box goes unstable: the held viscous force lags the box's acoustic modes and
+  // pumps them, which nothing in the sub-steps damps; README, issue 6.)
+  Box b = sph_test::jittered_periodic_box(24, 1e-5, 0.03, 5e-4, 11, 1e3, 3e-4);
+  b.physics.kernel = sph::KernelType::cubic_spline;
+  b.physics.smoothing_length = 1.2e-5;
+  b.physics.sound_speed = 1e-1;
+  b.physics.equation_of_state = sph::EquationOfState::relative;
+  b.physics.time_stepping = sph::TimeStepping::dual;
+  b.physics.kernel_correction = true;
+  const sph_test::Momentum before = sph_test::total_momentum(b.particles);
+  sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
+  simulation.advance_to(1000 * simulation.next_time_step());
+  EXPECT_GT(simulation.advection_steps(), 50u);
+  EXPECT_GT(simulation.steps(), 3 * simulation.advection_steps()) << "several sub-steps per advection step";
+  const sph_test::Momentum after = sph_test::total_momentum(simulation.particles());
+  EXPECT_NEAR(after.x, before.x, 1e-12 * before.scale);
+  EXPECT_NEAR(after.y, before.y, 1e-12 * before.scale);
+  EXPECT_LT(after.kinetic_energy, before.kinetic_energy);  // the viscosity did act
+}
+
+// A Poiseuille start-up between plates 16 dx apart (Adami walls, U about 1e-2 m/s) to a tenth of
+// the viscous time, at a sound speed that gives about eight sub-steps per advection step.
+sph::Simulation poiseuille(sph::TimeStepping stepping) {
+  const double dx = 1e-5, l = 16 * dx;
+  auto fill = sph::fill_straight_channel({24 * dx, 0.0, l, 0.0, 0.0}, 16, 4, {1e3, 1e-3});
+  sph::Physics physics;
+  physics.kernel = sph::KernelType::quintic_spline;
+  physics.smoothing_length = dx;
+  physics.sound_speed = 0.5;
+  physics.reference_density = 1e3;
+  physics.wall_model = sph::WallModel::adami;
+  physics.equation_of_state = sph::EquationOfState::relative;
+  physics.body_force.x = 8.0 * 1e-2 * 1e-6 / (l * l);
+  physics.time_stepping = stepping;
+  sph::Simulation simulation(std::move(fill.particles), physics, fill.domain);
+  simulation.advance_to(0.1 * l * l / 1e-6);
+  return simulation;
+}
+
+// The start-up's L2 error over U_max against the series u = F/(2 nu) y (l - y) - sum_n odd
+// 4 F l^2 / (nu pi^3 n^3) sin(n pi y / l) exp(-n^2 pi^2 nu t / l^2).
+double startup_error(const sph::Simulation& s) {
+  const double dx = 1e-5, l = 16 * dx, nu = 1e-6, f = s.physics().body_force.x, t = s.time();
+  double sum = 0.0, count = 0.0;
+  const sph::Particles& p = s.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sph::Kind::fluid) continue;
+    const double y = p.y[i];
+    double u = f / (2.0 * nu) * y * (l - y);
+    for (int n = 1; n < 200; n += 2)
+      u -= 4.0 * f * l * l / (nu * std::pow(M_PI * n, 3)) * std::sin(n * M_PI * y / l) *
+           std::exp(-n * n * M_PI * M_PI * nu * t / (l * l));
+    sum += (p.vx[i] - u) * (p.vx[i] - u);
+    count += 1.0;
+  }
+  return std::sqrt(sum / count) / (f * l * l / (8.0 * nu));
+}
+
+TEST(DualTimeStepping, GivesTheSingleStepPoiseuilleStartUp) {
+  const sph::Simulation single = poiseuille(sph::TimeStepping::single), dual = poiseuille(sph::TimeStepping::dual);
+  EXPECT_GT(dual.steps(), 4 * dual.advection_steps());
+  // Same particles by id; the largest difference of u against the largest u.
+  std::vector<double> u(single.particles().size());
+  double largest = 0.0, difference = 0.0;
+  for (std::size_t i = 0; i < single.particles().size(); ++i) {
+    u[std::size_t(single.particles().id[i])] = single.particles().vx[i];
+    largest = std::max(largest, std::abs(single.particles().vx[i]));
+  }
+  for (std::size_t i = 0; i < dual.particles().size(); ++i)
+    difference = std::max(difference, std::abs(dual.particles().vx[i] - u[std::size_t(dual.particles().id[i])]));
+  EXPECT_GT(largest, 1e-3);
+  // The viscous force held over an advection step is first order in it: the dual run's error
+  // against the series is 0.39% of U_max, the single step's 0.32%; they differ by 0.24% of U_max.
+  const double e_single = startup_error(single), e_dual = startup_error(dual);
+  EXPECT_LT(e_single, 4e-3);
+  EXPECT_LT(e_dual, 1.3 * e_single) << e_dual << " against " << e_single;
+  EXPECT_LT(difference, 3e-3 * largest) << difference / largest;
+}
+
+TEST(DualTimeStepping, NeedsExplicitViscosity) {
+  Box b = box_at_rest(0.0);
+  b.physics.time_stepping = sph::TimeStepping::dual;
+  b.physics.viscous_integration = sph::ViscousIntegration::crank_nicolson;
+  EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
+}
+
+}  // namespace
