@@ -6,10 +6,10 @@ Runs, in one invocation and on the same threads:
      60 particles across, Re = 0.0125, to t = 100), with --openmp;
   2. rbc-study's Poiseuille scene on the identical physical case (gap 1, period 0.4, nu = 0.01,
      rho = 1, F = 1e-5, c = 10 U_max = 1.25e-3, 60 particles across, to t = 100), with its default
-     numerics and explicit viscosity (at the viscous bound 0.125 h^2/nu, and at twice it, 0.25 h^2/nu:
-     the advection step bound of dual time stepping as SPHinXsys takes it, which here, where the
-     acoustic bound is a thousand times larger, is one acoustic sub-step per advection step), and
-     with Crank-Nicolson viscosity;
+     numerics and explicit viscosity at the viscous bound 0.125 h^2/nu; with dual time stepping
+     (--set time_stepping=dual: its advection step 0.25 h^2/nu, which here, where the acoustic bound
+     is a thousand times larger, is one acoustic sub-step per advection step); and with
+     Crank-Nicolson viscosity;
 and prints each whole command's wall time, each L2 error of the fluid particles' u against the
 startup series at the final time (normalised by U_max = F l^2 / (8 nu), physics.md section 2), and
 the wall-time ratios. The series here is the one of reference_fem/startup_flow.h, checked against
@@ -142,27 +142,28 @@ def main():
 
     pysph = run_pysph(args.output, args.threads)
     explicit = run_rbc_study(args.rbc_study, args.output, args.threads, "rbc-explicit", [])
-    explicit_2 = run_rbc_study(args.rbc_study, args.output, args.threads, "rbc-explicit-0.25",
-                               ["--set", "time_step_factor=2"])
+    # Dual time stepping (as SPHinXsys): the advection step 0.25 h^2/nu is shorter than the acoustic
+    # bound 0.25 h/c here, so every step is one advection step of twice the explicit bound.
+    dual = run_rbc_study(args.rbc_study, args.output, args.threads, "rbc-dual", ["--set", "time_stepping=dual"])
     implicit = run_rbc_study(args.rbc_study, args.output, args.threads, "rbc-crank-nicolson",
                              ["--set", "viscous_integration=crank_nicolson",
                               "--set", "time_step_factor=%g" % args.time_step_factor])
     result = {"case": {"gap": GAP, "period": PERIOD, "nu": NU, "rho": RHO, "body_force": BODY_FORCE,
                        "sound_speed": SOUND_SPEED, "U_max": U_MAX, "particles_across": ACROSS, "end_time": END_TIME},
               "threads": args.threads, "pysph": pysph, "rbc_explicit": explicit,
-              "rbc_explicit_twice_the_viscous_bound": explicit_2, "rbc_crank_nicolson": implicit,
+              "rbc_dual": dual, "rbc_crank_nicolson": implicit,
               "ratio_pysph_over_rbc_explicit": pysph["wall_time_s"] / explicit["wall_time_s"],
-              "ratio_pysph_over_rbc_explicit_twice_the_viscous_bound": pysph["wall_time_s"] / explicit_2["wall_time_s"],
+              "ratio_pysph_over_rbc_dual": pysph["wall_time_s"] / dual["wall_time_s"],
               "ratio_pysph_over_rbc_crank_nicolson": pysph["wall_time_s"] / implicit["wall_time_s"]}
     with open(os.path.join(args.output, "comparison.json"), "w") as f:
         json.dump(result, f, indent=2)
 
     print("Poiseuille startup, 60 across, Re 0.0125, t = %g, %d threads (whole commands' wall time)" % (END_TIME, args.threads))
-    for key in ("pysph", "rbc_explicit", "rbc_explicit_twice_the_viscous_bound", "rbc_crank_nicolson"):
+    for key in ("pysph", "rbc_explicit", "rbc_dual", "rbc_crank_nicolson"):
         r = result[key]
         print("  %-62s %8.1f s   L2 %.3e at t = %g" % (r["program"][:62], r["wall_time_s"], r["L2"], r["time"]))
-    print("  PySPH / rbc-study: %.1fx (explicit), %.1fx (explicit, 0.25 h^2/nu), %.1fx (Crank-Nicolson)" % (
-        result["ratio_pysph_over_rbc_explicit"], result["ratio_pysph_over_rbc_explicit_twice_the_viscous_bound"],
+    print("  PySPH / rbc-study: %.1fx (explicit), %.1fx (dual time stepping), %.1fx (Crank-Nicolson)" % (
+        result["ratio_pysph_over_rbc_explicit"], result["ratio_pysph_over_rbc_dual"],
         result["ratio_pysph_over_rbc_crank_nicolson"]))
     print("results in %s: comparison.json, pysph/, rbc-*/" % args.output)
 

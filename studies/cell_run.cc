@@ -134,6 +134,7 @@ RunRecord finished_cell_run_record(const CellRunResult& run) {
   r.numbers["pair_interactions"] = double(run.pair_interactions);
   r.numbers["viscous_solves"] = double(run.viscous_solves);
   r.numbers["viscous_iterations"] = double(run.viscous_iterations);
+  r.numbers["advection_steps"] = double(run.advection_steps);
   r.numbers["steady_change"] = run.steady_change;
   r.numbers["parachute"] = run.parachute ? 1.0 : 0.0;
   return r;
@@ -149,6 +150,7 @@ CellRunResult cell_run_from_record(const RunRecord& r, CellRunResult run) {
   run.pair_interactions = static_cast<std::uint64_t>(r.number("pair_interactions"));
   run.viscous_solves = static_cast<std::uint64_t>(r.number("viscous_solves"));
   run.viscous_iterations = static_cast<std::uint64_t>(r.number("viscous_iterations"));
+  run.advection_steps = static_cast<std::uint64_t>(r.number("advection_steps"));
   run.steady_change = r.number("steady_change");
   run.parachute = r.number("parachute") != 0.0;
   return run;
@@ -271,6 +273,7 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
   run.pair_interactions = simulation.pair_interactions();
   run.viscous_solves = simulation.viscous_solves();
   run.viscous_iterations = simulation.viscous_iterations();
+  run.advection_steps = simulation.advection_steps();
 
   // Steady state: the cell velocity at the end against its value at 4/5 of the run.
   const double t_check = 0.8 * last.time;
@@ -400,6 +403,7 @@ nlohmann::json cell_run_json(const CellRunResult& run) {
   j["pair_interactions"] = run.pair_interactions;
   j["viscous_solves"] = run.viscous_solves;
   j["viscous_iterations"] = run.viscous_iterations;
+  j["advection_steps"] = run.advection_steps;
   j["pair_interactions_per_s"] = double(run.pair_interactions) / run.wall_time;
   j["particle_steps_per_s"] = run.particle_steps_per_second();
   return j;

@@ -44,6 +44,7 @@ struct CellRunResult {
   std::size_t particles = 0, membrane_particles = 0;
   std::uint64_t steps = 0, pair_interactions = 0;
   std::uint64_t viscous_solves = 0, viscous_iterations = 0;  // implicit viscosity
+  std::uint64_t advection_steps = 0;  // dual time stepping: the steps that evaluated viscosity
   double wall_time = 0.0, first_time_step = 0.0;
   // Over the whole run.
   double max_area_drift = 0.0, max_perimeter_drift = 0.0;  // largest |drift|

@@ -35,6 +35,7 @@ struct RunResult {
   double spacing = 0.0, smoothing_length = 0.0, time_step = 0.0;
   std::uint64_t steps = 0, pair_interactions = 0;
   std::uint64_t viscous_solves = 0, viscous_iterations = 0;  // implicit viscosity
+  std::uint64_t advection_steps = 0;  // dual time stepping: the steps that evaluated viscosity
   double wall_time = 0.0;
   std::vector<ComparisonAtTime> comparisons;
 };
@@ -162,6 +163,7 @@ class StartupConvergenceStudy : public Study {
       r.numbers["pair_interactions"] = double(simulation.pair_interactions());
       r.numbers["viscous_solves"] = double(simulation.viscous_solves());
       r.numbers["viscous_iterations"] = double(simulation.viscous_iterations());
+      r.numbers["advection_steps"] = double(simulation.advection_steps());
       return to_json(r);
     };
     const std::vector<nlohmann::json> records = sweep.run(run_one);
@@ -186,6 +188,7 @@ class StartupConvergenceStudy : public Study {
       run.pair_interactions = std::uint64_t(r.number("pair_interactions"));
       run.viscous_solves = std::uint64_t(r.number("viscous_solves"));
       run.viscous_iterations = std::uint64_t(r.number("viscous_iterations"));
+      run.advection_steps = std::uint64_t(r.number("advection_steps"));
       write_run_to_hdf5(h5, scene_name, run);
       runs.push_back(std::move(run));
     }
@@ -242,6 +245,7 @@ class StartupConvergenceStudy : public Study {
       r["particle_steps_per_s"] = double(run.particles) * double(run.steps) / run.wall_time;
       r["viscous_solves"] = run.viscous_solves;
       r["viscous_iterations"] = run.viscous_iterations;
+      r["advection_steps"] = run.advection_steps;
       for (const auto& c : run.comparisons)
         r["errors"].push_back({{"time", c.time}, {"L2", c.errors.l2}, {"Linf", c.errors.linf}});
       j["runs"].push_back(r);
