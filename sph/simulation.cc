@@ -534,8 +534,9 @@ bool Simulation::kick_and_drift(double half_dt, double dt) {
   return neighbours_.displacements_exceed_skin(lo_x, hi_x, lo_y, hi_y);
 }
 
-// A new neighbour search only when some particle has moved half the skin; every few searches
-// the particles are also reordered by cell, so that neighbours are near in memory.
+// A new neighbour search only when the particles have moved apart by the skin (kick_and_drift);
+// every few searches the particles are also reordered by cell, so that neighbours are near in
+// memory.
 void Simulation::update_neighbours(bool due) {
   if (!due) return;
   neighbours_.bin(particles_.x, particles_.y);
@@ -619,7 +620,7 @@ void Simulation::density_pass(double dt, DensityForm form) {
 // grad_i W_ij = -sum_j V_j x_ij x_ij^T W'(r) / r (Bonet & Lok 1999; the identity where M_i is
 // near singular), and the particle shift dr_i = -C h^2 sum_j V_j grad_i W_ij (Xu et al. 2009,
 // Lind et al. 2012), at most 0.1 h, which the next drift adds: where the particles are uniform
-// the sum vanishes, where they cluster it points toward the cluster.
+// the sum vanishes; it points toward the denser side, and the shift away from it.
 template <class Kernel>
 void Simulation::regularity_pass() {
   Particles& p = particles_;
