@@ -26,15 +26,7 @@ bool NeighbourList::needs_rebuild(const std::vector<double>& x, const std::vecto
   const double infinity = std::numeric_limits<double>::infinity();
   double lo_x = infinity, hi_x = -infinity, lo_y = infinity, hi_y = -infinity;
 #pragma omp parallel for schedule(static) reduction(min : lo_x, lo_y) reduction(max : hi_x, hi_y)
-  for (std::size_t i = 0; i < n; ++i) {
-    double dx, dy;
-    displacement(i, x[i], y[i], dx, dy);
-    lo_x = std::min(lo_x, dx);
-    hi_x = std::max(hi_x, dx);
-    lo_y = std::min(lo_y, dy);
-    hi_y = std::max(hi_y, dy);
-    if (!(std::isfinite(dx) && std::isfinite(dy))) hi_x = infinity;  // counts as moved
-  }
+  for (std::size_t i = 0; i < n; ++i) extend_displacement_box(i, x[i], y[i], lo_x, hi_x, lo_y, hi_y);
   return displacements_exceed_skin(lo_x, hi_x, lo_y, hi_y);
 }
 

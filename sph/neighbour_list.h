@@ -5,7 +5,10 @@
 // steps; every pass of a step then walks a short contiguous list.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "cell_list.h"
@@ -24,12 +27,18 @@ class NeighbourList {
   // the particles move apart, not when they move together (a uniform translation never needs one;
   // a channel flow, walls at rest, half as often as with c = 0).
   bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
-  // The displacement of particle i at (x, y) since the last build (minimum image), for a sweep
-  // that moves the particles anyway; its bounding box, and whether that asks for a rebuild (a
-  // non-finite displacement does).
-  void displacement(std::size_t i, double x, double y, double& dx, double& dy) const {
-    dx = domain_.minimum_image_dx(x - x_built_[i]);
-    dy = domain_.minimum_image_dy(y - y_built_[i]);
+  // Extends the bounding box [lo_x, hi_x] x [lo_y, hi_y] by the displacement of particle i at
+  // (x, y) since the last build (minimum image), for a sweep that moves the particles anyway (a
+  // non-finite displacement makes the box infinite); and whether a box asks for a rebuild.
+  void extend_displacement_box(std::size_t i, double x, double y, double& lo_x, double& hi_x, double& lo_y,
+                               double& hi_y) const {
+    const double dx = domain_.minimum_image_dx(x - x_built_[i]);
+    const double dy = domain_.minimum_image_dy(y - y_built_[i]);
+    lo_x = std::min(lo_x, dx);
+    hi_x = std::max(hi_x, dx);
+    lo_y = std::min(lo_y, dy);
+    hi_y = std::max(hi_y, dy);
+    if (!(std::isfinite(dx) && std::isfinite(dy))) hi_x = std::numeric_limits<double>::infinity();
   }
   bool displacements_exceed_skin(double lo_x, double hi_x, double lo_y, double hi_y) const {
     const double half_x = 0.5 * (hi_x - lo_x), half_y = 0.5 * (hi_y - lo_y);

@@ -522,13 +522,7 @@ bool Simulation::kick_and_drift(double half_dt, double dt) {
     }
     p.x[i] = domain_.wrap_x(x);
     p.y[i] = domain_.wrap_y(y);
-    double dx, dy;
-    neighbours_.displacement(i, p.x[i], p.y[i], dx, dy);
-    lo_x = std::min(lo_x, dx);
-    hi_x = std::max(hi_x, dx);
-    lo_y = std::min(lo_y, dy);
-    hi_y = std::max(hi_y, dy);
-    if (!(std::isfinite(dx) && std::isfinite(dy))) hi_x = infinity;  // counts as moved
+    neighbours_.extend_displacement_box(i, p.x[i], p.y[i], lo_x, hi_x, lo_y, hi_y);
   }
   max_speed_ = std::sqrt(max_v2);
   return neighbours_.displacements_exceed_skin(lo_x, hi_x, lo_y, hi_y);

@@ -1,5 +1,6 @@
-// The Verlet neighbour list gives the same neighbours as the all-pairs search as long as no
-// particle has moved more than half the skin, and asks for a rebuild as soon as one has.
+// The Verlet neighbour list gives the same neighbours as the all-pairs search as long as the
+// particles have not moved apart by the skin (a translation of any length keeps it valid), and
+// asks for a rebuild as soon as they have.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,16 +10,35 @@
 
 namespace {
 
+// n particles uniformly at random in the unit square.
+void random_positions(std::size_t n, std::mt19937& random, std::vector<double>& x, std::vector<double>& y) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  x.resize(n);
+  y.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = u(random);
+    y[i] = u(random);
+  }
+}
+
+// Every particle's neighbours from the list equal the all-pairs search's at these positions.
+void expect_all_pairs_neighbours(const sph::NeighbourList& list, const sph::Domain& domain, double radius,
+                                 const std::vector<double>& x, const std::vector<double>& y) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<std::uint32_t> found;
+    list.for_each_neighbour(i, x, y, [&](std::uint32_t j, double, double, double) { found.push_back(j); });
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, sph::all_pairs_neighbours(i, domain, radius, x, y)) << "particle " << i;
+  }
+}
+
 TEST(NeighbourList, EqualsAllPairsSearchUntilARebuildIsDue) {
   const sph::Domain domain{0.0, 1.0, 0.0, 1.0, false};
   const double radius = 0.1, skin = 0.02;
   std::mt19937 random(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0), step(-1.0, 1.0);
-  std::vector<double> x(800), y(800);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = u(random);
-    y[i] = u(random);
-  }
+  std::uniform_real_distribution<double> step(-1.0, 1.0);
+  std::vector<double> x, y;
+  random_positions(800, random, x, y);
   sph::NeighbourList list(domain, radius, skin);
   EXPECT_TRUE(list.needs_rebuild(x, y));
   list.bin(x, y);
@@ -32,12 +52,7 @@ TEST(NeighbourList, EqualsAllPairsSearchUntilARebuildIsDue) {
     y[i] = std::clamp(y[i] + 0.35 * skin * step(random), 0.0, 1.0);
   }
   EXPECT_FALSE(list.needs_rebuild(x, y));
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    std::vector<std::uint32_t> found;
-    list.for_each_neighbour(i, x, y, [&](std::uint32_t j, double, double, double) { found.push_back(j); });
-    std::sort(found.begin(), found.end());
-    ASSERT_EQ(found, sph::all_pairs_neighbours(i, domain, radius, x, y)) << "particle " << i;
-  }
+  expect_all_pairs_neighbours(list, domain, radius, x, y);
 
   // One particle moving more than skin / 2 triggers a rebuild.
   x[10] = domain.wrap_x(x_built[10] + 0.6 * skin);
@@ -52,12 +67,9 @@ TEST(NeighbourList, TranslationNeedsNoRebuildButMovingApartDoes) {
   const sph::Domain domain{0.0, 1.0, 0.0, 1.0, true};
   const double radius = 0.08, skin = 0.02;
   std::mt19937 random(3);
-  std::uniform_real_distribution<double> u(0.0, 1.0), jitter(-1.0, 1.0);
-  std::vector<double> x(600), y(600);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = u(random);
-    y[i] = u(random);
-  }
+  std::uniform_real_distribution<double> jitter(-1.0, 1.0);
+  std::vector<double> x, y;
+  random_positions(600, random, x, y);
   sph::NeighbourList list(domain, radius, skin);
   list.bin(x, y);
   list.build(x, y);
@@ -67,12 +79,7 @@ TEST(NeighbourList, TranslationNeedsNoRebuildButMovingApartDoes) {
     y[i] = domain.wrap_y(y_built[i] - 3.0 * skin + 0.3 * skin * jitter(random));
   }
   EXPECT_FALSE(list.needs_rebuild(x, y));
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    std::vector<std::uint32_t> found;
-    list.for_each_neighbour(i, x, y, [&](std::uint32_t j, double, double, double) { found.push_back(j); });
-    std::sort(found.begin(), found.end());
-    ASSERT_EQ(found, sph::all_pairs_neighbours(i, domain, radius, x, y)) << "particle " << i;
-  }
+  expect_all_pairs_neighbours(list, domain, radius, x, y);
   // A shear u = y: displacements from 0 to 1.2 skin across the box.
   for (std::size_t i = 0; i < x.size(); ++i) {
     x[i] = domain.wrap_x(x_built[i] + 1.2 * skin * y_built[i]);
