@@ -14,7 +14,8 @@ enum class Kind : std::uint8_t { fluid = 0, wall = 1, membrane = 2, cytoplasm = 
 struct Particles {
   // Position (m), velocity (m/s), acceleration (m/s^2).
   std::vector<double> x, y, vx, vy, ax, ay;
-  // Density (kg/m^3, 2D mass per area), its rate (continuity form), pressure (Pa per unit depth:
+  // Density (kg/m^3, 2D mass per area), its rate (continuity form; the normalised summation keeps
+  // its new densities there until all are summed), pressure (Pa per unit depth:
   // N/m^2 with the 2D mass per unit depth), mass per unit depth (kg/m), dynamic viscosity (Pa s).
   std::vector<double> rho, drho, p, m, mu;
   // Rest density of the particle's phase (kg/m^3): what its equation of state and density check

@@ -389,6 +389,7 @@ void Simulation::advance_to(double t_end, const std::function<void(const Simulat
     const double next = time_ + increment;
     step_end_time_ = last ? t_end : next;
     last_step_ = last;
+    stability_scanned_ = false;
     (this->*step_function_)(dt);
     time_error_ = last ? 0.0 : (next - time_) - increment;
     time_ = step_end_time_;
@@ -481,17 +482,23 @@ void Simulation::implicit_kick(double tau) {
   }
 }
 
-// With dual time stepping the kicks add the held viscous acceleration (prior_ax) to the rest.
+// The last kick of an explicit step; with dual time stepping the kicks add the held viscous
+// acceleration (prior_ax) to the rest. The run-time checks' scan of the step's end state shares
+// its sweep (check_stability).
 void Simulation::kick(double half_dt) {
   Particles& p = particles_;
   const std::size_t n = p.size();
   const bool dual = dual_;
-#pragma omp parallel for schedule(static)
+  std::size_t first_nonfinite = n, first_outside = n, first_fast = n, first_dense = n;
+#pragma omp parallel for schedule(static) reduction(min : first_nonfinite, first_outside, first_fast, first_dense)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_wall(p.kind[i])) continue;
     p.vx[i] += half_dt * (dual ? p.ax[i] + p.prior_ax[i] : p.ax[i]);
     p.vy[i] += half_dt * (dual ? p.ay[i] + p.prior_ay[i] : p.ay[i]);
+    scan_stability(i, first_nonfinite, first_outside, first_fast, first_dense);
   }
+  stability_scan_ = {first_nonfinite, first_outside, first_fast, first_dense};
+  stability_scanned_ = true;
 }
 
 // The first kick and the drift in one sweep (one thread team instead of three with the rebuild
@@ -555,7 +562,17 @@ void Simulation::density_pass(double dt, DensityForm form) {
   const std::size_t n = p.size();
   const bool number_density_rate = physics_.density == DensityForm::number_density;
   const bool skip_walls = physics_.wall_model == WallModel::adami;
-  std::vector<double>& result = p.drho;  // new densities, or the rate for the continuity form
+  const double c2 = physics_.sound_speed * physics_.sound_speed;
+  const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
+  const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
+  // The new density and, from it, the pressure. Only the normalised summation reads its
+  // neighbours' densities: it keeps its results apart (drho) until every particle has its sum.
+  const bool reads_densities = form == DensityForm::normalised_summation;
+  auto set_density = [&](std::size_t i, double value) {
+    if (form == DensityForm::continuity) p.rho[i] += dt * value;
+    else p.rho[i] = value;
+    p.p[i] = pressure(p.rho[i], p.rho0[i], c2, rho0, pb, absolute);
+  };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (skip_walls && is_wall(p.kind[i])) continue;
@@ -566,14 +583,14 @@ void Simulation::density_pass(double dt, DensityForm form) {
         neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double, double, double r2) {
           sum += p.m[j] * kernel.value(std::sqrt(r2));
         });
-        result[i] = sum;
+        set_density(i, sum);
         break;
       case DensityForm::number_density:
         sum = w0;
         neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t, double, double, double r2) {
           sum += kernel.value(std::sqrt(r2));
         });
-        result[i] = p.m[i] * sum;
+        set_density(i, p.m[i] * sum);
         break;
       case DensityForm::normalised_summation:
         sum = p.m[i] * w0;
@@ -583,7 +600,7 @@ void Simulation::density_pass(double dt, DensityForm form) {
           sum += p.m[j] * w;
           volume_sum += p.m[j] / p.rho[j] * w;
         });
-        result[i] = sum / volume_sum;
+        p.drho[i] = sum / volume_sum;
         break;
       case DensityForm::continuity:
         neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
@@ -592,20 +609,15 @@ void Simulation::density_pass(double dt, DensityForm form) {
           const double rate = ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) * f;
           sum += number_density_rate ? rate : p.m[j] * rate;
         });
-        result[i] = number_density_rate ? p.m[i] * sum : sum;
+        p.drho[i] = number_density_rate ? p.m[i] * sum : sum;
+        set_density(i, p.drho[i]);
         break;
     }
   }
-  // The new densities and, in the same sweep, the pressures from them.
-  const double c2 = physics_.sound_speed * physics_.sound_speed;
-  const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
-  const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
+  if (reads_densities) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (skip_walls && is_wall(p.kind[i])) continue;
-    if (form == DensityForm::continuity) p.rho[i] += dt * result[i];
-    else p.rho[i] = result[i];
-    p.p[i] = pressure(p.rho[i], p.rho0[i], c2, rho0, pb, absolute);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(skip_walls && is_wall(p.kind[i]))) set_density(i, p.drho[i]);
   }
 }
 
@@ -901,28 +913,40 @@ Contour Simulation::membrane_contour() const {
   return has_cell() ? sph::membrane_contour(particles_, ring_, domain_) : Contour{};
 }
 
+// One fluid particle's run-time checks: lowers the first failing index of the check it fails.
+void Simulation::scan_stability(std::size_t i, std::size_t& first_nonfinite, std::size_t& first_outside,
+                                std::size_t& first_fast, std::size_t& first_dense) const {
+  const Particles& p = particles_;
+  const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+  if (!(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(v2) && std::isfinite(p.rho[i])))
+    first_nonfinite = std::min(first_nonfinite, i);
+  else if (!domain_.periodic_y && (p.y[i] < domain_.y_min || p.y[i] > domain_.y_max))
+    first_outside = std::min(first_outside, i);
+  else if (v2 > physics_.speed_limit * physics_.speed_limit)
+    first_fast = std::min(first_fast, i);
+  else if (std::abs(p.rho[i] / p.rho0[i] - 1.0) > physics_.density_deviation_limit)
+    first_dense = std::min(first_dense, i);
+}
+
 // Run-time checks (architecture.md, exit code 3): every fluid particle finite, inside the domain,
 // slower than the speed limit and within the density deviation limit. A failure names the check
 // of the root cause first: a non-finite value before a particle out of the domain, before a
 // speed, before a density (a particle gone wrong disturbs the densities of its neighbours, which
-// may come earlier in the arrays).
+// may come earlier in the arrays). An explicit step's last kick scans in its own sweep
+// (scan_stability); other steps scan here.
 void Simulation::check_stability() const {
   const Particles& p = particles_;
-  const double limit2 = physics_.speed_limit * physics_.speed_limit;
   const std::size_t n = p.size();
   std::size_t first_nonfinite = n, first_outside = n, first_fast = n, first_dense = n;
+  if (stability_scanned_) {
+    first_nonfinite = stability_scan_.first_nonfinite;
+    first_outside = stability_scan_.first_outside;
+    first_fast = stability_scan_.first_fast;
+    first_dense = stability_scan_.first_dense;
+  } else {
 #pragma omp parallel for schedule(static) reduction(min : first_nonfinite, first_outside, first_fast, first_dense)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (is_wall(p.kind[i])) continue;
-    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
-    if (!(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(v2) && std::isfinite(p.rho[i])))
-      first_nonfinite = std::min(first_nonfinite, i);
-    else if (!domain_.periodic_y && (p.y[i] < domain_.y_min || p.y[i] > domain_.y_max))
-      first_outside = std::min(first_outside, i);
-    else if (v2 > limit2)
-      first_fast = std::min(first_fast, i);
-    else if (std::abs(p.rho[i] / p.rho0[i] - 1.0) > physics_.density_deviation_limit)
-      first_dense = std::min(first_dense, i);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!is_wall(p.kind[i])) scan_stability(i, first_nonfinite, first_outside, first_fast, first_dense);
   }
   if (first_nonfinite == n && first_outside == n && first_fast == n && first_dense == n) return;
   std::ostringstream check;

@@ -146,6 +146,8 @@ class Simulation {
   void end_advection_step();
   void update_neighbours(bool due);
   void check_stability() const;
+  void scan_stability(std::size_t i, std::size_t& first_nonfinite, std::size_t& first_outside, std::size_t& first_fast,
+                      std::size_t& first_dense) const;
   void check_membrane() const;
 
   using StepFunction = void (Simulation::*)(double);
@@ -186,6 +188,13 @@ class Simulation {
   bool ends_advection_step_ = true;
   bool last_step_ = false;
   double max_speed_ = 0.0;
+  // The run-time checks' scan of the step's end state, when its last kick took it (check_stability):
+  // the first fluid particle failing each check, or the particle count.
+  struct StabilityScan {
+    std::size_t first_nonfinite = 0, first_outside = 0, first_fast = 0, first_dense = 0;
+  };
+  StabilityScan stability_scan_;
+  bool stability_scanned_ = false;
 };
 
 }  // namespace sph

@@ -112,16 +112,25 @@ class BenchStudy : public Study {
     const int repeats = static_cast<int>(p.integer("repeats"));
     Progress progress(double(cases.size() * thread_counts.size() * repeats) * min_time, name());
 
+    // Each case's thread counts are measured in turn, repeat by repeat (1, 2, 1, 2, ...), each on its
+    // own simulation, so that the machine's load drifting over minutes falls on all of them alike.
     std::vector<Measurement> measurements;
-    for (const BenchScene& c : cases)
+    for (const BenchScene& c : cases) {
+      std::vector<sph::Simulation> simulations;
+      simulations.reserve(thread_counts.size());
+      const std::size_t first = measurements.size();
       for (long threads : thread_counts) {
         omp_set_num_threads(static_cast<int>(threads));
-        sph::Simulation simulation = c.name == "channel" ? channel_simulation(c.nominal_particles)
-                                                         : parachute_simulation(c.name == "parachute_implicit");
-        Measurement m{c.name, simulation.particles().size(), static_cast<int>(threads), {}, {}, 0, 0.0};
-        const std::string what = c.name + " " + std::to_string(m.particles) + " on " + std::to_string(threads);
-        for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulation);
-        for (int r = 0; r < repeats; ++r) {
+        simulations.push_back(c.name == "channel" ? channel_simulation(c.nominal_particles)
+                                                  : parachute_simulation(c.name == "parachute_implicit"));
+        for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulations.back());
+        measurements.push_back({c.name, simulations.back().particles().size(), static_cast<int>(threads), {}, {}, 0, 0.0});
+      }
+      for (int r = 0; r < repeats; ++r)
+        for (std::size_t k = 0; k < thread_counts.size(); ++k) {
+          sph::Simulation& simulation = simulations[k];
+          Measurement& m = measurements[first + k];
+          omp_set_num_threads(m.threads);
           const std::uint64_t steps0 = simulation.steps(), pairs0 = simulation.pair_interactions();
           const auto start = std::chrono::steady_clock::now();
           double elapsed = 0.0;
@@ -134,10 +143,9 @@ class BenchStudy : public Study {
           m.seconds += elapsed;
           m.particle_steps_per_s.push_back(double(m.particles) * double(steps) / elapsed);
           m.pair_interactions_per_s.push_back(double(simulation.pair_interactions() - pairs0) / elapsed);
-          progress.advance(min_time, what);
+          progress.advance(min_time, c.name + " " + std::to_string(m.particles) + " on " + std::to_string(m.threads));
         }
-        measurements.push_back(std::move(m));
-      }
+    }
     progress.finish();
     omp_set_num_threads(context.threads > 0 ? context.threads : omp_get_num_procs());
 
