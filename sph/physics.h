@@ -121,6 +121,12 @@ struct Physics {
   // moves by dr_i = -shifting_coefficient h^2 sum_j V_j grad_i W_ij (walls included), at most
   // 0.1 h, toward a uniform arrangement; 0: off. Not with a cell (the membrane's sides must stay).
   double shifting_coefficient = 0.0;
+  // The dissipation of the low-dissipation Riemann solver (Zhang, Hu & Adams 2017; what
+  // SPHinXsys's acoustic steps carry), in every pressure force and continuity density of the run:
+  // the pair pressure of approaching particles raised by rho0 w min(3 w, c) (w = -v_ij . x_ij / r
+  // > 0), and the continuity density's acoustic diffusion rho_i sum_j V_j (p_i - p_j) W'_ij /
+  // (rho0 c). It damps the sound waves that dual time stepping's held viscous force pumps.
+  bool riemann_dissipation = false;
   TimeStepping time_stepping = TimeStepping::single;
   // Implicit viscosity: the integration, and the conjugate-gradient stop, |residual| <=
   // tolerance |right-hand side| (the right-hand side is the velocity increment's, so the

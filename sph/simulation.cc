@@ -554,6 +554,8 @@ void Simulation::update_neighbours(bool due) {
 // With Adami walls the wall densities come from the wall pressure instead (adami_wall_states).
 // `form` is the run's density form, or continuity in dual time stepping's acoustic sub-steps: for
 // a run whose form is the number density, the rate of that, d rho_i/dt = m_i sum_j v_ij . grad_i W_ij.
+// With riemann_dissipation the continuity rate adds the Riemann solver's acoustic diffusion,
+// rho_i / c sum_j V_j (p_i - p_j) W'(r_ij) / rho0_ij over the fluid neighbours (Zhang, Hu & Adams 2017).
 template <class Kernel>
 void Simulation::density_pass(double dt, DensityForm form) {
   Particles& p = particles_;
@@ -565,9 +567,12 @@ void Simulation::density_pass(double dt, DensityForm form) {
   const double c2 = physics_.sound_speed * physics_.sound_speed;
   const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
   const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
-  // The new density and, from it, the pressure. Only the normalised summation reads its
-  // neighbours' densities: it keeps its results apart (drho) until every particle has its sum.
-  const bool reads_densities = form == DensityForm::normalised_summation;
+  const double sound_speed = physics_.sound_speed;
+  const bool riemann = physics_.riemann_dissipation && form == DensityForm::continuity;
+  // The new density and, from it, the pressure. The normalised summation and the Riemann
+  // solver's diffusion read their neighbours' densities and pressures: they keep their results
+  // apart (drho) until every particle has its sum.
+  const bool reads_densities = form == DensityForm::normalised_summation || riemann;
   auto set_density = [&](std::size_t i, double value) {
     if (form == DensityForm::continuity) p.rho[i] += dt * value;
     else p.rho[i] = value;
@@ -602,16 +607,22 @@ void Simulation::density_pass(double dt, DensityForm form) {
         });
         p.drho[i] = sum / volume_sum;
         break;
-      case DensityForm::continuity:
+      case DensityForm::continuity: {
+        double diffusion = 0.0;  // Riemann dissipation: sum_j V_j (p_i - p_j) W'_ij / rho0_ij
         neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
           const double r = std::sqrt(r2);
-          const double f = kernel.derivative(r) / r;  // grad_i W_ij = (x_ij / r) W'(r)
+          const double dw = kernel.derivative(r);
+          const double f = dw / r;  // grad_i W_ij = (x_ij / r) W'(r)
           const double rate = ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) * f;
           sum += number_density_rate ? rate : p.m[j] * rate;
+          if (riemann && !is_wall(p.kind[j]))  // walls' states are boundary conditions, not a Riemann problem
+            diffusion += p.m[j] / p.rho[j] * (p.p[i] - p.p[j]) / (0.5 * (p.rho0[i] + p.rho0[j])) * dw;
         });
         p.drho[i] = number_density_rate ? p.m[i] * sum : sum;
-        set_density(i, p.drho[i]);
+        if (riemann) p.drho[i] += p.rho[i] * diffusion / sound_speed;  // the Riemann solver's u* jump
+        if (!reads_densities) set_density(i, p.drho[i]);
         break;
+      }
     }
   }
   if (reads_densities) {
@@ -771,6 +782,8 @@ void Simulation::momentum_pass() {
   constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
   constexpr bool viscous_in_sum = viscous == ViscousTerm::morris || viscous == ViscousTerm::strain_rate;
   const bool dual = dual_, correct = physics_.kernel_correction;
+  const bool riemann = physics_.riemann_dissipation;
+  const double sound_speed = physics_.sound_speed;
   ViscousOperator& op = viscous_operator_;
   if constexpr (implicit) op.resize(n, neighbours_.entries());
   const double radius2 = neighbours_.radius_squared();
@@ -792,10 +805,17 @@ void Simulation::momentum_pass() {
       const double dw = kernel.derivative(r);
       const double f = dw / r;  // grad_i W_ij = (dx, dy) f
       double volumes = 0.0;     // (V_i^2 + V_j^2) / m_i, the multiphase weight
+      // The Riemann solver's dissipative pressure between approaching particles (Zhang, Hu & Adams
+      // 2017, with their low-dissipation limiter): rho0_ij w min(3 w, c), w = -v_ij . x_ij / r.
+      double dissipation = 0.0;
+      if (riemann) {
+        const double w = -((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) / r;
+        if (w > 0.0) dissipation = 0.5 * (p.rho0[i] + p.rho0[j]) * w * std::min(3.0 * w, sound_speed);
+      }
       if constexpr (multiphase) {
         const double v_j = p.m[j] / p.rho[j];
         volumes = (v_i * v_i + v_j * v_j) * inv_m_i;
-        const double p_ij = (p.rho[j] * p.p[i] + p.rho[i] * p.p[j]) / (p.rho[i] + p.rho[j]);
+        const double p_ij = (p.rho[j] * p.p[i] + p.rho[i] * p.p[j]) / (p.rho[i] + p.rho[j]) + dissipation;
         ax -= volumes * p_ij * f * dx;
         ay -= volumes * p_ij * f * dy;
         // Membrane repulsion, F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 (thesis eq. 3.53).
@@ -813,7 +833,8 @@ void Simulation::momentum_pass() {
           }
         }
       } else {
-        const double pressure = -p.m[j] * (pi_over_rho2 + p.p[j] / (p.rho[j] * p.rho[j])) * f;
+        double pressure = -p.m[j] * (pi_over_rho2 + p.p[j] / (p.rho[j] * p.rho[j])) * f;
+        if (riemann) pressure -= p.m[j] * 2.0 * dissipation / (p.rho[i] * p.rho[j]) * f;
         ax += pressure * dx;
         ay += pressure * dy;
       }

@@ -2,7 +2,8 @@
 // kernel_correction, shifting_coefficient): the kernel-gradient correction makes the Morris
 // Laplacian of a shear wave exact on a lattice where the plain sum misses by the lattice constant;
 // shifting leaves a lattice alone and evens out a jittered one; dual time stepping conserves
-// momentum, gives the single-step Poiseuille start-up, and is refused where it does not apply.
+// momentum, gives the single-step Poiseuille start-up, and is refused where it does not apply; the
+// Riemann solver's dissipation keeps it stable where its sub-steps would pump sound waves.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -162,9 +163,43 @@ TEST(DualTimeStepping, ConservesMomentumToRoundOff) {
   EXPECT_LT(after.kinetic_energy, before.kinetic_energy);  // the viscosity did act
 }
 
+// The box above at nu = 1e-7: twelve acoustic sub-steps per advection step (c h / nu = 12).
+sph_test::Box box_of_held_viscosity(bool riemann_dissipation) {
+  Box b = sph_test::jittered_periodic_box(24, 1e-5, 0.03, 5e-4, 11, 1e3, 1e-4);
+  b.physics.kernel = sph::KernelType::cubic_spline;
+  b.physics.smoothing_length = 1.2e-5;
+  b.physics.sound_speed = 1e-1;
+  b.physics.equation_of_state = sph::EquationOfState::relative;
+  b.physics.time_stepping = sph::TimeStepping::dual;
+  b.physics.kernel_correction = true;
+  b.physics.riemann_dissipation = riemann_dissipation;
+  return b;
+}
+
+TEST(RiemannDissipation, DampsTheSoundThatHeldViscosityPumps) {
+  // Without it the box breaks (by its density) within a few hundred sub-steps; with the Riemann
+  // solver's dissipation it runs 2000, conserves momentum to round-off (every added pair force is
+  // antisymmetric) and loses kinetic energy.
+  {
+    Box b = box_of_held_viscosity(false);
+    sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
+    EXPECT_THROW(simulation.advance_to(2000 * simulation.next_time_step()), sph::InstabilityError);
+  }
+  Box b = box_of_held_viscosity(true);
+  const sph_test::Momentum before = sph_test::total_momentum(b.particles);
+  sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
+  const double end = 2000 * simulation.next_time_step();
+  ASSERT_NO_THROW(simulation.advance_to(end));
+  EXPECT_GT(simulation.steps(), 10 * simulation.advection_steps()) << "many sub-steps per advection step";
+  const sph_test::Momentum after = sph_test::total_momentum(simulation.particles());
+  EXPECT_NEAR(after.x, before.x, 1e-12 * before.scale);
+  EXPECT_NEAR(after.y, before.y, 1e-12 * before.scale);
+  EXPECT_LT(after.kinetic_energy, 0.5 * before.kinetic_energy);
+}
+
 // A Poiseuille start-up between plates 16 dx apart (Adami walls, U about 1e-2 m/s) to a tenth of
 // the viscous time, at a sound speed that gives about eight sub-steps per advection step.
-sph::Simulation poiseuille(sph::TimeStepping stepping) {
+sph::Simulation poiseuille(sph::TimeStepping stepping, bool riemann_dissipation = false) {
   const double dx = 1e-5, l = 16 * dx;
   auto fill = sph::fill_straight_channel({24 * dx, 0.0, l, 0.0, 0.0}, 16, 4, {1e3, 1e-3});
   sph::Physics physics;
@@ -176,6 +211,7 @@ sph::Simulation poiseuille(sph::TimeStepping stepping) {
   physics.equation_of_state = sph::EquationOfState::relative;
   physics.body_force.x = 8.0 * 1e-2 * 1e-6 / (l * l);
   physics.time_stepping = stepping;
+  physics.riemann_dissipation = riemann_dissipation;
   sph::Simulation simulation(std::move(fill.particles), physics, fill.domain);
   simulation.advance_to(0.1 * l * l / 1e-6);
   return simulation;
@@ -219,6 +255,14 @@ TEST(DualTimeStepping, GivesTheSingleStepPoiseuilleStartUp) {
   EXPECT_LT(e_single, 4e-3);
   EXPECT_LT(e_dual, 1.3 * e_single) << e_dual << " against " << e_single;
   EXPECT_LT(difference, 3e-3 * largest) << difference / largest;
+}
+
+TEST(RiemannDissipation, LeavesASmoothStartUpAlone) {
+  // A shear flow started smoothly carries hardly any compression: the dissipation's pressure is
+  // second order in the approach speed and its diffusion acts on pressure differences.
+  const sph::Simulation plain = poiseuille(sph::TimeStepping::dual), riemann = poiseuille(sph::TimeStepping::dual, true);
+  const double e_plain = startup_error(plain), e_riemann = startup_error(riemann);
+  EXPECT_LT(e_riemann, 1.05 * e_plain) << e_riemann << " against " << e_plain;
 }
 
 TEST(DualTimeStepping, NeedsExplicitViscosity) {
