@@ -97,6 +97,15 @@ TimeStepping time_stepping_from_string(const std::string& s) {
   return from_string(s, all);
 }
 
+std::string to_string(RiemannDissipation d) {
+  return d == RiemannDissipation::none ? "none" : d == RiemannDissipation::density ? "density" : "full";
+}
+
+RiemannDissipation riemann_dissipation_from_string(const std::string& s) {
+  const RiemannDissipation all[] = {RiemannDissipation::none, RiemannDissipation::density, RiemannDissipation::full};
+  return from_string(s, all);
+}
+
 InterfaceViscosity interface_viscosity_from_string(const std::string& s) {
   const InterfaceViscosity all[] = {InterfaceViscosity::arithmetic, InterfaceViscosity::harmonic};
   return from_string(s, all);

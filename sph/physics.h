@@ -51,6 +51,14 @@ enum class ViscousIntegration { explicit_step, crank_nicolson, backward_euler };
 // (the sub-steps' density follows the continuity equation).
 enum class TimeStepping { single, dual };
 
+// The dissipation of the low-dissipation Riemann solver (Zhang, Hu & Adams 2017; SPHinXsys's
+// acoustic steps). none; density: the continuity density's acoustic diffusion, the solver's
+// velocity jump, rho_i / c sum_j V_j (p_i - p_j) W'_ij / rho0_ij over the fluid neighbours, linear
+// in the pressure difference: it damps the sound waves that dual time stepping's held viscous
+// force pumps; full: also the pair pressure of approaching particles raised by rho0 w min(3 w, c)
+// (w = -v_ij . x_ij / r > 0), which a shear flow feels too (README, issue 6).
+enum class RiemannDissipation { none, density, full };
+
 // The viscosity a pair of particles of two phases shares (Hu & Adams 2006).
 enum class InterfaceViscosity {
   arithmetic,  // (mu_i + mu_j) / 2
@@ -64,6 +72,7 @@ std::string to_string(EquationOfState);
 std::string to_string(InterfaceViscosity);
 std::string to_string(ViscousIntegration);  // explicit, crank_nicolson, backward_euler
 std::string to_string(TimeStepping);        // single, dual
+std::string to_string(RiemannDissipation);  // none, density, full
 // Each throws std::invalid_argument whose message lists the allowed names.
 DensityForm density_form_from_string(const std::string&);
 ViscosityForm viscosity_form_from_string(const std::string&);
@@ -72,6 +81,7 @@ EquationOfState equation_of_state_from_string(const std::string&);
 InterfaceViscosity interface_viscosity_from_string(const std::string&);
 ViscousIntegration viscous_integration_from_string(const std::string&);
 TimeStepping time_stepping_from_string(const std::string&);
+RiemannDissipation riemann_dissipation_from_string(const std::string&);
 
 // F(t) = F0 (1 + amplitude sin(angular_frequency t)), m/s^2, on every particle but the walls.
 struct BodyForce {
@@ -121,12 +131,8 @@ struct Physics {
   // moves by dr_i = -shifting_coefficient h^2 sum_j V_j grad_i W_ij (walls included), at most
   // 0.1 h, toward a uniform arrangement; 0: off. Not with a cell (the membrane's sides must stay).
   double shifting_coefficient = 0.0;
-  // The dissipation of the low-dissipation Riemann solver (Zhang, Hu & Adams 2017; what
-  // SPHinXsys's acoustic steps carry), in every pressure force and continuity density of the run:
-  // the pair pressure of approaching particles raised by rho0 w min(3 w, c) (w = -v_ij . x_ij / r
-  // > 0), and the continuity density's acoustic diffusion rho_i sum_j V_j (p_i - p_j) W'_ij /
-  // (rho0 c). It damps the sound waves that dual time stepping's held viscous force pumps.
-  bool riemann_dissipation = false;
+  // In every continuity density (density) and also every pressure force (full) of the run.
+  RiemannDissipation riemann_dissipation = RiemannDissipation::none;
   TimeStepping time_stepping = TimeStepping::single;
   // Implicit viscosity: the integration, and the conjugate-gradient stop, |residual| <=
   // tolerance |right-hand side| (the right-hand side is the velocity increment's, so the

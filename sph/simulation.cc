@@ -554,8 +554,9 @@ void Simulation::update_neighbours(bool due) {
 // With Adami walls the wall densities come from the wall pressure instead (adami_wall_states).
 // `form` is the run's density form, or continuity in dual time stepping's acoustic sub-steps: for
 // a run whose form is the number density, the rate of that, d rho_i/dt = m_i sum_j v_ij . grad_i W_ij.
-// With riemann_dissipation the continuity rate adds the Riemann solver's acoustic diffusion,
-// rho_i / c sum_j V_j (p_i - p_j) W'(r_ij) / rho0_ij over the fluid neighbours (Zhang, Hu & Adams 2017).
+// With riemann_dissipation (density or full) the continuity rate adds the Riemann solver's
+// acoustic diffusion, rho_i / c sum_j V_j (p_i - p_j) W'(r_ij) / rho0_ij over the fluid neighbours
+// (Zhang, Hu & Adams 2017).
 template <class Kernel>
 void Simulation::density_pass(double dt, DensityForm form) {
   Particles& p = particles_;
@@ -568,7 +569,7 @@ void Simulation::density_pass(double dt, DensityForm form) {
   const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
   const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
   const double sound_speed = physics_.sound_speed;
-  const bool riemann = physics_.riemann_dissipation && form == DensityForm::continuity;
+  const bool riemann = physics_.riemann_dissipation != RiemannDissipation::none && form == DensityForm::continuity;
   // The new density and, from it, the pressure. The normalised summation and the Riemann
   // solver's diffusion read their neighbours' densities and pressures: they keep their results
   // apart (drho) until every particle has its sum.
@@ -762,7 +763,8 @@ void Simulation::strain_rate_pass() {
 //           / (r^2 + eta^2) v_ij], p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j),
 // mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
 // pressure exerts no force across a density jump. Membrane particles also repel every particle
-// within r0 that is not their ring neighbour (membrane.h). With dual time stepping the viscous
+// within r0 that is not their ring neighbour (membrane.h). riemann_dissipation = full adds the
+// Riemann solver's dissipative pressure to each pair's (physics.h). With dual time stepping the viscous
 // part goes to prior_ax, held over the advection step; ViscousTerm::none leaves it out.
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
 void Simulation::momentum_pass() {
@@ -782,7 +784,7 @@ void Simulation::momentum_pass() {
   constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
   constexpr bool viscous_in_sum = viscous == ViscousTerm::morris || viscous == ViscousTerm::strain_rate;
   const bool dual = dual_, correct = physics_.kernel_correction;
-  const bool riemann = physics_.riemann_dissipation;
+  const bool riemann = physics_.riemann_dissipation == RiemannDissipation::full;
   const double sound_speed = physics_.sound_speed;
   ViscousOperator& op = viscous_operator_;
   if constexpr (implicit) op.resize(n, neighbours_.entries());

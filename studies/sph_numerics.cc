@@ -39,10 +39,12 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
   p.declare_flag("kernel_correction", false,
                  "Morris viscous term with the kernel-gradient correction B = (sum V x (x) grad W)^-1 (Bonet & Lok "
                  "1999): exact Laplacian of quadratic fields on any arrangement (Morris viscosity only)");
-  p.declare_flag("riemann_dissipation", false,
-                 "the low-dissipation Riemann solver's dissipation (Zhang, Hu & Adams 2017; SPHinXsys): a pair "
-                 "pressure rho0 w min(3w, c) between approaching particles and an acoustic density diffusion in "
-                 "the continuity density; damps the sound waves dual time stepping's sub-steps leave undamped");
+  p.declare_choice("riemann_dissipation", "none",
+                    "the low-dissipation Riemann solver's dissipation (Zhang, Hu & Adams 2017; SPHinXsys): density, "
+                    "an acoustic diffusion in the continuity density that damps the sound waves dual time stepping's "
+                    "sub-steps leave undamped; full, also a pair pressure rho0 w min(3w, c) between approaching "
+                    "particles (sph/physics.h)",
+                    {"none", "density", "full"});
   p.declare_real("shifting_coefficient", "0", "",
                  "particle shifting once per advection step, dr = -C h^2 sum V grad W, at most 0.1 h (0: off; "
                  "not with a cell)",
@@ -67,7 +69,7 @@ void read_sph_numerics(const ParameterSet& p, double spacing, sph::Physics& phys
   physics.implicit_viscosity_tolerance = p.real("implicit_viscosity_tolerance");
   physics.time_stepping = sph::time_stepping_from_string(p.choice("time_stepping"));
   physics.kernel_correction = p.flag("kernel_correction");
-  physics.riemann_dissipation = p.flag("riemann_dissipation");
+  physics.riemann_dissipation = sph::riemann_dissipation_from_string(p.choice("riemann_dissipation"));
   physics.shifting_coefficient = p.real("shifting_coefficient");
   physics.neighbour_skin = p.real("neighbour_skin");
   if (physics.time_stepping == sph::TimeStepping::dual &&

@@ -164,7 +164,7 @@ TEST(DualTimeStepping, ConservesMomentumToRoundOff) {
 }
 
 // The box above at nu = 1e-7: twelve acoustic sub-steps per advection step (c h / nu = 12).
-sph_test::Box box_of_held_viscosity(bool riemann_dissipation) {
+sph_test::Box box_of_held_viscosity(sph::RiemannDissipation riemann_dissipation) {
   Box b = sph_test::jittered_periodic_box(24, 1e-5, 0.03, 5e-4, 11, 1e3, 1e-4);
   b.physics.kernel = sph::KernelType::cubic_spline;
   b.physics.smoothing_length = 1.2e-5;
@@ -177,15 +177,16 @@ sph_test::Box box_of_held_viscosity(bool riemann_dissipation) {
 }
 
 TEST(RiemannDissipation, DampsTheSoundThatHeldViscosityPumps) {
-  // Without it the box breaks (by its density) within a few hundred sub-steps; with the Riemann
-  // solver's dissipation it runs 2000, conserves momentum to round-off (every added pair force is
-  // antisymmetric) and loses kinetic energy.
+  // Without it the box breaks (by its density) at sub-step 99; with the Riemann solver's acoustic
+  // diffusion in the continuity density it runs 2000 (and 20 000), conserves momentum to round-off
+  // and loses kinetic energy. (The solver's dissipative pressure alone only delays the break, to
+  // sub-step 747.)
   {
-    Box b = box_of_held_viscosity(false);
+    Box b = box_of_held_viscosity(sph::RiemannDissipation::none);
     sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
     EXPECT_THROW(simulation.advance_to(2000 * simulation.next_time_step()), sph::InstabilityError);
   }
-  Box b = box_of_held_viscosity(true);
+  Box b = box_of_held_viscosity(sph::RiemannDissipation::density);
   const sph_test::Momentum before = sph_test::total_momentum(b.particles);
   sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
   const double end = 2000 * simulation.next_time_step();
@@ -199,7 +200,8 @@ TEST(RiemannDissipation, DampsTheSoundThatHeldViscosityPumps) {
 
 // A Poiseuille start-up between plates 16 dx apart (Adami walls, U about 1e-2 m/s) to a tenth of
 // the viscous time, at a sound speed that gives about eight sub-steps per advection step.
-sph::Simulation poiseuille(sph::TimeStepping stepping, bool riemann_dissipation = false) {
+sph::Simulation poiseuille(sph::TimeStepping stepping,
+                           sph::RiemannDissipation riemann_dissipation = sph::RiemannDissipation::none) {
   const double dx = 1e-5, l = 16 * dx;
   auto fill = sph::fill_straight_channel({24 * dx, 0.0, l, 0.0, 0.0}, 16, 4, {1e3, 1e-3});
   sph::Physics physics;
@@ -258,9 +260,10 @@ TEST(DualTimeStepping, GivesTheSingleStepPoiseuilleStartUp) {
 }
 
 TEST(RiemannDissipation, LeavesASmoothStartUpAlone) {
-  // A shear flow started smoothly carries hardly any compression: the dissipation's pressure is
-  // second order in the approach speed and its diffusion acts on pressure differences.
-  const sph::Simulation plain = poiseuille(sph::TimeStepping::dual), riemann = poiseuille(sph::TimeStepping::dual, true);
+  // The acoustic diffusion acts on pressure differences, which a shear flow started smoothly
+  // hardly has.
+  const sph::Simulation plain = poiseuille(sph::TimeStepping::dual),
+                        riemann = poiseuille(sph::TimeStepping::dual, sph::RiemannDissipation::density);
   const double e_plain = startup_error(plain), e_riemann = startup_error(riemann);
   EXPECT_LT(e_riemann, 1.05 * e_plain) << e_riemann << " against " << e_plain;
 }
