@@ -159,27 +159,33 @@ bool ImplicitViscosity::solve() {
   double* q[2] = {product_[0].data(), product_[1].data()};
   const double* b[2] = {rhs_[0].data(), rhs_[1].data()};
 
-  // Dot products: each block of rows sums its own part (in row order), one thread then sums the
-  // blocks in block order, so the result does not depend on how the blocks are shared out.
+  // Dot products: each block of rows sums its own part (in row order), then every thread sums the
+  // blocks in block order itself, so the result does not depend on how the blocks are shared out
+  // and every thread holds the same sums without waiting for one to write them. The blocks' sums
+  // alternate between two buffers: a buffer is written again only after a barrier that every
+  // thread passes after reading it. Three barriers per iteration (the two products' loops, the
+  // direction's update).
   constexpr std::int32_t block = 256;
   const std::int32_t blocks = (n + block - 1) / block;
   constexpr int most_sums = 6;
-  partial_sums_.resize(static_cast<std::size_t>(most_sums) * blocks);
-  double* partial = partial_sums_.data();
-  auto add_blocks = [&](int count, double* sums) {
+  partial_sums_.resize(2 * static_cast<std::size_t>(most_sums) * blocks);
+  double* const buffers[2] = {partial_sums_.data(), partial_sums_.data() + most_sums * blocks};
+  auto add_blocks = [&](const double* partial, int count, double* sums) {
     for (int j = 0; j < count; ++j) sums[j] = 0.0;
     for (std::int32_t k = 0; k < blocks; ++k)
       for (int j = 0; j < count; ++j) sums[j] += partial[most_sums * k + j];
   };
 
-  // Shared by the team, written by one thread (omp single) after the blocks' loop.
-  double bb[2] = {0, 0}, rr[2] = {0, 0}, rz[2] = {0, 0}, sq[2] = {0, 0};
-  int iterations = 0;
-  bool converged = false;
+  // What one thread returns (every thread has the same).
+  double result_bb[2] = {0, 0}, result_rr[2] = {0, 0};
+  int result_iterations = 0;
   const double tol2 = tolerance_ * tolerance_;
 #pragma omp parallel
   {
+    double bb[2], rr[2], rz[2], sq[2];
+    int iterations = 0;
     // r = b - A x, z = D^-1 r, s = z; b . b, r . r, r . z.
+    double* partial = buffers[0];
 #pragma omp for schedule(static)
     for (std::int32_t k = 0; k < blocks; ++k) {
       double sums[6] = {0, 0, 0, 0, 0, 0};
@@ -204,10 +210,9 @@ bool ImplicitViscosity::solve() {
       }
       for (int j = 0; j < 6; ++j) partial[most_sums * k + j] = sums[j];
     }
-#pragma omp single
     {
       double sums[6];
-      add_blocks(6, sums);
+      add_blocks(partial, 6, sums);
       bb[0] = sums[0], bb[1] = sums[1], rr[0] = sums[2], rr[1] = sums[3], rz[0] = sums[4], rz[1] = sums[5];
     }
     // A zero right-hand side has the solution 0, whatever the guess.
@@ -218,17 +223,15 @@ bool ImplicitViscosity::solve() {
         if (zero0) x[0][u] = r[0][u] = 0.0;
         if (zero1) x[1][u] = r[1][u] = 0.0;
       }
-#pragma omp single
-      {
-        if (zero0) rr[0] = 0.0;
-        if (zero1) rr[1] = 0.0;
-      }
+      if (zero0) rr[0] = 0.0;
+      if (zero1) rr[1] = 0.0;
     }
     for (;;) {
-      // Every thread sees the same sums here and takes the same decisions.
+      // Every thread holds the same sums here and takes the same decisions.
       const bool done0 = rr[0] <= tol2 * bb[0], done1 = rr[1] <= tol2 * bb[1];
       if ((done0 && done1) || iterations >= max_iterations_) break;
       // q = A s, and s . q
+      partial = buffers[1];
 #pragma omp for schedule(static)
       for (std::int32_t k = 0; k < blocks; ++k) {
         double sums[2] = {0, 0};
@@ -246,11 +249,11 @@ bool ImplicitViscosity::solve() {
         partial[most_sums * k] = sums[0];
         partial[most_sums * k + 1] = sums[1];
       }
-#pragma omp single
-      add_blocks(2, sq);
+      add_blocks(partial, 2, sq);
       const double alpha0 = done0 ? 0.0 : rz[0] / sq[0], alpha1 = done1 ? 0.0 : rz[1] / sq[1];
       const double rz0_old = rz[0], rz1_old = rz[1];
       // x += alpha s, r -= alpha q, z = D^-1 r; r . r, r . z.
+      partial = buffers[0];
 #pragma omp for schedule(static)
       for (std::int32_t k = 0; k < blocks; ++k) {
         double sums[4] = {0, 0, 0, 0};
@@ -268,10 +271,9 @@ bool ImplicitViscosity::solve() {
         }
         for (int j = 0; j < 4; ++j) partial[most_sums * k + j] = sums[j];
       }
-#pragma omp single
       {
         double sums[4];
-        add_blocks(4, sums);
+        add_blocks(partial, 4, sums);
         rr[0] = sums[0], rr[1] = sums[1], rz[0] = sums[2], rz[1] = sums[3];
         ++iterations;
       }
@@ -283,9 +285,16 @@ bool ImplicitViscosity::solve() {
         s[1][u] = z[1][u] + beta1 * s[1][u];
       }
     }
-#pragma omp single
-    converged = rr[0] <= tol2 * bb[0] && rr[1] <= tol2 * bb[1];
+#pragma omp single nowait
+    {
+      result_bb[0] = bb[0], result_bb[1] = bb[1], result_rr[0] = rr[0], result_rr[1] = rr[1];
+      result_iterations = iterations;
+    }
   }
+  const double* bb = result_bb;
+  const double* rr = result_rr;
+  const int iterations = result_iterations;
+  const bool converged = rr[0] <= tol2 * bb[0] && rr[1] <= tol2 * bb[1];
   ++solves_;
   iterations_ += static_cast<std::uint64_t>(iterations);
   last_error_ = std::max(bb[0] > 0.0 ? std::sqrt(rr[0] / bb[0]) : 0.0, bb[1] > 0.0 ? std::sqrt(rr[1] / bb[1]) : 0.0);
