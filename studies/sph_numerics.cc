@@ -40,11 +40,11 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                  "Morris viscous term with the kernel-gradient correction B = (sum V x (x) grad W)^-1 (Bonet & Lok "
                  "1999): exact Laplacian of quadratic fields on any arrangement (Morris viscosity only)");
   p.declare_choice("riemann_dissipation", "none",
-                    "the low-dissipation Riemann solver's dissipation (Zhang, Hu & Adams 2017; SPHinXsys): density, "
-                    "an acoustic diffusion in the continuity density that damps the sound waves dual time stepping's "
-                    "sub-steps leave undamped; full, also a pair pressure rho0 w min(3w, c) between approaching "
-                    "particles (sph/physics.h)",
-                    {"none", "density", "full"});
+                   "the low-dissipation Riemann solver's dissipation (Zhang, Hu & Adams 2017; SPHinXsys): density, "
+                   "an acoustic diffusion in the continuity density (density_form = continuity, or dual time "
+                   "stepping's sub-steps) that damps the sound waves the sub-steps leave undamped; full, also a pair "
+                   "pressure rho0 w min(3w, c) between approaching particles (sph/physics.h)",
+                   {"none", "density", "full"});
   p.declare_real("shifting_coefficient", "0", "",
                  "particle shifting once per advection step, dr = -C h^2 sum V grad W, at most 0.1 h (0: off; "
                  "not with a cell)",
@@ -76,6 +76,11 @@ void read_sph_numerics(const ParameterSet& p, double spacing, sph::Physics& phys
       physics.viscous_integration != sph::ViscousIntegration::explicit_step)
     throw InputError("parameter 'time_stepping' = 'dual' needs viscous_integration = explicit (viscous_integration = '" +
                      p.choice("viscous_integration") + "'); allowed with implicit viscosity: single");
+  if (physics.riemann_dissipation == sph::RiemannDissipation::density &&
+      physics.density != sph::DensityForm::continuity && physics.time_stepping != sph::TimeStepping::dual)
+    throw InputError("parameter 'riemann_dissipation' = 'density' acts on the continuity density: it needs "
+                     "density_form = continuity or time_stepping = dual (density_form = '" + p.choice("density_form") +
+                     "', time_stepping = '" + p.choice("time_stepping") + "')");
   if (physics.kernel_correction && physics.viscosity != sph::ViscosityForm::morris)
     throw InputError("parameter 'kernel_correction' = 'true' needs viscosity_form = morris (viscosity_form = '" +
                      p.choice("viscosity_form") + "'); allowed with strain_rate: false");
