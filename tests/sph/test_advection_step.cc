@@ -140,18 +140,25 @@ TEST(Shifting, IsRefusedOutOfRange) {
   EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
 }
 
-TEST(DualTimeStepping, ConservesMomentumToRoundOff) {
-  // Random velocities in a jittered box, nu = 3e-7 m^2/s: an advection step (0.25 h^2 / nu) of
-  // four acoustic sub-steps. (At nu = 1e-7, twelve sub-steps and a cell Reynolds number c h / nu
-  // of 12, the same box goes unstable: the held viscous force lags the box's acoustic modes and
-  // pumps them, which nothing in the sub-steps damps; README, issue 6.)
-  Box b = sph_test::jittered_periodic_box(24, 1e-5, 0.03, 5e-4, 11, 1e3, 3e-4);
+// Random velocities (Mach 5e-3) in a jittered periodic box, dual time stepping with the kernel
+// correction, dynamic viscosity mu: an advection step (0.25 h^2 / nu) of c h rho0 / mu
+// acoustic sub-steps, four at mu = 3e-4 Pa s, twelve at 1e-4 (cell Reynolds number c h / nu = 12).
+sph_test::Box dual_box(double mu, sph::RiemannDissipation riemann_dissipation = sph::RiemannDissipation::none) {
+  Box b = sph_test::jittered_periodic_box(24, 1e-5, 0.03, 5e-4, 11, 1e3, mu);
   b.physics.kernel = sph::KernelType::cubic_spline;
   b.physics.smoothing_length = 1.2e-5;
   b.physics.sound_speed = 1e-1;
   b.physics.equation_of_state = sph::EquationOfState::relative;
   b.physics.time_stepping = sph::TimeStepping::dual;
   b.physics.kernel_correction = true;
+  b.physics.riemann_dissipation = riemann_dissipation;
+  return b;
+}
+
+TEST(DualTimeStepping, ConservesMomentumToRoundOff) {
+  // Four sub-steps per advection step. (At twelve the plain sub-steps let the held viscous force
+  // pump the box's acoustic modes: RiemannDissipation below.)
+  Box b = dual_box(3e-4);
   const sph_test::Momentum before = sph_test::total_momentum(b.particles);
   sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
   simulation.advance_to(1000 * simulation.next_time_step());
@@ -163,30 +170,17 @@ TEST(DualTimeStepping, ConservesMomentumToRoundOff) {
   EXPECT_LT(after.kinetic_energy, before.kinetic_energy);  // the viscosity did act
 }
 
-// The box above at nu = 1e-7: twelve acoustic sub-steps per advection step (c h / nu = 12).
-sph_test::Box box_of_held_viscosity(sph::RiemannDissipation riemann_dissipation) {
-  Box b = sph_test::jittered_periodic_box(24, 1e-5, 0.03, 5e-4, 11, 1e3, 1e-4);
-  b.physics.kernel = sph::KernelType::cubic_spline;
-  b.physics.smoothing_length = 1.2e-5;
-  b.physics.sound_speed = 1e-1;
-  b.physics.equation_of_state = sph::EquationOfState::relative;
-  b.physics.time_stepping = sph::TimeStepping::dual;
-  b.physics.kernel_correction = true;
-  b.physics.riemann_dissipation = riemann_dissipation;
-  return b;
-}
-
 TEST(RiemannDissipation, DampsTheSoundThatHeldViscosityPumps) {
   // Without it the box breaks (by its density) at sub-step 99; with the Riemann solver's acoustic
   // diffusion in the continuity density it runs 2000 (and 20 000), conserves momentum to round-off
   // and loses kinetic energy. (The solver's dissipative pressure alone only delays the break, to
   // sub-step 747.)
   {
-    Box b = box_of_held_viscosity(sph::RiemannDissipation::none);
+    Box b = dual_box(1e-4);
     sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
     EXPECT_THROW(simulation.advance_to(2000 * simulation.next_time_step()), sph::InstabilityError);
   }
-  Box b = box_of_held_viscosity(sph::RiemannDissipation::density);
+  Box b = dual_box(1e-4, sph::RiemannDissipation::density);
   const sph_test::Momentum before = sph_test::total_momentum(b.particles);
   sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
   const double end = 2000 * simulation.next_time_step();
