@@ -24,6 +24,7 @@ std::string to_string(DensityForm f) {
     case DensityForm::number_density: return "number_density";
     case DensityForm::normalised_summation: return "normalised_summation";
     case DensityForm::continuity: return "continuity";
+    case DensityForm::number_density_continuity: return "number_density_continuity";
   }
   return "unknown";
 }
@@ -59,7 +60,8 @@ std::string to_string(InterfaceViscosity v) {
 
 DensityForm density_form_from_string(const std::string& s) {
   const DensityForm all[] = {DensityForm::summation, DensityForm::number_density,
-                             DensityForm::normalised_summation, DensityForm::continuity};
+                             DensityForm::normalised_summation, DensityForm::continuity,
+                             DensityForm::number_density_continuity};
   return from_string(s, all);
 }
 ViscosityForm viscosity_form_from_string(const std::string& s) {

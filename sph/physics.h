@@ -16,8 +16,14 @@ enum class DensityForm {
   summation,             // thesis eq. 3.42: rho_i = sum_j m_j W_ij
   number_density,        // Hu & Adams 2006: rho_i = m_i sum_j W_ij
   normalised_summation,  // thesis eq. 3.43: sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij
-  continuity             // thesis eq. 3.45: d rho_i / dt = sum_j m_j v_ij . grad_i W_ij
+  continuity,            // thesis eq. 3.45: d rho_i / dt = sum_j m_j v_ij . grad_i W_ij
+  number_density_continuity  // the number density by its rate: d rho_i / dt = m_i sum_j v_ij . grad_i W_ij
 };
+
+// A density form integrated in time (a continuity equation), which carries the Riemann dissipation.
+inline bool is_continuity(DensityForm f) {
+  return f == DensityForm::continuity || f == DensityForm::number_density_continuity;
+}
 
 enum class ViscosityForm {
   morris,      // Morris, Fox & Zhu 1997

@@ -550,10 +550,13 @@ void Simulation::update_neighbours(bool due) {
 }
 
 // Density (physics.md section 1). Summation forms: thesis eq. 3.42 and 3.43, Hu & Adams 2006;
-// continuity, thesis eq. 3.45, integrated as rho^{n+1} = rho^n + dt (d rho/dt)(x^{n+1}, v^{n+1/2}).
+// continuity, thesis eq. 3.45, integrated as rho^{n+1} = rho^n + dt (d rho/dt)(x^{n+1}, v^{n+1/2});
+// number_density_continuity integrates the number density's own rate, m_i sum_j v_ij . grad_i W_ij,
+// which across phases of different rest density carries no spurious rate from the density jump.
 // With Adami walls the wall densities come from the wall pressure instead (adami_wall_states).
 // `form` is the run's density form, or continuity in dual time stepping's acoustic sub-steps: for
-// a run whose form is the number density, the rate of that, d rho_i/dt = m_i sum_j v_ij . grad_i W_ij.
+// a run whose form is the number density (or its continuity), the rate of that, d rho_i/dt = m_i sum_j
+// v_ij . grad_i W_ij.
 // With riemann_dissipation (density or full) the continuity rate adds the Riemann solver's
 // acoustic diffusion, rho_i / c sum_j V_j (p_i - p_j) W'(r_ij) / rho0_ij over the fluid neighbours
 // (Zhang, Hu & Adams 2017).
@@ -563,19 +566,20 @@ void Simulation::density_pass(double dt, DensityForm form) {
   const Kernel kernel(physics_.smoothing_length);
   const double w0 = kernel.value(0.0);
   const std::size_t n = p.size();
-  const bool number_density_rate = physics_.density == DensityForm::number_density;
+  const bool number_density_rate =
+      physics_.density == DensityForm::number_density || physics_.density == DensityForm::number_density_continuity;
   const bool skip_walls = physics_.wall_model == WallModel::adami;
   const double c2 = physics_.sound_speed * physics_.sound_speed;
   const double rho0 = physics_.reference_density, pb = physics_.background_pressure;
   const bool absolute = physics_.equation_of_state == EquationOfState::absolute;
   const double sound_speed = physics_.sound_speed;
-  const bool riemann = physics_.riemann_dissipation != RiemannDissipation::none && form == DensityForm::continuity;
+  const bool riemann = physics_.riemann_dissipation != RiemannDissipation::none && is_continuity(form);
   // The new density and, from it, the pressure. The normalised summation and the Riemann
   // solver's diffusion read their neighbours' densities and pressures: they keep their results
   // apart (drho) until every particle has its sum.
   const bool reads_densities = form == DensityForm::normalised_summation || riemann;
   auto set_density = [&](std::size_t i, double value) {
-    if (form == DensityForm::continuity) p.rho[i] += dt * value;
+    if (is_continuity(form)) p.rho[i] += dt * value;
     else p.rho[i] = value;
     p.p[i] = pressure(p.rho[i], p.rho0[i], c2, rho0, pb, absolute);
   };
@@ -608,7 +612,8 @@ void Simulation::density_pass(double dt, DensityForm form) {
         });
         p.drho[i] = sum / volume_sum;
         break;
-      case DensityForm::continuity: {
+      case DensityForm::continuity:
+      case DensityForm::number_density_continuity: {
         double diffusion = 0.0;  // Riemann dissipation: sum_j V_j (p_i - p_j) W'_ij / rho0_ij
         neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
           const double r = std::sqrt(r2);

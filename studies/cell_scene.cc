@@ -86,8 +86,11 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
                    "density, which the outer rows lack, and pull on the fluid at rest with the relative equation of state)",
                    {"dummy", "morris", "adami"});
   p.declare_choice("density_form", "number_density",
-                   "continuity / density form (number density: Hu & Adams 2006, for phases of different density)",
-                   {"summation", "number_density", "normalised_summation", "continuity"});
+                   "continuity / density form (number density: Hu & Adams 2006, for phases of different density; "
+                   "number_density_continuity: the number density by its rate, which takes riemann_dissipation = "
+                   "density against the pressure noise of the particles the cell disorders, README issue 4)",
+                   {"summation", "number_density", "normalised_summation", "continuity",
+                    "number_density_continuity"});
   p.declare_choice("viscosity_form", "morris", "viscous term", {"morris", "strain_rate"});
   p.declare_choice("interface_viscosity", "harmonic",
                    "pair viscosity across phases: harmonic 2 mu_i mu_j / (mu_i + mu_j) or arithmetic mean",

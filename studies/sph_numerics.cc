@@ -10,8 +10,11 @@ void declare_sph_numerics_parameters(ParameterSet& p, const std::string& sound_s
   p.declare_choice("kernel", "quintic_spline", "smoothing kernel", {"cubic_spline", "quintic_spline", "wendland_c2"});
   p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true, 4.0, true);
   p.declare_choice("wall_model", "adami", "wall boundary model (physics.md section 1)", {"dummy", "morris", "adami"});
-  p.declare_choice("density_form", "summation", "continuity / density form",
-                   {"summation", "number_density", "normalised_summation", "continuity"});
+  p.declare_choice("density_form", "summation",
+                   "continuity / density form (number_density_continuity: the number density by its rate, m_i sum_j "
+                   "v_ij . grad W_ij)",
+                   {"summation", "number_density", "normalised_summation", "continuity",
+                    "number_density_continuity"});
   p.declare_choice("viscosity_form", "morris", "viscous term: Morris 1997 or the thesis' strain-rate form",
                    {"morris", "strain_rate"});
   p.declare_choice("equation_of_state", "relative",
@@ -41,9 +44,10 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                  "1999): exact Laplacian of quadratic fields on any arrangement (Morris viscosity only)");
   p.declare_choice("riemann_dissipation", "none",
                    "the low-dissipation Riemann solver's dissipation (Zhang, Hu & Adams 2017; SPHinXsys): density, "
-                   "an acoustic diffusion in the continuity density (density_form = continuity, or dual time "
-                   "stepping's sub-steps) that damps the sound waves the sub-steps leave undamped; full, also a pair "
-                   "pressure rho0 w min(3w, c) between approaching particles (sph/physics.h)",
+                   "an acoustic diffusion in the continuity density (density_form = continuity or "
+                   "number_density_continuity, or dual time stepping's sub-steps) that damps the sound waves the "
+                   "sub-steps leave undamped and the pressure noise of disordered particles (README, issue 4); full, "
+                   "also a pair pressure rho0 w min(3w, c) between approaching particles (sph/physics.h)",
                    {"none", "density", "full"});
   p.declare_real("shifting_coefficient", "0", "",
                  "particle shifting once per advection step, dr = -C h^2 sum V grad W, at most 0.1 h (0: off; "
@@ -77,10 +81,10 @@ void read_sph_numerics(const ParameterSet& p, double spacing, sph::Physics& phys
     throw InputError("parameter 'time_stepping' = 'dual' needs viscous_integration = explicit (viscous_integration = '" +
                      p.choice("viscous_integration") + "'); allowed with implicit viscosity: single");
   if (physics.riemann_dissipation == sph::RiemannDissipation::density &&
-      physics.density != sph::DensityForm::continuity && physics.time_stepping != sph::TimeStepping::dual)
+      !sph::is_continuity(physics.density) && physics.time_stepping != sph::TimeStepping::dual)
     throw InputError("parameter 'riemann_dissipation' = 'density' acts on the continuity density: it needs "
-                     "density_form = continuity or time_stepping = dual (density_form = '" + p.choice("density_form") +
-                     "', time_stepping = '" + p.choice("time_stepping") + "')");
+                     "density_form = continuity or number_density_continuity, or time_stepping = dual (density_form "
+                     "= '" + p.choice("density_form") + "', time_stepping = '" + p.choice("time_stepping") + "')");
   if (physics.kernel_correction && physics.viscosity != sph::ViscosityForm::morris)
     throw InputError("parameter 'kernel_correction' = 'true' needs viscosity_form = morris (viscosity_form = '" +
                      p.choice("viscosity_form") + "'); allowed with strain_rate: false");

@@ -1,7 +1,8 @@
 // The step loop: total momentum of a periodic box with no walls and no body force is conserved
 // to round-off over 1000 steps, for every viscosity and density form; the Morris wall model
 // extrapolates a linear shear exactly through the wall; a forced time step above the bound and
-// inconsistent physics are refused.
+// inconsistent physics are refused; the number density's continuity follows the summed number
+// density across phases.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,7 +55,53 @@ INSTANTIATE_TEST_SUITE_P(
     EveryForm, MomentumConservation,
     ::testing::Combine(::testing::Values(sph::ViscosityForm::morris, sph::ViscosityForm::strain_rate),
                        ::testing::Values(sph::DensityForm::summation, sph::DensityForm::number_density,
-                                         sph::DensityForm::continuity)));
+                                         sph::DensityForm::continuity,
+                                         sph::DensityForm::number_density_continuity)));
+
+// The number density's continuity integrates m_i sum_j v_ij . grad_i W_ij, the rate of Hu & Adams'
+// number density m_i sum_j W_ij: in a box of two phases (every other column at half the rest
+// density and half the mass, so that phase interfaces are everywhere) it stays with the number
+// density summed at the particles' positions over 100 steps in which they move 1.5 spacings, up to
+// the time integration's error; the mass continuity sum_j m_j v_ij . grad_i W_ij, which sees the
+// density jump as a rate, drifts away from it.
+double largest_departure_from_the_number_density(sph::DensityForm form) {
+  Box b = periodic_box(sph::ViscosityForm::morris, sph::DensityForm::number_density);
+  for (std::size_t i = 0; i < b.particles.size(); ++i)
+    if (i % 2 == 0) {
+      b.particles.rho0[i] *= 0.5;
+      b.particles.m[i] *= 0.5;
+      b.particles.rho[i] *= 0.5;
+    }
+  // Start both from the number density at the initial positions.
+  const sph::Simulation summed(b.particles, b.physics, b.domain);
+  sph::Physics physics = b.physics;
+  physics.density = form;
+  sph::Simulation simulation(summed.particles(), physics, b.domain);
+  simulation.advance_to(100 * simulation.next_time_step() * (1.0 + 1e-9));
+  EXPECT_GE(simulation.steps(), 100u);
+  const sph::Particles& p = simulation.particles();
+  const sph::Simulation reference(p, b.physics, b.domain);  // the number density at the end positions
+  const sph::Particles& q = reference.particles();
+  std::vector<double> rho_at_end(p.size());
+  for (std::size_t k = 0; k < q.size(); ++k) rho_at_end[static_cast<std::size_t>(q.id[k])] = q.rho[k];
+  double largest = 0.0, largest_change = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double expected = rho_at_end[static_cast<std::size_t>(p.id[k])];
+    largest = std::max(largest, std::abs(p.rho[k] - expected) / p.rho0[k]);
+    largest_change = std::max(largest_change, std::abs(expected / p.rho0[k] - 1.0));
+  }
+  EXPECT_GT(largest_change, 1e-2);  // the densities did change
+  return largest;
+}
+
+TEST(DensityForms, NumberDensityContinuityFollowsTheSummedNumberDensityAcrossPhases) {
+  const double number_density_rate = largest_departure_from_the_number_density(
+      sph::DensityForm::number_density_continuity);
+  const double mass_rate = largest_departure_from_the_number_density(sph::DensityForm::continuity);
+  // Measured: 7.3e-7 of the rest density against 2.6e-3.
+  EXPECT_LT(number_density_rate, 1e-5) << number_density_rate;
+  EXPECT_GT(mass_rate, 100.0 * number_density_rate) << mass_rate;
+}
 
 TEST(MorrisWalls, LinearShearHasNoViscousAccelerationAtTheWalls) {
   // Couette's steady state u = v0 y / l: with the Morris extrapolation (beta up to the deepest
