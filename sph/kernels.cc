@@ -13,10 +13,22 @@ std::string to_string(KernelType type) {
   return "unknown";
 }
 
+namespace {
+constexpr KernelType kernel_types[] = {KernelType::cubic_spline, KernelType::quintic_spline, KernelType::wendland_c2};
+}
+
 KernelType kernel_type_from_string(const std::string& name) {
-  for (KernelType t : {KernelType::cubic_spline, KernelType::quintic_spline, KernelType::wendland_c2})
+  for (KernelType t : kernel_types)
     if (name == to_string(t)) return t;
-  throw std::invalid_argument("allowed: cubic_spline, quintic_spline, wendland_c2");
+  std::string allowed;
+  for (const std::string& n : kernel_type_names()) allowed += (allowed.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("allowed: " + allowed);
+}
+
+std::vector<std::string> kernel_type_names() {
+  std::vector<std::string> list;
+  for (KernelType t : kernel_types) list.push_back(to_string(t));
+  return list;
 }
 
 double support_factor(KernelType type) {

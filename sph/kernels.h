@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace sph {
 
@@ -13,6 +14,7 @@ enum class KernelType { cubic_spline, quintic_spline, wendland_c2 };
 std::string to_string(KernelType);
 // Throws std::invalid_argument naming the allowed values.
 KernelType kernel_type_from_string(const std::string&);
+std::vector<std::string> kernel_type_names();  // every kernel's name, in the parameter files' order
 
 // Cubic B-spline, thesis eq. 3.39 (Monaghan & Lattanzio 1985), support 2h. The thesis writes it as
 // 15 / (7 pi h^2) (2/3 - q^2 + q^3/2); this is the same kernel as 10 / (7 pi h^2) (1 - 3/2 q^2 + 3/4 q^3).

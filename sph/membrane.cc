@@ -16,10 +16,22 @@ std::string to_string(SpringLaw law) {
   return "unknown";
 }
 
+namespace {
+constexpr SpringLaw spring_laws[] = {SpringLaw::none, SpringLaw::linear, SpringLaw::worm_like_chain};
+}
+
 SpringLaw spring_law_from_string(const std::string& name) {
-  for (SpringLaw law : {SpringLaw::none, SpringLaw::linear, SpringLaw::worm_like_chain})
+  for (SpringLaw law : spring_laws)
     if (name == to_string(law)) return law;
-  throw std::invalid_argument("allowed: none, linear, worm_like_chain");
+  std::string allowed;
+  for (const std::string& n : spring_law_names()) allowed += (allowed.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("allowed: " + allowed);
+}
+
+std::vector<std::string> spring_law_names() {
+  std::vector<std::string> list;
+  for (SpringLaw law : spring_laws) list.push_back(to_string(law));
+  return list;
 }
 
 namespace {

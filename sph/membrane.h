@@ -31,6 +31,7 @@ namespace sph {
 enum class SpringLaw { none, linear, worm_like_chain };
 std::string to_string(SpringLaw);
 SpringLaw spring_law_from_string(const std::string&);  // throws std::invalid_argument
+std::vector<std::string> spring_law_names();           // every law's name, in the parameter files' order
 
 struct MembraneLaws {
   SpringLaw spring = SpringLaw::linear;

@@ -7,6 +7,20 @@
 namespace sph {
 
 namespace {
+// Every value of each choice, once: the names the parameter files offer and the readers accept.
+constexpr DensityForm density_forms[] = {DensityForm::summation, DensityForm::number_density,
+                                         DensityForm::normalised_summation, DensityForm::continuity,
+                                         DensityForm::number_density_continuity};
+constexpr ViscosityForm viscosity_forms[] = {ViscosityForm::morris, ViscosityForm::strain_rate};
+constexpr WallModel wall_models[] = {WallModel::dummy, WallModel::morris, WallModel::adami};
+constexpr EquationOfState equations_of_state[] = {EquationOfState::relative, EquationOfState::absolute};
+constexpr InterfaceViscosity interface_viscosities[] = {InterfaceViscosity::harmonic, InterfaceViscosity::arithmetic};
+constexpr ViscousIntegration viscous_integrations[] = {
+    ViscousIntegration::explicit_step, ViscousIntegration::crank_nicolson, ViscousIntegration::backward_euler};
+constexpr TimeStepping time_steppings[] = {TimeStepping::single, TimeStepping::dual};
+constexpr RiemannDissipation riemann_dissipations[] = {RiemannDissipation::none, RiemannDissipation::density,
+                                                       RiemannDissipation::full};
+
 template <class E, std::size_t N>
 E from_string(const std::string& name, const E (&values)[N]) {
   std::string allowed;
@@ -15,6 +29,13 @@ E from_string(const std::string& name, const E (&values)[N]) {
     allowed += (allowed.empty() ? "" : ", ") + to_string(v);
   }
   throw std::invalid_argument("allowed: " + allowed);
+}
+
+template <class E, std::size_t N>
+std::vector<std::string> names(const E (&values)[N]) {
+  std::vector<std::string> list;
+  for (E v : values) list.push_back(to_string(v));
+  return list;
 }
 }  // namespace
 
@@ -58,24 +79,10 @@ std::string to_string(InterfaceViscosity v) {
   return "unknown";
 }
 
-DensityForm density_form_from_string(const std::string& s) {
-  const DensityForm all[] = {DensityForm::summation, DensityForm::number_density,
-                             DensityForm::normalised_summation, DensityForm::continuity,
-                             DensityForm::number_density_continuity};
-  return from_string(s, all);
-}
-ViscosityForm viscosity_form_from_string(const std::string& s) {
-  const ViscosityForm all[] = {ViscosityForm::morris, ViscosityForm::strain_rate};
-  return from_string(s, all);
-}
-WallModel wall_model_from_string(const std::string& s) {
-  const WallModel all[] = {WallModel::dummy, WallModel::morris, WallModel::adami};
-  return from_string(s, all);
-}
-EquationOfState equation_of_state_from_string(const std::string& s) {
-  const EquationOfState all[] = {EquationOfState::absolute, EquationOfState::relative};
-  return from_string(s, all);
-}
+DensityForm density_form_from_string(const std::string& s) { return from_string(s, density_forms); }
+ViscosityForm viscosity_form_from_string(const std::string& s) { return from_string(s, viscosity_forms); }
+WallModel wall_model_from_string(const std::string& s) { return from_string(s, wall_models); }
+EquationOfState equation_of_state_from_string(const std::string& s) { return from_string(s, equations_of_state); }
 
 std::string to_string(ViscousIntegration v) {
   switch (v) {
@@ -86,32 +93,28 @@ std::string to_string(ViscousIntegration v) {
   return "unknown";
 }
 
-ViscousIntegration viscous_integration_from_string(const std::string& s) {
-  const ViscousIntegration all[] = {ViscousIntegration::explicit_step, ViscousIntegration::crank_nicolson,
-                                    ViscousIntegration::backward_euler};
-  return from_string(s, all);
-}
+ViscousIntegration viscous_integration_from_string(const std::string& s) { return from_string(s, viscous_integrations); }
 
 std::string to_string(TimeStepping t) { return t == TimeStepping::dual ? "dual" : "single"; }
 
-TimeStepping time_stepping_from_string(const std::string& s) {
-  const TimeStepping all[] = {TimeStepping::single, TimeStepping::dual};
-  return from_string(s, all);
-}
+TimeStepping time_stepping_from_string(const std::string& s) { return from_string(s, time_steppings); }
 
 std::string to_string(RiemannDissipation d) {
   return d == RiemannDissipation::none ? "none" : d == RiemannDissipation::density ? "density" : "full";
 }
 
-RiemannDissipation riemann_dissipation_from_string(const std::string& s) {
-  const RiemannDissipation all[] = {RiemannDissipation::none, RiemannDissipation::density, RiemannDissipation::full};
-  return from_string(s, all);
-}
+RiemannDissipation riemann_dissipation_from_string(const std::string& s) { return from_string(s, riemann_dissipations); }
 
-InterfaceViscosity interface_viscosity_from_string(const std::string& s) {
-  const InterfaceViscosity all[] = {InterfaceViscosity::arithmetic, InterfaceViscosity::harmonic};
-  return from_string(s, all);
-}
+InterfaceViscosity interface_viscosity_from_string(const std::string& s) { return from_string(s, interface_viscosities); }
+
+std::vector<std::string> density_form_names() { return names(density_forms); }
+std::vector<std::string> viscosity_form_names() { return names(viscosity_forms); }
+std::vector<std::string> wall_model_names() { return names(wall_models); }
+std::vector<std::string> equation_of_state_names() { return names(equations_of_state); }
+std::vector<std::string> interface_viscosity_names() { return names(interface_viscosities); }
+std::vector<std::string> viscous_integration_names() { return names(viscous_integrations); }
+std::vector<std::string> time_stepping_names() { return names(time_steppings); }
+std::vector<std::string> riemann_dissipation_names() { return names(riemann_dissipations); }
 
 TimeStepBounds time_step_bounds(double h, double c, double nu_max, double a_max, double membrane_mass,
                                 double membrane_stiffness) {

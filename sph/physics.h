@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "kernels.h"
 
@@ -88,6 +89,15 @@ InterfaceViscosity interface_viscosity_from_string(const std::string&);
 ViscousIntegration viscous_integration_from_string(const std::string&);
 TimeStepping time_stepping_from_string(const std::string&);
 RiemannDissipation riemann_dissipation_from_string(const std::string&);
+// The names of every value of each choice, in the order the parameter files list them.
+std::vector<std::string> density_form_names();
+std::vector<std::string> viscosity_form_names();
+std::vector<std::string> wall_model_names();
+std::vector<std::string> equation_of_state_names();
+std::vector<std::string> interface_viscosity_names();
+std::vector<std::string> viscous_integration_names();
+std::vector<std::string> time_stepping_names();
+std::vector<std::string> riemann_dissipation_names();
 
 // F(t) = F0 (1 + amplitude sin(angular_frequency t)), m/s^2, on every particle but the walls.
 struct BodyForce {

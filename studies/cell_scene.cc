@@ -79,22 +79,21 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
   p.declare_real("spacing", quick ? "1e-6" : "0.5e-6", "m", "particle spacing dx (thesis: 0.5 um)", 0.0, false);
   p.declare_integer("membrane_particles", "0",
                     "membrane particles (0: the perimeter over the spacing; at least 16 otherwise)", 0, 100000);
-  p.declare_choice("kernel", "quintic_spline", "smoothing kernel", {"cubic_spline", "quintic_spline", "wendland_c2"});
+  p.declare_choice("kernel", "quintic_spline", "smoothing kernel", sph::kernel_type_names());
   p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true, 4.0, true);
   p.declare_choice("wall_model", "adami",
                    "wall boundary model (physics.md section 1; Adami: the Morris and dummy walls sum their own "
                    "density, which the outer rows lack, and pull on the fluid at rest with the relative equation of state)",
-                   {"dummy", "morris", "adami"});
+                   sph::wall_model_names());
   p.declare_choice("density_form", "number_density",
                    "continuity / density form (number density: Hu & Adams 2006, for phases of different density; "
                    "number_density_continuity: the number density by its rate, which takes riemann_dissipation = "
                    "density against the pressure noise of the particles the cell disorders, README issue 4)",
-                   {"summation", "number_density", "normalised_summation", "continuity",
-                    "number_density_continuity"});
-  p.declare_choice("viscosity_form", "morris", "viscous term", {"morris", "strain_rate"});
+                   sph::density_form_names());
+  p.declare_choice("viscosity_form", "morris", "viscous term", sph::viscosity_form_names());
   p.declare_choice("interface_viscosity", "harmonic",
                    "pair viscosity across phases: harmonic 2 mu_i mu_j / (mu_i + mu_j) or arithmetic mean",
-                   {"harmonic", "arithmetic"});
+                   sph::interface_viscosity_names());
   p.declare_real("sound_speed", "0.5", "m/s",
                  "artificial sound speed c: 500 U_max, so that the viscous and membrane pressures (about 1 Pa) "
                  "change the density by less than 1e-3 (Morris 1997's condition; the time step stays viscous)",
@@ -102,7 +101,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
   p.declare_choice("equation_of_state", "relative",
                    "p = c^2 rho0 (rho / rho0_i - 1) + p_b (relative) or p = c^2 rho0 rho / rho0_i (absolute): with a "
                    "background pressure the irregular particles next to the membrane start with spurious forces",
-                   {"relative", "absolute"});
+                   sph::equation_of_state_names());
   p.declare_real_unbounded("background_pressure", "0", "Pa", "p_b of the relative equation of state");
   p.declare_real("repulsion_strength", "0.01", "",
                  "membrane repulsion D over rho0 c^2 dx^2 (thesis eq. 3.53; 0: off)", 0.0, true);
@@ -127,10 +126,10 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
                      std::string(d.meaning) + " [" + set + " set]", 0.0, !strictly_positive);
     }
   p.declare_choice("thesis.spring_law", "linear", "membrane spring law [thesis set: linear, thesis eq. 2.5]",
-                   {"none", "linear", "worm_like_chain"});
+                   sph::spring_law_names());
   p.declare_choice("physiological.spring_law", "worm_like_chain",
                    "membrane spring law [physiological set: worm-like chain, Fedosov 2010]",
-                   {"none", "linear", "worm_like_chain"});
+                   sph::spring_law_names());
   p.declare_flag("thesis.force_per_unit_volume", false,
                  "body force as a pressure gradient, the same force per unit volume for every phase; false: the "
                  "same acceleration (gravity-like, as the thesis) [thesis set]");

@@ -7,18 +7,17 @@ namespace studies {
 
 void declare_sph_numerics_parameters(ParameterSet& p, const std::string& sound_speed,
                                      const std::string& sound_speed_meaning) {
-  p.declare_choice("kernel", "quintic_spline", "smoothing kernel", {"cubic_spline", "quintic_spline", "wendland_c2"});
+  p.declare_choice("kernel", "quintic_spline", "smoothing kernel", sph::kernel_type_names());
   p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true, 4.0, true);
-  p.declare_choice("wall_model", "adami", "wall boundary model (physics.md section 1)", {"dummy", "morris", "adami"});
+  p.declare_choice("wall_model", "adami", "wall boundary model (physics.md section 1)", sph::wall_model_names());
   p.declare_choice("density_form", "summation",
                    "continuity / density form (number_density_continuity: the number density by its rate, m_i sum_j "
                    "v_ij . grad W_ij)",
-                   {"summation", "number_density", "normalised_summation", "continuity",
-                    "number_density_continuity"});
+                   sph::density_form_names());
   p.declare_choice("viscosity_form", "morris", "viscous term: Morris 1997 or the thesis' strain-rate form",
-                   {"morris", "strain_rate"});
+                   sph::viscosity_form_names());
   p.declare_choice("equation_of_state", "relative",
-                   "p = c^2 rho0 (rho / rho0 - 1) + p_b (relative) or p = c^2 rho (absolute)", {"relative", "absolute"});
+                   "p = c^2 rho0 (rho / rho0 - 1) + p_b (relative) or p = c^2 rho (absolute)", sph::equation_of_state_names());
   p.declare_real_unbounded("background_pressure", "0", "Pa", "p_b of the relative equation of state");
   p.declare_real("sound_speed", sound_speed, "m/s", "artificial sound speed c: " + sound_speed_meaning, 0.0, false);
   p.declare_real("time_step_factor", "1", "", "time step as a fraction of the stability bound", 0.0, false, 10.0, true);
@@ -30,7 +29,7 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                    "time integration of the viscous term: explicit (in the kick-drift-kick step, bound by "
                    "0.125 h^2/nu), crank_nicolson or backward_euler (implicit, Morris viscosity only: the step "
                    "is no longer bound by h^2/nu; sph/implicit_viscosity.h)",
-                   {"explicit", "crank_nicolson", "backward_euler"});
+                   sph::viscous_integration_names());
   p.declare_real("implicit_viscosity_tolerance", "1e-6", "",
                  "implicit viscosity: conjugate-gradient stop, residual over the right-hand side", 0.0, false, 1e-2,
                  true);
@@ -38,7 +37,7 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                    "single: every step evaluates every force; dual (Zhang, Hu & Adams 2017, as SPHinXsys): "
                    "acoustic sub-steps hold the viscous force of an advection step of 0.25 min(h/|v|, h^2/nu) "
                    "(sph/simulation.h; explicit viscosity only)",
-                   {"single", "dual"});
+                   sph::time_stepping_names());
   p.declare_flag("kernel_correction", false,
                  "Morris viscous term with the kernel-gradient correction B = (sum V x (x) grad W)^-1 (Bonet & Lok "
                  "1999): exact Laplacian of quadratic fields on any arrangement (Morris viscosity only)");
@@ -48,7 +47,7 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                    "number_density_continuity, or dual time stepping's sub-steps) that damps the sound waves the "
                    "sub-steps leave undamped and the pressure noise of disordered particles (README, issue 4); full, "
                    "also a pair pressure rho0 w min(3w, c) between approaching particles (sph/physics.h)",
-                   {"none", "density", "full"});
+                   sph::riemann_dissipation_names());
   p.declare_real("shifting_coefficient", "0", "",
                  "particle shifting once per advection step, dr = -C h^2 sum V grad W, at most 0.1 h (0: off; "
                  "not with a cell)",

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "studies/cell_scene.h"
 
@@ -148,6 +151,33 @@ TEST(CellScene, StretchedCellRelaxesBack) {
     // Walls take up momentum through the viscous term; the membrane itself adds none: the x
     // momentum stays far below that of the flow the test would have at 1 mm/s.
     EXPECT_LT(std::abs(total_momentum_x(simulation.particles())), 1e-3 * momentum_scale) << set;
+  }
+}
+
+// The scene offers exactly the names the solver reads (one list each, from sph/), so that no name
+// in a parameter file can pass the check and then fail in the solver, nor a solver's choice be
+// missing from the file.
+TEST(CellScene, OffersEveryPhysicsChoiceByTheSolversOwnNames) {
+  const ParameterSet p = quick_parachute();
+  const std::vector<std::pair<std::string, std::vector<std::string>>> expected = {
+      {"kernel", sph::kernel_type_names()},
+      {"wall_model", sph::wall_model_names()},
+      {"density_form", sph::density_form_names()},
+      {"viscosity_form", sph::viscosity_form_names()},
+      {"interface_viscosity", sph::interface_viscosity_names()},
+      {"equation_of_state", sph::equation_of_state_names()},
+      {"viscous_integration", sph::viscous_integration_names()},
+      {"riemann_dissipation", sph::riemann_dissipation_names()},
+      {"thesis.spring_law", sph::spring_law_names()},
+      {"physiological.spring_law", sph::spring_law_names()}};
+  for (const auto& [name, names] : expected) {
+    bool declared = false;
+    for (const ParameterSet::Parameter& q : p.all())
+      if (q.name == name) {
+        declared = true;
+        EXPECT_EQ(q.choices, names) << name;
+      }
+    EXPECT_TRUE(declared) << name;
   }
 }
 
