@@ -44,8 +44,9 @@ const SetDefault set_defaults[] = {
      "area penalty kA, E_A = kA (A - A0)^2 / (2 A0): the pressure jump per relative area change (0: off; "
      "the thesis has none)"},
     {"perimeter_modulus", "0", "3e-3", "N/m",
-     "perimeter penalty kL, E_L = kL (L - L0)^2 / (2 L0) (0: off, as in the thesis; physiologically the "
-     "bilayer keeps its length: 600 E_s holds the drift below 1% in the parachute and the contraction)"},
+     "perimeter penalty kL, E_L = kL (L - L0)^2 / (2 L0) (0: off, as in the thesis; the thesis set's contraction "
+     "keeps 1e-2 N/m, without which its springs stretch 1.2% in the throat; physiologically the bilayer keeps "
+     "its length: 600 E_s holds the drift below 1% in the parachute and the contraction)"},
     {"body_force", "80", "96", "m/s^2",
      "body force along x driving the flow (not given by the thesis; parachute: F W^2 / (8 nu) = 1 mm/s in the "
      "10 um channel for both sets; contraction: see README)"},
@@ -141,6 +142,10 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
     // the cell crosses the throat within a few milliseconds, as in thesis fig. 4-18.
     p.set_default("thesis.body_force", "2400");
     p.set_default("physiological.body_force", "600");
+    // At that driving the thesis's springs alone stretch in the throat (1.2% at E_s = 4e-3 N/m, 9%
+    // at 4e-4): the bilayer is all but inextensible, and a perimeter penalty of 1e-2 N/m holds its
+    // length within 1% at every modulus of thesis fig. 4-19 (README; 0 gives the springs alone).
+    p.set_default("thesis.perimeter_modulus", "1e-2");
     // The throat holds back the flow: the pressure rises by about rho F L / 2 = 60 Pa along the wide
     // end and tapers, which c = 3 m/s keeps within 1% of density (still no shorter a time step
     // than the viscous one at 0.5 um).

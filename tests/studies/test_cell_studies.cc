@@ -1,7 +1,7 @@
 // The cell studies end to end (issue 4): the quick parachute run, both parameter sets, leaks no
 // particle and keeps its area within 0.5% and its perimeter within 1%, writes its summary,
 // results.h5 series and VTK snapshots with the membrane; the quick contraction run (thesis set)
-// crosses the throat, with a transit time, no leak and its area kept; every bad input of issue 4
+// crosses the throat, with a transit time, no leak and its area and perimeter kept; every bad input of issue 4
 // gets exit code 2, a message that names it, and nothing written.
 #include <gtest/gtest.h>
 
@@ -42,7 +42,7 @@ TEST(ParachuteStudy, QuickRunLeaksNothingKeepsAreaAndPerimeterAndWritesItsResult
     EXPECT_TRUE(fs::exists(output + "/" + file)) << file;
 }
 
-TEST(ContractionStudy, QuickThesisRunCrossesTheThroatWithoutLeaksAndKeepsItsArea) {
+TEST(ContractionStudy, QuickThesisRunCrossesTheThroatWithoutLeaksAndKeepsItsAreaAndPerimeter) {
   const std::string output = fresh_folder("contraction_quick");
   const Outcome o = rbc_study("run contraction --quick --set parameter_sets=thesis --output " + output);
   ASSERT_EQ(o.exit_code, 0) << o.output;
@@ -60,6 +60,7 @@ TEST(ContractionStudy, QuickThesisRunCrossesTheThroatWithoutLeaksAndKeepsItsArea
   EXPECT_DOUBLE_EQ(run["transit_ratio_to_reference"].get<double>(), 1.0);
   EXPECT_EQ(run["max_leaked_particles"].get<int>(), 0);
   EXPECT_LE(run["max_abs_area_drift"].get<double>(), 0.005);
+  EXPECT_LE(run["max_abs_perimeter_drift"].get<double>(), 0.01);  // the perimeter penalty the scene keeps
   EXPECT_TRUE(fs::exists(output + "/tables/transit.md"));
 }
 
