@@ -342,6 +342,8 @@ void write_cell_run(Hdf5File& h5, const CellRunResult& run) {
   h5.attribute(g, "density_ratio", run.groups.density_ratio);
   h5.attribute(g, "reduced_area", run.groups.reduced_area);
   h5.attribute(g, "reynolds_number", run.groups.reynolds_number);
+  h5.attribute(g, "bending_number", run.groups.bending_number);
+  h5.attribute(g, "perimeter_number", run.groups.perimeter_number);
   h5.attribute(g, "membrane_modulus_N_per_m", run.membrane_modulus);
   h5.attribute(g, "spring_constant_N_per_m2", run.spring_constant);
   write_cell_diagnostics(h5, g + "/diagnostics", run.history);
@@ -364,7 +366,8 @@ nlohmann::json cell_run_json(const CellRunResult& run) {
                  {"density_ratio", run.groups.density_ratio},
                  {"reduced_area", run.groups.reduced_area},
                  {"reynolds_number", run.groups.reynolds_number},
-                 {"bending_number", run.groups.bending_number}};
+                 {"bending_number", run.groups.bending_number},
+                 {"perimeter_number", run.groups.perimeter_number}};
   j["membrane_modulus_N_per_m"] = run.membrane_modulus;
   j["spring_constant_N_per_m2"] = run.spring_constant;
   j["channel_velocity_m_per_s"] = run.channel_velocity;
@@ -457,13 +460,14 @@ std::vector<std::string> chosen_parameter_sets(const ParameterSet& p) {
 
 Table cell_groups_table(const std::vector<CellRunResult>& runs) {
   Table t({"run", "E_s [N/m]", "k [N/m^2]", "U_max [mm/s]", "Ca", "2R0/W", "lambda", "rho_in/rho_out",
-           "reduced area", "Re", "kb/(E_s R0^2)"});
+           "reduced area", "Re", "kb/(E_s R0^2)", "kL/E_s"});
   for (const CellRunResult& r : runs)
     t.add_row({r.tag, Table::scientific(r.membrane_modulus, 2), Table::scientific(r.spring_constant, 2),
                Table::fixed(r.channel_velocity * 1e3, 3), Table::scientific(r.groups.capillary_number, 2),
                Table::fixed(r.groups.confinement, 3), Table::fixed(r.groups.viscosity_ratio, 2),
                Table::fixed(r.groups.density_ratio, 3), Table::fixed(r.groups.reduced_area, 3),
-               Table::scientific(r.groups.reynolds_number, 2), Table::scientific(r.groups.bending_number, 2)});
+               Table::scientific(r.groups.reynolds_number, 2), Table::scientific(r.groups.bending_number, 2),
+               Table::scientific(r.groups.perimeter_number, 2)});
   return t;
 }
 

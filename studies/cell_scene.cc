@@ -261,6 +261,7 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   g.reduced_area = 4.0 * M_PI * scene.membrane.rest_area / (scene.membrane.rest_perimeter * scene.membrane.rest_perimeter);
   g.reynolds_number = rho_p * scene.channel_velocity * narrowest / mu_p;
   g.bending_number = laws.bending_modulus / (scene.membrane_modulus * r0 * r0);
+  g.perimeter_number = laws.perimeter_modulus / scene.membrane_modulus;
   return scene;
 }
 

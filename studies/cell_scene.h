@@ -37,6 +37,7 @@ struct DimensionlessGroups {
   double reduced_area = 0.0;         // 4 pi A0 / L0^2 of the discrete membrane
   double reynolds_number = 0.0;      // rho_out U_max W / mu_out (W the narrowest width)
   double bending_number = 0.0;       // kb / (E_s R0^2)
+  double perimeter_number = 0.0;     // kL / E_s: the perimeter penalty against the springs (0: off)
 };
 
 struct CellScene {

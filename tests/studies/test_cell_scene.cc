@@ -44,6 +44,7 @@ TEST(CellScene, QuickParachuteHasTheMembranePhasesAndGroupsOfItsParameters) {
   EXPECT_NEAR(s.groups.capillary_number, 1.2e-3 * u / 5e-6, 1e-12);
   EXPECT_NEAR(s.groups.confinement, 2.0 * s.membrane.rest_perimeter / (2.0 * M_PI) / 10e-6, 1e-12);
   EXPECT_NEAR(s.groups.reduced_area, 0.461, 0.01);
+  EXPECT_NEAR(s.groups.perimeter_number, 3e-3 / 5e-6, 1e-9);  // the physiological set's kL / E_s
   EXPECT_NEAR(s.initial_centroid_x, 5e-6, 1e-12);
   EXPECT_NEAR(s.initial_centroid_y, 5e-6, 1e-9);  // 19 vertices: not quite symmetric about the axis
   EXPECT_EQ(s.membrane.laws.spring, sph::SpringLaw::worm_like_chain);

@@ -61,6 +61,7 @@ TEST(ContractionStudy, QuickThesisRunCrossesTheThroatWithoutLeaksAndKeepsItsArea
   EXPECT_EQ(run["max_leaked_particles"].get<int>(), 0);
   EXPECT_LE(run["max_abs_area_drift"].get<double>(), 0.005);
   EXPECT_LE(run["max_abs_perimeter_drift"].get<double>(), 0.01);  // the perimeter penalty the scene keeps
+  EXPECT_NEAR(run["groups"]["perimeter_number"].get<double>(), 1e-2 / 4e-3, 1e-12);  // kL / E_s, reported
   EXPECT_TRUE(fs::exists(output + "/tables/transit.md"));
 }
 
