@@ -1,6 +1,6 @@
 #include "kernels.h"
 
-#include <stdexcept>
+#include "choice_names.h"
 
 namespace sph {
 
@@ -17,19 +17,8 @@ namespace {
 constexpr KernelType kernel_types[] = {KernelType::cubic_spline, KernelType::quintic_spline, KernelType::wendland_c2};
 }
 
-KernelType kernel_type_from_string(const std::string& name) {
-  for (KernelType t : kernel_types)
-    if (name == to_string(t)) return t;
-  std::string allowed;
-  for (const std::string& n : kernel_type_names()) allowed += (allowed.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("allowed: " + allowed);
-}
-
-std::vector<std::string> kernel_type_names() {
-  std::vector<std::string> list;
-  for (KernelType t : kernel_types) list.push_back(to_string(t));
-  return list;
-}
+KernelType kernel_type_from_string(const std::string& name) { return value_named(name, kernel_types); }
+std::vector<std::string> kernel_type_names() { return names_of(kernel_types); }
 
 double support_factor(KernelType type) {
   switch (type) {

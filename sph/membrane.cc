@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "choice_names.h"
+
 namespace sph {
 
 std::string to_string(SpringLaw law) {
@@ -20,19 +22,8 @@ namespace {
 constexpr SpringLaw spring_laws[] = {SpringLaw::none, SpringLaw::linear, SpringLaw::worm_like_chain};
 }
 
-SpringLaw spring_law_from_string(const std::string& name) {
-  for (SpringLaw law : spring_laws)
-    if (name == to_string(law)) return law;
-  std::string allowed;
-  for (const std::string& n : spring_law_names()) allowed += (allowed.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("allowed: " + allowed);
-}
-
-std::vector<std::string> spring_law_names() {
-  std::vector<std::string> list;
-  for (SpringLaw law : spring_laws) list.push_back(to_string(law));
-  return list;
-}
+SpringLaw spring_law_from_string(const std::string& name) { return value_named(name, spring_laws); }
+std::vector<std::string> spring_law_names() { return names_of(spring_laws); }
 
 namespace {
 

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
+
+#include "choice_names.h"
 
 namespace sph {
 
@@ -20,23 +21,6 @@ constexpr ViscousIntegration viscous_integrations[] = {
 constexpr TimeStepping time_steppings[] = {TimeStepping::single, TimeStepping::dual};
 constexpr RiemannDissipation riemann_dissipations[] = {RiemannDissipation::none, RiemannDissipation::density,
                                                        RiemannDissipation::full};
-
-template <class E, std::size_t N>
-E from_string(const std::string& name, const E (&values)[N]) {
-  std::string allowed;
-  for (E v : values) {
-    if (name == to_string(v)) return v;
-    allowed += (allowed.empty() ? "" : ", ") + to_string(v);
-  }
-  throw std::invalid_argument("allowed: " + allowed);
-}
-
-template <class E, std::size_t N>
-std::vector<std::string> names(const E (&values)[N]) {
-  std::vector<std::string> list;
-  for (E v : values) list.push_back(to_string(v));
-  return list;
-}
 }  // namespace
 
 std::string to_string(DensityForm f) {
@@ -79,10 +63,10 @@ std::string to_string(InterfaceViscosity v) {
   return "unknown";
 }
 
-DensityForm density_form_from_string(const std::string& s) { return from_string(s, density_forms); }
-ViscosityForm viscosity_form_from_string(const std::string& s) { return from_string(s, viscosity_forms); }
-WallModel wall_model_from_string(const std::string& s) { return from_string(s, wall_models); }
-EquationOfState equation_of_state_from_string(const std::string& s) { return from_string(s, equations_of_state); }
+DensityForm density_form_from_string(const std::string& s) { return value_named(s, density_forms); }
+ViscosityForm viscosity_form_from_string(const std::string& s) { return value_named(s, viscosity_forms); }
+WallModel wall_model_from_string(const std::string& s) { return value_named(s, wall_models); }
+EquationOfState equation_of_state_from_string(const std::string& s) { return value_named(s, equations_of_state); }
 
 std::string to_string(ViscousIntegration v) {
   switch (v) {
@@ -93,28 +77,28 @@ std::string to_string(ViscousIntegration v) {
   return "unknown";
 }
 
-ViscousIntegration viscous_integration_from_string(const std::string& s) { return from_string(s, viscous_integrations); }
+ViscousIntegration viscous_integration_from_string(const std::string& s) { return value_named(s, viscous_integrations); }
 
 std::string to_string(TimeStepping t) { return t == TimeStepping::dual ? "dual" : "single"; }
 
-TimeStepping time_stepping_from_string(const std::string& s) { return from_string(s, time_steppings); }
+TimeStepping time_stepping_from_string(const std::string& s) { return value_named(s, time_steppings); }
 
 std::string to_string(RiemannDissipation d) {
   return d == RiemannDissipation::none ? "none" : d == RiemannDissipation::density ? "density" : "full";
 }
 
-RiemannDissipation riemann_dissipation_from_string(const std::string& s) { return from_string(s, riemann_dissipations); }
+RiemannDissipation riemann_dissipation_from_string(const std::string& s) { return value_named(s, riemann_dissipations); }
 
-InterfaceViscosity interface_viscosity_from_string(const std::string& s) { return from_string(s, interface_viscosities); }
+InterfaceViscosity interface_viscosity_from_string(const std::string& s) { return value_named(s, interface_viscosities); }
 
-std::vector<std::string> density_form_names() { return names(density_forms); }
-std::vector<std::string> viscosity_form_names() { return names(viscosity_forms); }
-std::vector<std::string> wall_model_names() { return names(wall_models); }
-std::vector<std::string> equation_of_state_names() { return names(equations_of_state); }
-std::vector<std::string> interface_viscosity_names() { return names(interface_viscosities); }
-std::vector<std::string> viscous_integration_names() { return names(viscous_integrations); }
-std::vector<std::string> time_stepping_names() { return names(time_steppings); }
-std::vector<std::string> riemann_dissipation_names() { return names(riemann_dissipations); }
+std::vector<std::string> density_form_names() { return names_of(density_forms); }
+std::vector<std::string> viscosity_form_names() { return names_of(viscosity_forms); }
+std::vector<std::string> wall_model_names() { return names_of(wall_models); }
+std::vector<std::string> equation_of_state_names() { return names_of(equations_of_state); }
+std::vector<std::string> interface_viscosity_names() { return names_of(interface_viscosities); }
+std::vector<std::string> viscous_integration_names() { return names_of(viscous_integrations); }
+std::vector<std::string> time_stepping_names() { return names_of(time_steppings); }
+std::vector<std::string> riemann_dissipation_names() { return names_of(riemann_dissipations); }
 
 TimeStepBounds time_step_bounds(double h, double c, double nu_max, double a_max, double membrane_mass,
                                 double membrane_stiffness) {
