@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "input_error.h"
 #include "table.h"
@@ -333,17 +334,20 @@ void write_cell_diagnostics(Hdf5File& h5, const std::string& group, const std::v
   column("leaked", [](const CellDiagnostics& d) { return double(d.leaked); });
 }
 
+namespace {
+// The dimensionless groups by the names results.h5 and summary.json give them.
+std::vector<std::pair<const char*, double>> named_groups(const DimensionlessGroups& g) {
+  return {{"capillary_number", g.capillary_number}, {"confinement", g.confinement},
+          {"viscosity_ratio", g.viscosity_ratio},   {"density_ratio", g.density_ratio},
+          {"reduced_area", g.reduced_area},         {"reynolds_number", g.reynolds_number},
+          {"bending_number", g.bending_number},     {"perimeter_number", g.perimeter_number}};
+}
+}  // namespace
+
 void write_cell_run(Hdf5File& h5, const CellRunResult& run) {
   const std::string g = run.tag;
   h5.attribute(g, "parameter_set", run.set);
-  h5.attribute(g, "capillary_number", run.groups.capillary_number);
-  h5.attribute(g, "confinement", run.groups.confinement);
-  h5.attribute(g, "viscosity_ratio", run.groups.viscosity_ratio);
-  h5.attribute(g, "density_ratio", run.groups.density_ratio);
-  h5.attribute(g, "reduced_area", run.groups.reduced_area);
-  h5.attribute(g, "reynolds_number", run.groups.reynolds_number);
-  h5.attribute(g, "bending_number", run.groups.bending_number);
-  h5.attribute(g, "perimeter_number", run.groups.perimeter_number);
+  for (const auto& [name, value] : named_groups(run.groups)) h5.attribute(g, name, value);
   h5.attribute(g, "membrane_modulus_N_per_m", run.membrane_modulus);
   h5.attribute(g, "spring_constant_N_per_m2", run.spring_constant);
   write_cell_diagnostics(h5, g + "/diagnostics", run.history);
@@ -360,14 +364,7 @@ nlohmann::json cell_run_json(const CellRunResult& run) {
   nlohmann::json j;
   j["tag"] = run.tag;
   j["parameter_set"] = run.set;
-  j["groups"] = {{"capillary_number", run.groups.capillary_number},
-                 {"confinement", run.groups.confinement},
-                 {"viscosity_ratio", run.groups.viscosity_ratio},
-                 {"density_ratio", run.groups.density_ratio},
-                 {"reduced_area", run.groups.reduced_area},
-                 {"reynolds_number", run.groups.reynolds_number},
-                 {"bending_number", run.groups.bending_number},
-                 {"perimeter_number", run.groups.perimeter_number}};
+  for (const auto& [name, value] : named_groups(run.groups)) j["groups"][name] = value;
   j["membrane_modulus_N_per_m"] = run.membrane_modulus;
   j["spring_constant_N_per_m2"] = run.spring_constant;
   j["channel_velocity_m_per_s"] = run.channel_velocity;
