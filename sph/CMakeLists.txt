@@ -4,6 +4,7 @@ set(rbc_sph_sources
   particles.cc
   cell_list.cc
   neighbour_list.cc
+  particle_order.cc
   physics.cc
   simulation.cc
   implicit_viscosity.cc

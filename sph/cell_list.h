@@ -53,9 +53,6 @@ class CellList {
   // particles outside [y_min, y_max] go to the nearest row of cells.
   void build(const std::vector<double>& x, const std::vector<double>& y);
 
-  // Particle indices in cell-major order (what a reorder by cell uses).
-  const std::vector<std::uint32_t>& sorted_indices() const { return sorted_; }
-
   // Calls f(j, dx, dy, r2) for every particle j with r2 = |p - x_j|^2 < support^2 from the point
   // p = (px, py) (wrapped into the period), dx, dy = p - x_j (minimum image): what interpolation
   // at arbitrary points needs (coupling/particle_interpolation).

@@ -57,28 +57,23 @@ struct QuinticSpline {
 
   double radius() const { return support_factor * h; }
 
+  // W = alpha [(3-q)_+^5 - 6 (2-q)_+^5 + 15 (1-q)_+^5], (s)_+ = max(s, 0): written without branches,
+  // since in a disordered flow whether a neighbour is nearer than h or 2h is a coin toss that a
+  // branch would mispredict (a term past its range adds exactly 0, so the values are those of the
+  // piecewise form to the last bit).
   double value(double r) const {
     const double q = r * inv_h;
-    if (q >= 3.0) return 0.0;
-    const double s3 = 3.0 - q, s2 = 2.0 - q, s1 = 1.0 - q;
-    double w = pow5(s3);
-    if (q < 2.0) w -= 6.0 * pow5(s2);
-    if (q < 1.0) w += 15.0 * pow5(s1);
-    return alpha * w;
+    return alpha * (pow5(positive(3.0 - q)) - 6.0 * pow5(positive(2.0 - q)) + 15.0 * pow5(positive(1.0 - q)));
   }
   double derivative(double r) const {
     const double q = r * inv_h;
-    if (q >= 3.0) return 0.0;
-    const double s3 = 3.0 - q, s2 = 2.0 - q, s1 = 1.0 - q;
-    double dw = -5.0 * pow4(s3);
-    if (q < 2.0) dw += 30.0 * pow4(s2);
-    if (q < 1.0) dw -= 75.0 * pow4(s1);
-    return alpha * inv_h * dw;
+    return alpha * inv_h * (-5.0 * pow4(positive(3.0 - q)) + 30.0 * pow4(positive(2.0 - q)) - 75.0 * pow4(positive(1.0 - q)));
   }
 
   double h, inv_h, alpha;
 
  private:
+  static double positive(double s) { return s > 0.0 ? s : 0.0; }
   static double pow4(double s) { const double s2 = s * s; return s2 * s2; }
   static double pow5(double s) { return pow4(s) * s; }
 };

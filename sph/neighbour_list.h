@@ -44,9 +44,8 @@ class NeighbourList {
     const double half_x = 0.5 * (hi_x - lo_x), half_y = 0.5 * (hi_y - lo_y);
     return !(half_x * half_x + half_y * half_y <= 0.25 * skin_ * skin_);
   }
-  // Bins the particles into cells; the cell order is what a reorder by cell uses.
+  // Bins the particles into cells.
   void bin(const std::vector<double>& x, const std::vector<double>& y) { cells_.build(x, y); }
-  const std::vector<std::uint32_t>& cell_order() const { return cells_.sorted_indices(); }
   // Builds the lists from the current binning (bin() first, with the same positions).
   void build(const std::vector<double>& x, const std::vector<double>& y);
 

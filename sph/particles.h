@@ -1,6 +1,6 @@
 // The particle state as a structure of arrays (architecture.md, "The SPH core, shaped for speed").
 // Every per-particle quantity is one contiguous array; a particle is an index. Particles are
-// reordered by cell from time to time, so `id` is what identifies a particle across snapshots.
+// put back in row order from time to time (RowOrder), so `id` is what identifies a particle across snapshots.
 #pragma once
 
 #include <cstdint>

@@ -178,7 +178,7 @@ struct Physics {
   double density_deviation_limit = 0.1;
 
   // Neighbour search: the Verlet skin as a fraction of the support radius, and the number of
-  // searches between reorders of the particles by cell (memory locality; 0 never).
+  // searches between reorders of the particles into rows (RowOrder: memory locality; 0 never).
   double neighbour_skin = 0.1;
   int reorder_interval = 4;
 };

@@ -22,6 +22,20 @@ double checked_support_radius(const Physics& physics) {
   return support_factor(physics.kernel) * physics.smoothing_length;
 }
 
+// The particle spacing, from the particles' own volumes: sqrt of the mean m / rho0 over the
+// particles that are not walls (the smoothing length if there are none).
+double particle_spacing(const Particles& p, const Physics& physics) {
+  double volume = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!is_wall(p.kind[i]) && p.m[i] > 0.0 && p.rho0[i] > 0.0) {
+      volume += p.m[i] / p.rho0[i];
+      ++count;
+    }
+  const double spacing = count > 0 ? std::sqrt(volume / double(count)) : physics.smoothing_length;
+  return std::isfinite(spacing) && spacing > 0.0 ? spacing : checked_support_radius(physics);
+}
+
 // Morris 1997 (section 3.2): the factor beta = min(beta_max, 1 + d_B / d_A) by which the velocity
 // difference to wall particle B is extrapolated, d_B the depth of B behind the wall line, d_A the
 // distance of fluid particle A in front of it along B's normal; (dx, dy) = x_A - x_B.
@@ -107,6 +121,7 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
       physics_(physics),
       domain_(domain),
       neighbours_(domain, checked_support_radius(physics), physics.neighbour_skin * checked_support_radius(physics)),
+      row_order_(domain, particle_spacing(particles_, physics)),
       membrane_(std::move(membrane)) {
   require_positive("sound_speed", physics.sound_speed);
   require_positive("reference_density", physics.reference_density);
@@ -536,13 +551,13 @@ bool Simulation::kick_and_drift(double half_dt, double dt) {
 }
 
 // A new neighbour search only when the particles have moved apart by the skin (kick_and_drift);
-// every few searches the particles are also reordered by cell, so that neighbours are near in
-// memory.
+// every few searches the particles are also put back in row order (RowOrder: neighbours near in
+// memory, and neighbourhoods walked alike from one particle to the next).
 void Simulation::update_neighbours(bool due) {
   if (!due) return;
   neighbours_.bin(particles_.x, particles_.y);
   if (physics_.reorder_interval > 0 && neighbours_.builds() % physics_.reorder_interval == 0) {
-    particles_.permute(neighbours_.cell_order(), scratch_);
+    particles_.permute(row_order_.order(particles_.x, particles_.y), scratch_);
     neighbours_.bin(particles_.x, particles_.y);
     if (has_cell()) ring_particles(particles_, membrane_.size(), ring_);
   }

@@ -38,6 +38,7 @@
 #include "implicit_viscosity.h"
 #include "membrane.h"
 #include "neighbour_list.h"
+#include "particle_order.h"
 #include "particles.h"
 #include "physics.h"
 
@@ -158,6 +159,7 @@ class Simulation {
   Physics physics_;
   Domain domain_;
   NeighbourList neighbours_;
+  RowOrder row_order_;  // the memory order of the particles, restored every few neighbour searches
   Particles::Scratch scratch_;
   Membrane membrane_;
   std::unique_ptr<ImplicitViscosity> implicit_viscosity_;  // null with explicit viscosity

@@ -32,7 +32,7 @@ struct Measurement {
   std::size_t particles = 0;
   int threads = 0;
   std::vector<double> particle_steps_per_s, pair_interactions_per_s;
-  std::uint64_t steps = 0;
+  std::uint64_t steps = 0, pair_interactions = 0;  // summed over the repeats
   double seconds = 0.0;
   double median_particle_steps_per_s() const { return median(particle_steps_per_s); }
   double median_pair_interactions_per_s() const { return median(pair_interactions_per_s); }
@@ -112,39 +112,47 @@ class BenchStudy : public Study {
     const int repeats = static_cast<int>(p.integer("repeats"));
     Progress progress(double(cases.size() * thread_counts.size() * repeats) * min_time, name());
 
-    // Each case's thread counts are measured in turn, repeat by repeat (1, 2, 1, 2, ...), each on its
-    // own simulation, so that the machine's load drifting over minutes falls on all of them alike.
+    // Each case's thread counts step the very same stretch of its run, repeat by repeat: from the
+    // state the repeat starts at, restored before each thread count, the same number of steps (as
+    // many as the fewest threads take in `min_time` in the first repeat). A run's cost per step
+    // changes as its flow develops, so a simulation per thread count, each stepping for a time,
+    // would compare different steps; alternating within the repeat puts the machine's drifting
+    // load on all thread counts alike.
     std::vector<Measurement> measurements;
     for (const BenchScene& c : cases) {
-      std::vector<sph::Simulation> simulations;
-      simulations.reserve(thread_counts.size());
+      omp_set_num_threads(static_cast<int>(thread_counts.front()));
+      sph::Simulation simulation = c.name == "channel" ? channel_simulation(c.nominal_particles)
+                                                       : parachute_simulation(c.name == "parachute_implicit");
+      for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulation);
       const std::size_t first = measurements.size();
-      for (long threads : thread_counts) {
-        omp_set_num_threads(static_cast<int>(threads));
-        simulations.push_back(c.name == "channel" ? channel_simulation(c.nominal_particles)
-                                                  : parachute_simulation(c.name == "parachute_implicit"));
-        for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulations.back());
-        measurements.push_back({c.name, simulations.back().particles().size(), static_cast<int>(threads), {}, {}, 0, 0.0});
-      }
-      for (int r = 0; r < repeats; ++r)
+      for (long threads : thread_counts)
+        measurements.push_back({c.name, simulation.particles().size(), static_cast<int>(threads), {}, {}, 0, 0, 0.0});
+      std::uint64_t steps_per_repeat = 0;  // set by the first measurement
+      for (int r = 0; r < repeats; ++r) {
+        const sph::SimulationState start = simulation.state();
         for (std::size_t k = 0; k < thread_counts.size(); ++k) {
-          sph::Simulation& simulation = simulations[k];
           Measurement& m = measurements[first + k];
           omp_set_num_threads(m.threads);
+          if (k > 0) simulation.restore(start);
           const std::uint64_t steps0 = simulation.steps(), pairs0 = simulation.pair_interactions();
-          const auto start = std::chrono::steady_clock::now();
-          double elapsed = 0.0;
-          while (elapsed < min_time) {
-            one_step(simulation);
-            elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const auto clock_start = std::chrono::steady_clock::now();
+          auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count(); };
+          if (steps_per_repeat == 0) {
+            while (elapsed() < min_time) one_step(simulation);
+            steps_per_repeat = simulation.steps() - steps0;
+          } else {
+            for (std::uint64_t n = 0; n < steps_per_repeat; ++n) one_step(simulation);
           }
-          const std::uint64_t steps = simulation.steps() - steps0;
-          m.steps += steps;
-          m.seconds += elapsed;
-          m.particle_steps_per_s.push_back(double(m.particles) * double(steps) / elapsed);
-          m.pair_interactions_per_s.push_back(double(simulation.pair_interactions() - pairs0) / elapsed);
+          const double seconds = elapsed();
+          const std::uint64_t pairs = simulation.pair_interactions() - pairs0;
+          m.steps += steps_per_repeat;
+          m.pair_interactions += pairs;
+          m.seconds += seconds;
+          m.particle_steps_per_s.push_back(double(m.particles) * double(steps_per_repeat) / seconds);
+          m.pair_interactions_per_s.push_back(double(pairs) / seconds);
           progress.advance(min_time, c.name + " " + std::to_string(m.particles) + " on " + std::to_string(m.threads));
         }
+      }
     }
     progress.finish();
     omp_set_num_threads(context.threads > 0 ? context.threads : omp_get_num_procs());
@@ -187,6 +195,7 @@ class BenchStudy : public Study {
                                    {"particles", m.particles},
                                    {"threads", m.threads},
                                    {"steps", m.steps},
+                                   {"pair_interactions", m.pair_interactions},
                                    {"seconds", m.seconds},
                                    {"particle_steps_per_s", m.particle_steps_per_s},
                                    {"pair_interactions_per_s", m.pair_interactions_per_s},
@@ -214,7 +223,7 @@ class BenchStudy : public Study {
       if (s.largest > s.smallest)
         j["size_flatness"].push_back({{"scene", key.first}, {"threads", key.second}, {"smallest_particles", s.smallest},
                                       {"largest_particles", s.largest}, {"max_over_min", s.slowest / s.fastest}});
-    j["units"] = {{"seconds", "s of wall time"}, {"particle_steps_per_s", "1/s"},
+    j["units"] = {{"seconds", "s of wall time"}, {"pair_interactions", "ordered pairs within the support, momentum pass"}, {"particle_steps_per_s", "1/s"},
                   {"pair_interactions_per_s", "1/s (ordered pairs within the support, momentum pass)"},
                   {"ns_per_particle_step", "ns"}};
     return j;

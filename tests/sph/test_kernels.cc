@@ -86,6 +86,27 @@ TEST(QuinticSpline, LatticeSumsAreAccurateForTheStudies) {
   }
 }
 
+TEST(QuinticSpline, IsMorrisPiecewiseDefinitionWrittenWithoutBranches) {
+  // Morris, Fox & Zhu 1997, eq. 3.40 of the thesis, range by range; the kernel sums the clamped
+  // terms instead, which must give the same numbers, at the breakpoints q = 1, 2, 3 too.
+  const double h = 0.8, alpha = 7.0 / (478.0 * M_PI * h * h);
+  auto piecewise = [&](double q, bool gradient) {
+    auto term = [&](double s) { return gradient ? -5.0 * std::pow(s, 4) / h : std::pow(s, 5); };
+    if (q < 1.0) return alpha * (term(3.0 - q) - 6.0 * term(2.0 - q) + 15.0 * term(1.0 - q));
+    if (q < 2.0) return alpha * (term(3.0 - q) - 6.0 * term(2.0 - q));
+    if (q < 3.0) return alpha * term(3.0 - q);
+    return 0.0;
+  };
+  const sph::QuinticSpline kernel(h);
+  for (double q : {0.0, 0.2, 0.999999, 1.0, 1.000001, 1.5, 1.999999, 2.0, 2.000001, 2.7, 2.999999, 3.0, 3.5}) {
+    // to rounding (std::pow against products) of W(0) = 66 alpha
+    EXPECT_NEAR(kernel.value(q * h), piecewise(q, false), 1e-14 * 66.0 * alpha) << "q = " << q;
+    EXPECT_NEAR(kernel.derivative(q * h), piecewise(q, true), 1e-14 * 66.0 * alpha / h) << "q = " << q;
+  }
+  EXPECT_EQ(kernel.value(3.0 * h), 0.0);
+  EXPECT_EQ(kernel.derivative(4.0 * h), 0.0);
+}
+
 TYPED_TEST(KernelTest, PairsAreSymmetric) {
   // W_ij = W_ji and grad_i W_ij = -grad_j W_ji, exactly, for the same separation.
   const TypeParam kernel(0.9);

@@ -34,6 +34,15 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
       EXPECT_DOUBLE_EQ(m["speedup_over_fewest_threads"].get<double>(), 1.0);
     }
   }
+  // Every thread count of a case steps the same stretch of its run: the same steps, and in them
+  // the same pairs.
+  for (std::size_t k = 0; k < summary["measurements"].size(); k += 2) {
+    const auto &one = summary["measurements"][k], &two = summary["measurements"][k + 1];
+    ASSERT_EQ(one["threads"].get<int>(), 1);
+    ASSERT_EQ(two["threads"].get<int>(), 2);
+    EXPECT_EQ(one["steps"].get<std::uint64_t>(), two["steps"].get<std::uint64_t>()) << k;
+    EXPECT_EQ(one["pair_interactions"].get<std::uint64_t>(), two["pair_interactions"].get<std::uint64_t>()) << k;
+  }
   // The channel's sizes: n x n fluid particles plus 3 wall rows on each side, n = sqrt(N).
   EXPECT_EQ(summary["measurements"][0]["particles"].get<int>(), 32 * 32 + 2 * 3 * 32);
   EXPECT_EQ(summary["measurements"][4]["particles"].get<int>(), 2065);  // the thesis's cell at 0.5 um
