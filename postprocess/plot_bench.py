@@ -7,7 +7,8 @@ reads RESULTS_DIR/summary.json (bench writes its measurements there, no results.
 RESULTS_DIR/plots/bench.{png,pdf}: the median time per particle-step against the particle count
 for each scene and thread count, with the spread of the repeated measurements as error bars (the
 flatness issue 6 asks is the ratio of the largest to the smallest on one line), and the speedup
-of the most threads over the fewest.
+of the most threads over the fewest as bench reports it (the median over the repeats of the ratio
+of each repeat's back-to-back pair).
 """
 import json
 import os
@@ -39,12 +40,10 @@ def main(results):
             axes[0].errorbar(n, ns, yerr=[low, high], fmt=markers.get(scene, "o-"), capsize=3,
                              label="%s, %d thread%s" % (scene, t, "" if t == 1 else "s"))
         if len(threads) > 1:
-            fewest = {m["particles"]: m for m in measurements if m["scene"] == scene and m["threads"] == threads[0]}
             most = sorted((m for m in measurements if m["scene"] == scene and m["threads"] == threads[-1]),
                           key=lambda m: m["particles"])
-            n = [m["particles"] for m in most if m["particles"] in fewest]
-            speedup = [m["median_particle_steps_per_s"] / fewest[m["particles"]]["median_particle_steps_per_s"]
-                       for m in most if m["particles"] in fewest]
+            n = [m["particles"] for m in most]
+            speedup = [m["speedup_over_fewest_threads"] for m in most]  # bench's own figure (summary.json)
             axes[1].plot(n, speedup, markers.get(scene, "o-"), label=scene)
     axes[0].set_xscale("log")
     axes[0].set_xlabel("particles")
@@ -56,7 +55,7 @@ def main(results):
         axes[1].axhline(threads[-1] / threads[0], color="grey", lw=0.8, ls="--", label="ideal")
     axes[1].set_xlabel("particles")
     axes[1].set_ylabel("speedup, %d over %d thread(s)" % (threads[-1], threads[0]))
-    axes[1].set_title("thread scaling", fontsize=9)
+    axes[1].set_title("thread scaling (median over the repeats of back-to-back pairs)", fontsize=9)
     for axis in axes:
         axis.grid(True, alpha=0.3)
         axis.legend(fontsize=7)

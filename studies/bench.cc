@@ -174,7 +174,17 @@ class BenchStudy : public Study {
     simulation.advance_to(simulation.time() + simulation.next_time_step());
   }
 
-  // The speedup of each case on more threads over the same case on the fewest.
+  // The speedup of each case on more threads over the same case on the fewest: the median over the
+  // repeats of the ratio of the two measurements of the repeat, which stepped the same steps back
+  // to back. The machine's speed drifts over minutes (README, "Benchmarks": the same case at up to
+  // 1.7x different speeds minutes apart); a ratio of pairs taken seconds apart is what that drift
+  // leaves alone, where the ratio of the two medians mixes the repeats' states.
+  static double speedup(const Measurement& base, const Measurement& m) {
+    std::vector<double> ratios;
+    for (std::size_t r = 0; r < m.particle_steps_per_s.size(); ++r)
+      ratios.push_back(m.particle_steps_per_s[r] / base.particle_steps_per_s[r]);
+    return Measurement::median(ratios);
+  }
   static const Measurement* baseline(const std::vector<Measurement>& all, const Measurement& m) {
     const Measurement* best = nullptr;
     for (const Measurement& o : all)
@@ -202,7 +212,8 @@ class BenchStudy : public Study {
                                    {"median_particle_steps_per_s", m.median_particle_steps_per_s()},
                                    {"median_pair_interactions_per_s", m.median_pair_interactions_per_s()},
                                    {"ns_per_particle_step", m.ns_per_particle_step()},
-                                   {"speedup_over_fewest_threads",
+                                   {"speedup_over_fewest_threads", speedup(*base, m)},
+                                   {"ratio_of_medians_over_fewest_threads",
                                     m.median_particle_steps_per_s() / base->median_particle_steps_per_s()}});
     }
     // How flat the time per particle-step is over the sizes of a scene, per thread count.
@@ -223,7 +234,10 @@ class BenchStudy : public Study {
       if (s.largest > s.smallest)
         j["size_flatness"].push_back({{"scene", key.first}, {"threads", key.second}, {"smallest_particles", s.smallest},
                                       {"largest_particles", s.largest}, {"max_over_min", s.slowest / s.fastest}});
-    j["units"] = {{"seconds", "s of wall time"}, {"pair_interactions", "ordered pairs within the support, momentum pass"}, {"particle_steps_per_s", "1/s"},
+    j["speedup"] = "speedup_over_fewest_threads: the median over the repeats of the ratio of the repeat's two "
+                 "measurements (the same steps, back to back); ratio_of_medians_over_fewest_threads: the ratio of the "
+                 "medians";
+  j["units"] = {{"seconds", "s of wall time"}, {"pair_interactions", "ordered pairs within the support, momentum pass"}, {"particle_steps_per_s", "1/s"},
                   {"pair_interactions_per_s", "1/s (ordered pairs within the support, momentum pass)"},
                   {"ns_per_particle_step", "ns"}};
     return j;
@@ -237,7 +251,7 @@ class BenchStudy : public Study {
       t.add_row({m.scene, std::to_string(m.particles), std::to_string(m.threads), std::to_string(m.steps),
                  Table::scientific(m.median_particle_steps_per_s()), Table::scientific(m.median_pair_interactions_per_s()),
                  Table::fixed(m.ns_per_particle_step(), 1),
-                 Table::fixed(m.median_particle_steps_per_s() / base->median_particle_steps_per_s(), 2)});
+                 Table::fixed(speedup(*base, m), 2)});
     }
     return t;
   }

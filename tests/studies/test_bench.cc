@@ -3,6 +3,7 @@
 // tests); and the bad inputs of issue 6 get exit code 2, a message that names them, nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -42,6 +43,12 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
     ASSERT_EQ(two["threads"].get<int>(), 2);
     EXPECT_EQ(one["steps"].get<std::uint64_t>(), two["steps"].get<std::uint64_t>()) << k;
     EXPECT_EQ(one["pair_interactions"].get<std::uint64_t>(), two["pair_interactions"].get<std::uint64_t>()) << k;
+    // The speedup: the median over the repeats of each repeat's pair (3 repeats: the middle one).
+    std::vector<double> ratios;
+    for (std::size_t r = 0; r < 3; ++r)
+      ratios.push_back(two["particle_steps_per_s"][r].get<double>() / one["particle_steps_per_s"][r].get<double>());
+    std::sort(ratios.begin(), ratios.end());
+    EXPECT_DOUBLE_EQ(two["speedup_over_fewest_threads"].get<double>(), ratios[1]) << k;
   }
   // The channel's sizes: n x n fluid particles plus 3 wall rows on each side, n = sqrt(N).
   EXPECT_EQ(summary["measurements"][0]["particles"].get<int>(), 32 * 32 + 2 * 3 * 32);
