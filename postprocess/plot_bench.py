@@ -8,7 +8,8 @@ RESULTS_DIR/plots/bench.{png,pdf}: the median time per particle-step against the
 for each scene and thread count, with the spread of the repeated measurements as error bars (the
 flatness issue 6 asks is the ratio of the largest to the smallest on one line), and the speedup
 of the most threads over the fewest as bench reports it (the median over the repeats of the ratio
-of each repeat's back-to-back pair).
+of each repeat's back-to-back pair), beside that of as many independent copies as threads, one
+thread each (open markers: what the cores give for work that shares nothing).
 """
 import json
 import os
@@ -22,7 +23,9 @@ from plotting import plt, save
 def main(results):
     with open(os.path.join(results, "summary.json")) as f:
         summary = json.load(f)
-    measurements = summary["measurements"]
+    # the independent copies (bench's ceiling for the speedup) apart from the thread counts
+    copies = [m for m in summary["measurements"] if m.get("independent_copies", 0) > 0]
+    measurements = [m for m in summary["measurements"] if m.get("independent_copies", 0) == 0]
     scenes = sorted({m["scene"] for m in measurements})
     threads = sorted({m["threads"] for m in measurements})
     figure, axes = plt.subplots(1, 2, figsize=(12, 4.5))
@@ -44,7 +47,12 @@ def main(results):
                           key=lambda m: m["particles"])
             n = [m["particles"] for m in most]
             speedup = [m["speedup_over_fewest_threads"] for m in most]  # bench's own figure (summary.json)
-            axes[1].plot(n, speedup, markers.get(scene, "o-"), label=scene)
+            line, = axes[1].plot(n, speedup, markers.get(scene, "o-"), label=scene)
+            ceiling = sorted((m for m in copies if m["scene"] == scene), key=lambda m: m["particles"])
+            if ceiling:
+                axes[1].plot([m["particles"] for m in ceiling], [m["speedup_over_fewest_threads"] for m in ceiling],
+                             markers.get(scene, "o-").replace("-", "") , mfc="none", ls=":", color=line.get_color(),
+                             label="%s: %d independent copies" % (scene, ceiling[0]["independent_copies"]))
     axes[0].set_xscale("log")
     axes[0].set_xlabel("particles")
     axes[0].set_ylabel("ns per particle-step")

@@ -164,8 +164,9 @@ bool ImplicitViscosity::solve() {
   // and every thread holds the same sums without waiting for one to write them. The blocks' sums
   // alternate between two buffers: a buffer is written again only after a barrier that every
   // thread passes after reading it. Three barriers per iteration (the two products' loops, the
-  // direction's update).
-  constexpr std::int32_t block = 256;
+  // direction's update). Blocks of 64 rows share out evenly: the thesis's parachute at 0.5 um has
+  // 1585 unknowns, 25 blocks of 64 (13 and 12 on two threads), where blocks of 256 made 7 (4 and 3).
+  constexpr std::int32_t block = 64;
   const std::int32_t blocks = (n + block - 1) / block;
   constexpr int most_sums = 6;
   partial_sums_.resize(2 * static_cast<std::size_t>(most_sums) * blocks);

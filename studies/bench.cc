@@ -31,6 +31,7 @@ struct Measurement {
   std::string scene;
   std::size_t particles = 0;
   int threads = 0;
+  int copies = 0;  // > 0: that many independent copies of the case stepped at once, one thread each
   std::vector<double> particle_steps_per_s, pair_interactions_per_s;
   std::uint64_t steps = 0, pair_interactions = 0;  // summed over the repeats
   double seconds = 0.0;
@@ -89,6 +90,10 @@ class BenchStudy : public Study {
     p.declare_real("min_time", quick ? "0.2" : "2", "s", "wall time each measurement steps for, at least", 0.0, false,
                    600.0, true);
     p.declare_integer("repeats", quick ? "3" : "5", "measurements per case; the median is reported", 1, 100);
+    p.declare_flag("independent_copies", true,
+                   "also step as many independent copies of each case as the most threads, one thread each, at once "
+                   "(the same steps): what the cores give for work that shares nothing, the ceiling of the speedup on "
+                   "this machine at that moment");
   }
 
   void validate(const ParameterSet& p) const override {
@@ -110,7 +115,13 @@ class BenchStudy : public Study {
     const std::vector<long> thread_counts = p.integer_list("thread_counts");
     const double min_time = p.real("min_time");
     const int repeats = static_cast<int>(p.integer("repeats"));
-    Progress progress(double(cases.size() * thread_counts.size() * repeats) * min_time, name());
+    // With independent_copies, each repeat ends with as many copies as the most threads, restored
+    // from the same start, stepping the same steps at once, one thread each (nested regions run on
+    // one thread).
+    const int most_threads = static_cast<int>(*std::max_element(thread_counts.begin(), thread_counts.end()));
+    const int copies = p.flag("independent_copies") && most_threads > 1 ? most_threads : 0;
+    const std::size_t per_repeat = thread_counts.size() + (copies > 0 ? 1 : 0);
+    Progress progress(double(cases.size() * per_repeat * repeats) * min_time, name());
 
     // Each case's thread counts step the very same stretch of its run, repeat by repeat: from the
     // state the repeat starts at, restored before each thread count, the same number of steps (as
@@ -118,15 +129,22 @@ class BenchStudy : public Study {
     // changes as its flow develops, so a simulation per thread count, each stepping for a time,
     // would compare different steps; alternating within the repeat puts the machine's drifting
     // load on all thread counts alike.
+    omp_set_max_active_levels(1);
     std::vector<Measurement> measurements;
     for (const BenchScene& c : cases) {
+      auto make_simulation = [&] {
+        return c.name == "channel" ? channel_simulation(c.nominal_particles)
+                                   : parachute_simulation(c.name == "parachute_implicit");
+      };
       omp_set_num_threads(static_cast<int>(thread_counts.front()));
-      sph::Simulation simulation = c.name == "channel" ? channel_simulation(c.nominal_particles)
-                                                       : parachute_simulation(c.name == "parachute_implicit");
+      sph::Simulation simulation = make_simulation();
       for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulation);
+      std::vector<sph::Simulation> copy_simulations;
+      for (int k = 0; k < copies; ++k) copy_simulations.push_back(make_simulation());
       const std::size_t first = measurements.size();
       for (long threads : thread_counts)
-        measurements.push_back({c.name, simulation.particles().size(), static_cast<int>(threads), {}, {}, 0, 0, 0.0});
+        measurements.push_back({c.name, simulation.particles().size(), static_cast<int>(threads), 0, {}, {}, 0, 0, 0.0});
+      if (copies > 0) measurements.push_back({c.name, simulation.particles().size(), copies, copies, {}, {}, 0, 0, 0.0});
       std::uint64_t steps_per_repeat = 0;  // set by the first measurement
       for (int r = 0; r < repeats; ++r) {
         const sph::SimulationState start = simulation.state();
@@ -152,6 +170,11 @@ class BenchStudy : public Study {
           m.pair_interactions_per_s.push_back(double(pairs) / seconds);
           progress.advance(min_time, c.name + " " + std::to_string(m.particles) + " on " + std::to_string(m.threads));
         }
+        if (copies > 0) {
+          measure_copies(copy_simulations, start, steps_per_repeat, measurements[first + thread_counts.size()]);
+          progress.advance(min_time, c.name + " " + std::to_string(simulation.particles().size()) + ", " +
+                                         std::to_string(copies) + " copies");
+        }
       }
     }
     progress.finish();
@@ -174,6 +197,35 @@ class BenchStudy : public Study {
     simulation.advance_to(simulation.time() + simulation.next_time_step());
   }
 
+  // The copies, each restored from `start`, step `steps` steps at once, one thread each; the
+  // throughput is that of all of them together, timed to the last copy's end.
+  static void measure_copies(std::vector<sph::Simulation>& copies, const sph::SimulationState& start,
+                             std::uint64_t steps, Measurement& m) {
+    for (sph::Simulation& copy : copies) copy.restore(start);
+    const int n = static_cast<int>(copies.size());
+    std::vector<double> seconds(n, 0.0);
+    std::vector<std::uint64_t> pairs(n, 0);
+#pragma omp parallel num_threads(n)
+    {
+      const int t = omp_get_thread_num();
+      sph::Simulation& copy = copies[t];
+      const std::uint64_t pairs0 = copy.pair_interactions();
+#pragma omp barrier
+      const auto clock_start = std::chrono::steady_clock::now();
+      for (std::uint64_t k = 0; k < steps; ++k) one_step(copy);
+      seconds[t] = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+      pairs[t] = copy.pair_interactions() - pairs0;
+    }
+    const double slowest = *std::max_element(seconds.begin(), seconds.end());
+    std::uint64_t all_pairs = 0;
+    for (std::uint64_t q : pairs) all_pairs += q;
+    m.steps += steps;
+    m.pair_interactions += all_pairs / copies.size();  // per copy: comparable with the thread counts' figure
+    m.seconds += slowest;
+    m.particle_steps_per_s.push_back(double(n) * double(m.particles) * double(steps) / slowest);
+    m.pair_interactions_per_s.push_back(double(all_pairs) / slowest);
+  }
+
   // The speedup of each case on more threads over the same case on the fewest: the median over the
   // repeats of the ratio of the two measurements of the repeat, which stepped the same steps back
   // to back. The machine's speed drifts over minutes (README, "Benchmarks": the same case at up to
@@ -188,7 +240,8 @@ class BenchStudy : public Study {
   static const Measurement* baseline(const std::vector<Measurement>& all, const Measurement& m) {
     const Measurement* best = nullptr;
     for (const Measurement& o : all)
-      if (o.scene == m.scene && o.particles == m.particles && (!best || o.threads < best->threads)) best = &o;
+      if (o.scene == m.scene && o.particles == m.particles && o.copies == 0 && (!best || o.threads < best->threads))
+        best = &o;
     return best;
   }
 
@@ -204,6 +257,7 @@ class BenchStudy : public Study {
       j["measurements"].push_back({{"scene", m.scene},
                                    {"particles", m.particles},
                                    {"threads", m.threads},
+                                   {"independent_copies", m.copies},
                                    {"steps", m.steps},
                                    {"pair_interactions", m.pair_interactions},
                                    {"seconds", m.seconds},
@@ -223,6 +277,7 @@ class BenchStudy : public Study {
     };
     std::map<std::pair<std::string, int>, Spread> spreads;
     for (const Measurement& m : measurements) {
+      if (m.copies > 0) continue;
       Spread& s = spreads[{m.scene, m.threads}];
       s.slowest = std::max(s.slowest, m.ns_per_particle_step());
       s.fastest = std::min(s.fastest, m.ns_per_particle_step());
@@ -236,7 +291,8 @@ class BenchStudy : public Study {
                                       {"largest_particles", s.largest}, {"max_over_min", s.slowest / s.fastest}});
     j["speedup"] = "speedup_over_fewest_threads: the median over the repeats of the ratio of the repeat's two "
                  "measurements (the same steps, back to back); ratio_of_medians_over_fewest_threads: the ratio of the "
-                 "medians";
+                 "medians; independent_copies > 0: that many copies of the case at once, one thread each, the same "
+                 "steps (their speedup is what the cores give for work that shares nothing)";
   j["units"] = {{"seconds", "s of wall time"}, {"pair_interactions", "ordered pairs within the support, momentum pass"}, {"particle_steps_per_s", "1/s"},
                   {"pair_interactions_per_s", "1/s (ordered pairs within the support, momentum pass)"},
                   {"ns_per_particle_step", "ns"}};
@@ -248,7 +304,7 @@ class BenchStudy : public Study {
              "speedup"});
     for (const Measurement& m : measurements) {
       const Measurement* base = baseline(measurements, m);
-      t.add_row({m.scene, std::to_string(m.particles), std::to_string(m.threads), std::to_string(m.steps),
+      t.add_row({m.scene, std::to_string(m.particles), std::to_string(m.threads) + (m.copies > 0 ? " copies" : ""), std::to_string(m.steps),
                  Table::scientific(m.median_particle_steps_per_s()), Table::scientific(m.median_pair_interactions_per_s()),
                  Table::fixed(m.ns_per_particle_step(), 1),
                  Table::fixed(speedup(*base, m), 2)});

@@ -23,7 +23,8 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
   ASSERT_EQ(o.exit_code, 0) << o.output;
   std::ifstream in(output + "/summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
-  ASSERT_EQ(summary["measurements"].size(), 6u);  // (2 channel sizes + 1 parachute) x 2 thread counts
+  // (2 channel sizes + 1 parachute) x (2 thread counts + the two independent copies)
+  ASSERT_EQ(summary["measurements"].size(), 9u);
   for (const auto& m : summary["measurements"]) {
     const std::string what = m["scene"].get<std::string>() + " " + std::to_string(m["particles"].get<int>());
     EXPECT_EQ(m["particle_steps_per_s"].size(), 3u) << what;
@@ -35,24 +36,30 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
       EXPECT_DOUBLE_EQ(m["speedup_over_fewest_threads"].get<double>(), 1.0);
     }
   }
-  // Every thread count of a case steps the same stretch of its run: the same steps, and in them
-  // the same pairs.
-  for (std::size_t k = 0; k < summary["measurements"].size(); k += 2) {
-    const auto &one = summary["measurements"][k], &two = summary["measurements"][k + 1];
+  // Every thread count of a case, and each of the two independent copies, steps the same stretch
+  // of its run: the same steps, and in them the same pairs.
+  for (std::size_t k = 0; k < summary["measurements"].size(); k += 3) {
+    const auto &one = summary["measurements"][k], &two = summary["measurements"][k + 1],
+               &copies = summary["measurements"][k + 2];
     ASSERT_EQ(one["threads"].get<int>(), 1);
     ASSERT_EQ(two["threads"].get<int>(), 2);
-    EXPECT_EQ(one["steps"].get<std::uint64_t>(), two["steps"].get<std::uint64_t>()) << k;
-    EXPECT_EQ(one["pair_interactions"].get<std::uint64_t>(), two["pair_interactions"].get<std::uint64_t>()) << k;
-    // The speedup: the median over the repeats of each repeat's pair (3 repeats: the middle one).
-    std::vector<double> ratios;
-    for (std::size_t r = 0; r < 3; ++r)
-      ratios.push_back(two["particle_steps_per_s"][r].get<double>() / one["particle_steps_per_s"][r].get<double>());
-    std::sort(ratios.begin(), ratios.end());
-    EXPECT_DOUBLE_EQ(two["speedup_over_fewest_threads"].get<double>(), ratios[1]) << k;
+    ASSERT_EQ(one["independent_copies"].get<int>(), 0);
+    ASSERT_EQ(two["independent_copies"].get<int>(), 0);
+    ASSERT_EQ(copies["independent_copies"].get<int>(), 2);
+    for (const auto* m : {&two, &copies}) {
+      EXPECT_EQ(one["steps"].get<std::uint64_t>(), (*m)["steps"].get<std::uint64_t>()) << k;
+      EXPECT_EQ(one["pair_interactions"].get<std::uint64_t>(), (*m)["pair_interactions"].get<std::uint64_t>()) << k;
+      // The speedup: the median over the repeats of each repeat's pair (3 repeats: the middle one).
+      std::vector<double> ratios;
+      for (std::size_t r = 0; r < 3; ++r)
+        ratios.push_back((*m)["particle_steps_per_s"][r].get<double>() / one["particle_steps_per_s"][r].get<double>());
+      std::sort(ratios.begin(), ratios.end());
+      EXPECT_DOUBLE_EQ((*m)["speedup_over_fewest_threads"].get<double>(), ratios[1]) << k;
+    }
   }
   // The channel's sizes: n x n fluid particles plus 3 wall rows on each side, n = sqrt(N).
   EXPECT_EQ(summary["measurements"][0]["particles"].get<int>(), 32 * 32 + 2 * 3 * 32);
-  EXPECT_EQ(summary["measurements"][4]["particles"].get<int>(), 2065);  // the thesis's cell at 0.5 um
+  EXPECT_EQ(summary["measurements"][6]["particles"].get<int>(), 2065);  // the thesis's cell at 0.5 um
   ASSERT_EQ(summary["size_flatness"].size(), 2u);
   EXPECT_GE(summary["size_flatness"][0]["max_over_min"].get<double>(), 1.0);
   EXPECT_TRUE(fs::exists(output + "/tables/throughput.md"));
