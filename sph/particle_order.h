@@ -1,13 +1,14 @@
 // The order the particles are kept in memory (architecture.md, "The SPH core, shaped for speed"):
 // in rows one particle spacing high, bottom to top, and along each row by x. On a lattice this is
 // the fill's own row order, and a flow that shears along x (every channel here) keeps it: a
-// particle's neighbours then lie in a few short runs of memory, and, what counts as much, the
-// neighbour list of each particle walks its neighbourhood in the same pattern as the list of the
-// particle before, so that the branches of the pair loops (inside the support or not, wall or
-// fluid) are predicted. Ordered by the cells of the neighbour search instead (cells of the support
-// radius, ~10 particles each) the pattern changes from particle to particle: measured on the
-// 1216-particle channel, 1 thread, 40 000 steps, 350-370 ns per particle-step in rows against
-// 390 rising to 700 in cells (README, "Benchmarks").
+// particle's neighbours then lie in a few short runs of memory, and the neighbour list of each
+// particle walks its neighbourhood in the same pattern as the list of the particle before.
+// Ordered by the cells of the neighbour search instead (cells of the support radius, ~10
+// particles each) that pattern changes from particle to particle, and the step slowed: on the
+// 1216-particle channel, 1 thread, 40 000 steps, 383-414 ns per particle-step in rows against 390
+// rising to 650-700 by cell, the pairs per step the same (README, "Benchmarks"; the likely cause,
+// mispredicted branches in the pair loops, could not be counted: this machine has no hardware
+// counters).
 #pragma once
 
 #include <cstdint>
