@@ -51,7 +51,7 @@ def main(results):
             ceiling = sorted((m for m in copies if m["scene"] == scene), key=lambda m: m["particles"])
             if ceiling:
                 axes[1].plot([m["particles"] for m in ceiling], [m["speedup_over_fewest_threads"] for m in ceiling],
-                             markers.get(scene, "o-").replace("-", "") , mfc="none", ls=":", color=line.get_color(),
+                             markers.get(scene, "o-").replace("-", ""), mfc="none", ls=":", color=line.get_color(),
                              label="%s: %d independent copies" % (scene, ceiling[0]["independent_copies"]))
     axes[0].set_xscale("log")
     axes[0].set_xlabel("particles")

@@ -8,6 +8,12 @@ namespace sph {
 
 namespace {
 
+double checked_spacing(double spacing) {
+  if (!(spacing > 0.0) || !std::isfinite(spacing))
+    throw std::invalid_argument("row order: the particle spacing must be finite and > 0");
+  return spacing;
+}
+
 // Bins of `spacing` along an axis of the domain. A bounded axis starts at a particle row (Domain:
 // y_min is the outermost wall particle), so its bins are centred on the sites 0, spacing, ...; a
 // periodic axis starts at the period's edge with the particles half a spacing in (channel_fill),
@@ -27,12 +33,9 @@ long bin_along(double s, double spacing, long bins, bool periodic) {
 
 RowOrder::RowOrder(const Domain& domain, double spacing)
     : domain_(domain),
-      spacing_(spacing),
-      columns_(std::isfinite(spacing) && spacing > 0.0 ? bins_along(domain.period_x, spacing, true) : 1),
-      rows_(std::isfinite(spacing) && spacing > 0.0 ? bins_along(domain.y_max - domain.y_min, spacing, domain.periodic_y)
-                                                    : 1) {
-  if (!(spacing > 0.0) || !std::isfinite(spacing))
-    throw std::invalid_argument("row order: the particle spacing must be finite and > 0");
+      spacing_(checked_spacing(spacing)),
+      columns_(bins_along(domain.period_x, spacing_, true)),
+      rows_(bins_along(domain.y_max - domain.y_min, spacing_, domain.periodic_y)) {
   if (double(columns_) * double(rows_) > 4.0e9)
     throw std::invalid_argument("row order: the domain holds more than 4e9 bins of the particle spacing");
 }

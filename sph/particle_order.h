@@ -28,8 +28,6 @@ class RowOrder {
   // allocated after the first call for the same particle count.
   const std::vector<std::uint32_t>& order(const std::vector<double>& x, const std::vector<double>& y);
 
-  double spacing() const { return spacing_; }
-
  private:
   std::uint32_t bin(double x, double y) const;
 

@@ -23,7 +23,7 @@ double checked_support_radius(const Physics& physics) {
 }
 
 // The particle spacing, from the particles' own volumes: sqrt of the mean m / rho0 over the
-// particles that are not walls (the smoothing length if there are none).
+// particles that are not walls (the smoothing length if there are none, or their volumes are not).
 double particle_spacing(const Particles& p, const Physics& physics) {
   double volume = 0.0;
   std::size_t count = 0;
@@ -32,8 +32,8 @@ double particle_spacing(const Particles& p, const Physics& physics) {
       volume += p.m[i] / p.rho0[i];
       ++count;
     }
-  const double spacing = count > 0 ? std::sqrt(volume / double(count)) : physics.smoothing_length;
-  return std::isfinite(spacing) && spacing > 0.0 ? spacing : checked_support_radius(physics);
+  const double spacing = count > 0 ? std::sqrt(volume / double(count)) : 0.0;
+  return std::isfinite(spacing) && spacing > 0.0 ? spacing : physics.smoothing_length;
 }
 
 // Morris 1997 (section 3.2): the factor beta = min(beta_max, 1 + d_B / d_A) by which the velocity

@@ -38,6 +38,15 @@ struct Measurement {
   double median_particle_steps_per_s() const { return median(particle_steps_per_s); }
   double median_pair_interactions_per_s() const { return median(pair_interactions_per_s); }
   double ns_per_particle_step() const { return 1e9 / median_particle_steps_per_s(); }
+  // One repeat: `steps` steps of each of `stepped` simulations (1, or the copies) in `seconds`,
+  // `pairs` pair interactions in all of them.
+  void add_repeat(std::uint64_t steps, std::uint64_t pairs, double seconds, int stepped) {
+    this->steps += steps;
+    pair_interactions += pairs / static_cast<std::uint64_t>(stepped);  // per simulation: comparable across rows
+    this->seconds += seconds;
+    particle_steps_per_s.push_back(double(stepped) * double(particles) * double(steps) / seconds);
+    pair_interactions_per_s.push_back(double(pairs) / seconds);
+  }
   static double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
@@ -144,7 +153,8 @@ class BenchStudy : public Study {
       const std::size_t first = measurements.size();
       for (long threads : thread_counts)
         measurements.push_back({c.name, simulation.particles().size(), static_cast<int>(threads), 0, {}, {}, 0, 0, 0.0});
-      if (copies > 0) measurements.push_back({c.name, simulation.particles().size(), copies, copies, {}, {}, 0, 0, 0.0});
+      if (copies > 0)
+        measurements.push_back({c.name, simulation.particles().size(), copies, copies, {}, {}, 0, 0, 0.0});
       std::uint64_t steps_per_repeat = 0;  // set by the first measurement
       for (int r = 0; r < repeats; ++r) {
         const sph::SimulationState start = simulation.state();
@@ -154,20 +164,16 @@ class BenchStudy : public Study {
           if (k > 0) simulation.restore(start);
           const std::uint64_t steps0 = simulation.steps(), pairs0 = simulation.pair_interactions();
           const auto clock_start = std::chrono::steady_clock::now();
-          auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count(); };
+          auto elapsed = [&] {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+          };
           if (steps_per_repeat == 0) {
             while (elapsed() < min_time) one_step(simulation);
             steps_per_repeat = simulation.steps() - steps0;
           } else {
             for (std::uint64_t n = 0; n < steps_per_repeat; ++n) one_step(simulation);
           }
-          const double seconds = elapsed();
-          const std::uint64_t pairs = simulation.pair_interactions() - pairs0;
-          m.steps += steps_per_repeat;
-          m.pair_interactions += pairs;
-          m.seconds += seconds;
-          m.particle_steps_per_s.push_back(double(m.particles) * double(steps_per_repeat) / seconds);
-          m.pair_interactions_per_s.push_back(double(pairs) / seconds);
+          m.add_repeat(steps_per_repeat, simulation.pair_interactions() - pairs0, elapsed(), 1);
           progress.advance(min_time, c.name + " " + std::to_string(m.particles) + " on " + std::to_string(m.threads));
         }
         if (copies > 0) {
@@ -216,14 +222,9 @@ class BenchStudy : public Study {
       seconds[t] = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
       pairs[t] = copy.pair_interactions() - pairs0;
     }
-    const double slowest = *std::max_element(seconds.begin(), seconds.end());
     std::uint64_t all_pairs = 0;
     for (std::uint64_t q : pairs) all_pairs += q;
-    m.steps += steps;
-    m.pair_interactions += all_pairs / copies.size();  // per copy: comparable with the thread counts' figure
-    m.seconds += slowest;
-    m.particle_steps_per_s.push_back(double(n) * double(m.particles) * double(steps) / slowest);
-    m.pair_interactions_per_s.push_back(double(all_pairs) / slowest);
+    m.add_repeat(steps, all_pairs, *std::max_element(seconds.begin(), seconds.end()), n);
   }
 
   // The speedup of each case on more threads over the same case on the fewest: the median over the
@@ -293,7 +294,9 @@ class BenchStudy : public Study {
                  "measurements (the same steps, back to back); ratio_of_medians_over_fewest_threads: the ratio of the "
                  "medians; independent_copies > 0: that many copies of the case at once, one thread each, the same "
                  "steps (their speedup is what the cores give for work that shares nothing)";
-  j["units"] = {{"seconds", "s of wall time"}, {"pair_interactions", "ordered pairs within the support, momentum pass"}, {"particle_steps_per_s", "1/s"},
+    j["units"] = {{"seconds", "s of wall time"},
+                  {"pair_interactions", "ordered pairs within the support, momentum pass, per simulation"},
+                  {"particle_steps_per_s", "1/s"},
                   {"pair_interactions_per_s", "1/s (ordered pairs within the support, momentum pass)"},
                   {"ns_per_particle_step", "ns"}};
     return j;
@@ -304,7 +307,8 @@ class BenchStudy : public Study {
              "speedup"});
     for (const Measurement& m : measurements) {
       const Measurement* base = baseline(measurements, m);
-      t.add_row({m.scene, std::to_string(m.particles), std::to_string(m.threads) + (m.copies > 0 ? " copies" : ""), std::to_string(m.steps),
+      const std::string threads = std::to_string(m.threads) + (m.copies > 0 ? " copies" : "");
+      t.add_row({m.scene, std::to_string(m.particles), threads, std::to_string(m.steps),
                  Table::scientific(m.median_particle_steps_per_s()), Table::scientific(m.median_pair_interactions_per_s()),
                  Table::fixed(m.ns_per_particle_step(), 1),
                  Table::fixed(speedup(*base, m), 2)});
