@@ -9,7 +9,9 @@ for each scene and thread count, with the spread of the repeated measurements as
 flatness issue 6 asks is the ratio of the largest to the smallest on one line), and the speedup
 of the most threads over the fewest as bench reports it (the median over the repeats of the ratio
 of each repeat's back-to-back pair), beside that of as many independent copies as threads, one
-thread each (open markers: what the cores give for work that shares nothing).
+thread each (open markers: what the cores give for work that shares nothing), and, when bench
+measured it (thread_splits = measured,equal), that of the threads split into equal ranges instead
+of ranges sized by their measured speeds (crosses, dashed).
 """
 import json
 import os
@@ -25,7 +27,10 @@ def main(results):
         summary = json.load(f)
     # the independent copies (bench's ceiling for the speedup) apart from the thread counts
     copies = [m for m in summary["measurements"] if m.get("independent_copies", 0) > 0]
-    measurements = [m for m in summary["measurements"] if m.get("independent_copies", 0) == 0]
+    # and the equal split (a diagnostic beside the solver's measured split)
+    equal = [m for m in summary["measurements"] if m.get("thread_split") == "equal"]
+    measurements = [m for m in summary["measurements"]
+                    if m.get("independent_copies", 0) == 0 and m.get("thread_split") != "equal"]
     scenes = sorted({m["scene"] for m in measurements})
     threads = sorted({m["threads"] for m in measurements})
     figure, axes = plt.subplots(1, 2, figsize=(12, 4.5))
@@ -48,6 +53,11 @@ def main(results):
             n = [m["particles"] for m in most]
             speedup = [m["speedup_over_fewest_threads"] for m in most]  # bench's own figure (summary.json)
             line, = axes[1].plot(n, speedup, markers.get(scene, "o-"), label=scene)
+            split = sorted((m for m in equal if m["scene"] == scene and m["threads"] == threads[-1]),
+                           key=lambda m: m["particles"])
+            if split:
+                axes[1].plot([m["particles"] for m in split], [m["speedup_over_fewest_threads"] for m in split],
+                             "x--", color=line.get_color(), label="%s: equal split" % scene)
             ceiling = sorted((m for m in copies if m["scene"] == scene), key=lambda m: m["particles"])
             if ceiling:
                 axes[1].plot([m["particles"] for m in ceiling], [m["speedup_over_fewest_threads"] for m in ceiling],

@@ -5,6 +5,7 @@ set(rbc_sph_sources
   cell_list.cc
   neighbour_list.cc
   particle_order.cc
+  work_partition.cc
   physics.cc
   simulation.cc
   implicit_viscosity.cc

@@ -181,6 +181,11 @@ struct Physics {
   // searches between reorders of the particles into rows (RowOrder: memory locality; 0 never).
   double neighbour_skin = 0.1;
   int reorder_interval = 4;
+
+  // How the loops over the particles are split over the threads: in ranges sized by the threads'
+  // measured speeds (work_partition.h), or equal ranges (OpenMP's schedule(static)). The results
+  // are the same bits either way.
+  bool measured_thread_split = true;
 };
 
 // Morris 1997 time-step bounds (physics.md section 1), each in s; and the membrane's,

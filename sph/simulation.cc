@@ -122,7 +122,8 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
       domain_(domain),
       neighbours_(domain, checked_support_radius(physics), physics.neighbour_skin * checked_support_radius(physics)),
       row_order_(domain, particle_spacing(particles_, physics)),
-      membrane_(std::move(membrane)) {
+      membrane_(std::move(membrane)),
+      partitions_(physics.measured_thread_split) {
   require_positive("sound_speed", physics.sound_speed);
   require_positive("reference_density", physics.reference_density);
   if (physics.xsph_epsilon < 0.0 || physics.xsph_epsilon > 1.0) {
@@ -505,13 +506,13 @@ void Simulation::kick(double half_dt) {
   const std::size_t n = p.size();
   const bool dual = dual_;
   std::size_t first_nonfinite = n, first_outside = n, first_fast = n, first_dense = n;
-#pragma omp parallel for schedule(static) reduction(min : first_nonfinite, first_outside, first_fast, first_dense)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (is_wall(p.kind[i])) continue;
+#pragma omp parallel reduction(min : first_nonfinite, first_outside, first_fast, first_dense)
+  partitions_.kick.for_each(n, [&](std::size_t i) {
+    if (is_wall(p.kind[i])) return;
     p.vx[i] += half_dt * (dual ? p.ax[i] + p.prior_ax[i] : p.ax[i]);
     p.vy[i] += half_dt * (dual ? p.ay[i] + p.prior_ay[i] : p.ay[i]);
     scan_stability(i, first_nonfinite, first_outside, first_fast, first_dense);
-  }
+  });
   stability_scan_ = {first_nonfinite, first_outside, first_fast, first_dense};
   stability_scanned_ = true;
 }
@@ -528,8 +529,8 @@ bool Simulation::kick_and_drift(double half_dt, double dt) {
   const double infinity = std::numeric_limits<double>::infinity();
   double lo_x = infinity, hi_x = -infinity, lo_y = infinity, hi_y = -infinity;  // the displacements' box
   double max_v2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(min : lo_x, lo_y) reduction(max : hi_x, hi_y, max_v2)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel reduction(min : lo_x, lo_y) reduction(max : hi_x, hi_y, max_v2)
+  partitions_.kick_and_drift.for_each(n, [&](std::size_t i) {
     if (!is_wall(p.kind[i])) {
       p.vx[i] += half_dt * (dual ? p.ax[i] + p.prior_ax[i] : p.ax[i]);
       p.vy[i] += half_dt * (dual ? p.ay[i] + p.prior_ay[i] : p.ay[i]);
@@ -545,7 +546,7 @@ bool Simulation::kick_and_drift(double half_dt, double dt) {
     p.x[i] = domain_.wrap_x(x);
     p.y[i] = domain_.wrap_y(y);
     neighbours_.extend_displacement_box(i, p.x[i], p.y[i], lo_x, hi_x, lo_y, hi_y);
-  }
+  });
   max_speed_ = std::sqrt(max_v2);
   return neighbours_.displacements_exceed_skin(lo_x, hi_x, lo_y, hi_y);
 }
@@ -598,9 +599,9 @@ void Simulation::density_pass(double dt, DensityForm form) {
     else p.rho[i] = value;
     p.p[i] = pressure(p.rho[i], p.rho0[i], c2, rho0, pb, absolute);
   };
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (skip_walls && is_wall(p.kind[i])) continue;
+#pragma omp parallel
+  partitions_.density.for_each(n, [&](std::size_t i) {
+    if (skip_walls && is_wall(p.kind[i])) return;
     double sum = 0.0, volume_sum = 0.0;
     switch (form) {
       case DensityForm::summation:
@@ -645,7 +646,7 @@ void Simulation::density_pass(double dt, DensityForm form) {
         break;
       }
     }
-  }
+  });
   if (reads_densities) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -667,9 +668,9 @@ void Simulation::regularity_pass() {
   const bool correct = physics_.kernel_correction;
   const double shift = physics_.shifting_coefficient * h * h, max_shift = 0.1 * h;
   const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (is_wall(p.kind[i])) continue;
+#pragma omp parallel
+  partitions_.regularity.for_each(n, [&](std::size_t i) {
+    if (is_wall(p.kind[i])) return;
     double mxx = 0.0, mxy = 0.0, myy = 0.0, gx = 0.0, gy = 0.0;
     neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
       const double r = std::sqrt(r2);
@@ -701,7 +702,7 @@ void Simulation::regularity_pass() {
       p.shift_x[i] = sx;
       p.shift_y[i] = sy;
     }
-  }
+  });
 }
 
 // Adami, Hu & Adams 2012 (section 2.3): wall pressure from the Shepard-weighted fluid
@@ -718,9 +719,9 @@ void Simulation::adami_wall_states() {
   const double force_factor = physics_.body_force.factor(rates_time_);
   const double gx = physics_.body_force.x * force_factor, gy = physics_.body_force.y * force_factor;
   const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_wall(p.kind[i])) continue;
+#pragma omp parallel
+  partitions_.wall_states.for_each(n, [&](std::size_t i) {
+    if (!is_wall(p.kind[i])) return;
     double sum_w = 0.0, sum_pw = 0.0, sum_rx = 0.0, sum_ry = 0.0, sum_vx = 0.0, sum_vy = 0.0;
     neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
       if (is_wall(p.kind[j])) return;
@@ -743,7 +744,7 @@ void Simulation::adami_wall_states() {
       p.ghost_vy[i] = p.vy[i];
     }
     p.rho[i] = absolute ? p.p[i] / c2 : rho0 + (p.p[i] - pb) / c2;
-  }
+  });
 }
 
 // Deviatoric strain rate (thesis eq. 3.49-3.50, Liu & Liu 2003 eq. 4.46 in 2D):
@@ -755,8 +756,8 @@ void Simulation::strain_rate_pass() {
   const Kernel kernel(physics_.smoothing_length);
   const double beta_max = physics_.morris_beta_max;
   const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  partitions_.strain_rate.for_each(n, [&](std::size_t i) {
     double lxx = 0.0, lxy = 0.0, lyx = 0.0, lyy = 0.0;
     neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
       const double r = std::sqrt(r2);
@@ -772,7 +773,7 @@ void Simulation::strain_rate_pass() {
     p.strain_xx[i] = lxx - lyy;
     p.strain_yy[i] = lyy - lxx;
     p.strain_xy[i] = lxy + lyx;
-  }
+  });
 }
 
 // Momentum (thesis eq. 3.47; Morris 1997) for every particle but the walls:
@@ -811,9 +812,9 @@ void Simulation::momentum_pass() {
   const double radius2 = neighbours_.radius_squared();
   std::uint64_t pairs = 0;
   double max_a2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : pairs) reduction(max : max_a2)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (is_wall(p.kind[i])) continue;
+#pragma omp parallel reduction(+ : pairs) reduction(max : max_a2)
+  partitions_.momentum.for_each(n, [&](std::size_t i) {
+    if (is_wall(p.kind[i])) return;
     const double pi_over_rho2 = p.p[i] / (p.rho[i] * p.rho[i]);
     const double v_i = p.m[i] / p.rho[i], inv_m_i = 1.0 / p.m[i];
     const bool membrane_i = multiphase && p.kind[i] == Kind::membrane;
@@ -937,7 +938,7 @@ void Simulation::momentum_pass() {
     pairs += my_pairs;
     const double total_x = dual ? ax + p.prior_ax[i] : ax, total_y = dual ? ay + p.prior_ay[i] : ay;
     max_a2 = std::max(max_a2, total_x * total_x + total_y * total_y);
-  }
+  });
   pair_interactions_ += pairs;
   max_acceleration_ = std::max(std::sqrt(max_a2), physics_.body_force.magnitude_bound());
 }

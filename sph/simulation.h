@@ -41,6 +41,7 @@
 #include "particle_order.h"
 #include "particles.h"
 #include "physics.h"
+#include "work_partition.h"
 
 namespace sph {
 
@@ -197,6 +198,15 @@ class Simulation {
   };
   StabilityScan stability_scan_;
   bool stability_scanned_ = false;
+  // The thread split of each loop over the particles in a step (work_partition.h), one per loop:
+  // their costs per particle differ (some skip the walls, some only visit them).
+  struct LoopPartitions {
+    explicit LoopPartitions(bool measured)
+        : density(measured), regularity(measured), wall_states(measured), strain_rate(measured),
+          momentum(measured), kick(measured), kick_and_drift(measured) {}
+    WorkPartition density, regularity, wall_states, strain_rate, momentum, kick, kick_and_drift;
+  };
+  LoopPartitions partitions_;
 };
 
 }  // namespace sph

@@ -32,6 +32,7 @@ struct Measurement {
   std::size_t particles = 0;
   int threads = 0;
   int copies = 0;  // > 0: that many independent copies of the case stepped at once, one thread each
+  bool equal_split = false;  // the threads' ranges equal (schedule(static)), not sized by their speeds
   std::vector<double> particle_steps_per_s, pair_interactions_per_s;
   std::uint64_t steps = 0, pair_interactions = 0;  // summed over the repeats
   double seconds = 0.0;
@@ -61,16 +62,17 @@ struct BenchScene {
 };
 
 // The Poiseuille scene at its defaults on a square period with about `particles` particles.
-sph::Simulation channel_simulation(std::size_t particles) {
+sph::Simulation channel_simulation(std::size_t particles, bool measured_split) {
   ParameterSet p;
   declare_startup_scene_parameters(p, StartupFlowKind::poiseuille);
   StartupScene scene = make_square_startup_scene(StartupFlowKind::poiseuille, particles, p);
+  scene.physics.measured_thread_split = measured_split;
   return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);
 }
 
 // The thesis's parachute scene at its defaults (0.5 um), explicit or implicit viscosity (Crank-
 // Nicolson, membrane factor 4: the combination measured against the explicit run in README).
-sph::Simulation parachute_simulation(bool implicit) {
+sph::Simulation parachute_simulation(bool implicit, bool measured_split) {
   ParameterSet p;
   declare_cell_scene_parameters(p, CellSceneKind::parachute, false);
   if (implicit) {
@@ -78,6 +80,7 @@ sph::Simulation parachute_simulation(bool implicit) {
     p.set("membrane_time_step_factor", "4");
   }
   CellScene scene = make_cell_scene(CellSceneKind::parachute, "thesis", p);
+  scene.physics.measured_thread_split = measured_split;
   return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
 }
 
@@ -103,6 +106,10 @@ class BenchStudy : public Study {
                    "also step as many independent copies of each case as the most threads, one thread each, at once "
                    "(the same steps): what the cores give for work that shares nothing, the ceiling of the speedup on "
                    "this machine at that moment");
+    p.declare_text("thread_splits", "measured",
+                   "comma-separated splits of the particle loops over more than one thread to measure: measured "
+                   "(ranges sized by the threads' measured speeds, the solver's own, sph/work_partition.h), equal "
+                   "(equal ranges, OpenMP's schedule(static))");
   }
 
   void validate(const ParameterSet& p) const override {
@@ -110,6 +117,14 @@ class BenchStudy : public Study {
       if (s != "channel" && s != "parachute" && s != "parachute_implicit")
         throw InputError("parameter 'scenes' = '" + p.text("scenes") + "': unknown scene '" + s +
                          "'; allowed: channel, parachute, parachute_implicit");
+    for (const std::string& s : p.text_list("thread_splits"))
+      if (s != "measured" && s != "equal")
+        throw InputError("parameter 'thread_splits' = '" + p.text("thread_splits") + "': unknown split '" + s +
+                         "'; allowed: measured, equal");
+    const std::vector<std::string> splits = p.text_list("thread_splits");
+    if (splits.size() == 2 && splits[0] == splits[1])
+      throw InputError("parameter 'thread_splits' = '" + p.text("thread_splits") + "': '" + splits[0] +
+                       "' twice; allowed: measured, equal, each at most once");
   }
 
   void run(const ParameterSet& p, const RunContext& context) const override {
@@ -129,58 +144,79 @@ class BenchStudy : public Study {
     // one thread).
     const int most_threads = static_cast<int>(*std::max_element(thread_counts.begin(), thread_counts.end()));
     const int copies = p.flag("independent_copies") && most_threads > 1 ? most_threads : 0;
-    const std::size_t per_repeat = thread_counts.size() + (copies > 0 ? 1 : 0);
+    // The measurements of a case: one per thread count, on more than one thread one per split.
+    struct Run {
+      int threads;
+      bool equal_split;
+    };
+    std::vector<Run> runs;
+    for (long threads : thread_counts) {
+      if (threads == 1) runs.push_back({1, false});
+      else
+        for (const std::string& split : p.text_list("thread_splits"))
+          runs.push_back({static_cast<int>(threads), split == "equal"});
+    }
+    const bool any_equal = std::any_of(runs.begin(), runs.end(), [](const Run& r) { return r.equal_split; });
+    const std::size_t per_repeat = runs.size() + (copies > 0 ? 1 : 0);
     Progress progress(double(cases.size() * per_repeat * repeats) * min_time, name());
 
-    // Each case's thread counts step the very same stretch of its run, repeat by repeat: from the
-    // state the repeat starts at, restored before each thread count, the same number of steps (as
-    // many as the fewest threads take in `min_time` in the first repeat). A run's cost per step
+    // Each case's thread counts (and splits) step the very same stretch of its run, repeat by
+    // repeat: from the state the repeat starts at, restored before each, the same number of steps
+    // (as many as the first measurement takes in `min_time` in the first repeat). The equal split
+    // is a second simulation of the case (the split is chosen with its physics), restored alike. A run's cost per step
     // changes as its flow develops, so a simulation per thread count, each stepping for a time,
     // would compare different steps; alternating within the repeat puts the machine's drifting
     // load on all thread counts alike.
     omp_set_max_active_levels(1);
     std::vector<Measurement> measurements;
     for (const BenchScene& c : cases) {
-      auto make_simulation = [&] {
-        return c.name == "channel" ? channel_simulation(c.nominal_particles)
-                                   : parachute_simulation(c.name == "parachute_implicit");
+      auto make_simulation = [&](bool measured_split) {
+        return c.name == "channel" ? channel_simulation(c.nominal_particles, measured_split)
+                                   : parachute_simulation(c.name == "parachute_implicit", measured_split);
       };
-      omp_set_num_threads(static_cast<int>(thread_counts.front()));
-      sph::Simulation simulation = make_simulation();
+      omp_set_num_threads(runs.front().threads);
+      sph::Simulation simulation = make_simulation(true);
       for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulation);
+      std::vector<sph::Simulation> equal_split;  // the case with equal ranges, if asked for
+      if (any_equal) equal_split.push_back(make_simulation(false));
       std::vector<sph::Simulation> copy_simulations;
-      for (int k = 0; k < copies; ++k) copy_simulations.push_back(make_simulation());
+      for (int k = 0; k < copies; ++k) copy_simulations.push_back(make_simulation(true));
       const std::size_t first = measurements.size();
-      for (long threads : thread_counts)
-        measurements.push_back({c.name, simulation.particles().size(), static_cast<int>(threads), 0, {}, {}, 0, 0, 0.0});
+      for (const Run& run : runs)
+        measurements.push_back(
+            {c.name, simulation.particles().size(), run.threads, 0, run.equal_split, {}, {}, 0, 0, 0.0});
       if (copies > 0)
-        measurements.push_back({c.name, simulation.particles().size(), copies, copies, {}, {}, 0, 0, 0.0});
+        measurements.push_back({c.name, simulation.particles().size(), copies, copies, false, {}, {}, 0, 0, 0.0});
       std::uint64_t steps_per_repeat = 0;  // set by the first measurement
+      sph::SimulationState start = simulation.state();
       for (int r = 0; r < repeats; ++r) {
-        const sph::SimulationState start = simulation.state();
-        for (std::size_t k = 0; k < thread_counts.size(); ++k) {
+        for (std::size_t k = 0; k < runs.size(); ++k) {
           Measurement& m = measurements[first + k];
           omp_set_num_threads(m.threads);
-          if (k > 0) simulation.restore(start);
-          const std::uint64_t steps0 = simulation.steps(), pairs0 = simulation.pair_interactions();
+          sph::Simulation& stepped = m.equal_split ? equal_split.front() : simulation;
+          stepped.restore(start);
+          const std::uint64_t steps0 = stepped.steps(), pairs0 = stepped.pair_interactions();
           const auto clock_start = std::chrono::steady_clock::now();
           auto elapsed = [&] {
             return std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
           };
           if (steps_per_repeat == 0) {
-            while (elapsed() < min_time) one_step(simulation);
-            steps_per_repeat = simulation.steps() - steps0;
+            while (elapsed() < min_time) one_step(stepped);
+            steps_per_repeat = stepped.steps() - steps0;
           } else {
-            for (std::uint64_t n = 0; n < steps_per_repeat; ++n) one_step(simulation);
+            for (std::uint64_t n = 0; n < steps_per_repeat; ++n) one_step(stepped);
           }
-          m.add_repeat(steps_per_repeat, simulation.pair_interactions() - pairs0, elapsed(), 1);
-          progress.advance(min_time, c.name + " " + std::to_string(m.particles) + " on " + std::to_string(m.threads));
+          m.add_repeat(steps_per_repeat, stepped.pair_interactions() - pairs0, elapsed(), 1);
+          progress.advance(min_time, c.name + " " + std::to_string(m.particles) + " on " + std::to_string(m.threads) +
+                                         (m.equal_split ? ", equal split" : ""));
         }
         if (copies > 0) {
-          measure_copies(copy_simulations, start, steps_per_repeat, measurements[first + thread_counts.size()]);
+          measure_copies(copy_simulations, start, steps_per_repeat, measurements[first + runs.size()]);
           progress.advance(min_time, c.name + " " + std::to_string(simulation.particles().size()) + ", " +
                                          std::to_string(copies) + " copies");
         }
+        // The next repeat goes on from where this one's measurements all ended.
+        start = (runs.back().equal_split ? equal_split.front() : simulation).state();
       }
     }
     progress.finish();
@@ -241,7 +277,8 @@ class BenchStudy : public Study {
   static const Measurement* baseline(const std::vector<Measurement>& all, const Measurement& m) {
     const Measurement* best = nullptr;
     for (const Measurement& o : all)
-      if (o.scene == m.scene && o.particles == m.particles && o.copies == 0 && (!best || o.threads < best->threads))
+      if (o.scene == m.scene && o.particles == m.particles && o.copies == 0 &&
+          (o.threads == 1 || o.equal_split == m.equal_split) && (!best || o.threads < best->threads))
         best = &o;
     return best;
   }
@@ -259,6 +296,7 @@ class BenchStudy : public Study {
                                    {"particles", m.particles},
                                    {"threads", m.threads},
                                    {"independent_copies", m.copies},
+                                   {"thread_split", m.threads == 1 ? "none" : m.equal_split ? "equal" : "measured"},
                                    {"steps", m.steps},
                                    {"pair_interactions", m.pair_interactions},
                                    {"seconds", m.seconds},
@@ -278,7 +316,7 @@ class BenchStudy : public Study {
     };
     std::map<std::pair<std::string, int>, Spread> spreads;
     for (const Measurement& m : measurements) {
-      if (m.copies > 0) continue;
+      if (m.copies > 0 || m.equal_split) continue;
       Spread& s = spreads[{m.scene, m.threads}];
       s.slowest = std::max(s.slowest, m.ns_per_particle_step());
       s.fastest = std::min(s.fastest, m.ns_per_particle_step());
@@ -293,7 +331,9 @@ class BenchStudy : public Study {
     j["speedup"] = "speedup_over_fewest_threads: the median over the repeats of the ratio of the repeat's two "
                  "measurements (the same steps, back to back); ratio_of_medians_over_fewest_threads: the ratio of the "
                  "medians; independent_copies > 0: that many copies of the case at once, one thread each, the same "
-                 "steps (their speedup is what the cores give for work that shares nothing)";
+                 "steps (their speedup is what the cores give for work that shares nothing); thread_split: how the particle "
+                 "loops were split over the threads, measured (ranges sized by the threads' speeds, the solver's "
+                 "default) or equal (schedule(static))";
     j["units"] = {{"seconds", "s of wall time"},
                   {"pair_interactions", "ordered pairs within the support, momentum pass, per simulation"},
                   {"particle_steps_per_s", "1/s"},
@@ -307,7 +347,8 @@ class BenchStudy : public Study {
              "speedup"});
     for (const Measurement& m : measurements) {
       const Measurement* base = baseline(measurements, m);
-      const std::string threads = std::to_string(m.threads) + (m.copies > 0 ? " copies" : "");
+      const std::string threads =
+          std::to_string(m.threads) + (m.copies > 0 ? " copies" : m.equal_split ? " equal split" : "");
       t.add_row({m.scene, std::to_string(m.particles), threads, std::to_string(m.steps),
                  Table::scientific(m.median_particle_steps_per_s()), Table::scientific(m.median_pair_interactions_per_s()),
                  Table::fixed(m.ns_per_particle_step(), 1),

@@ -5,6 +5,8 @@
 // density across phases.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <random>
 
@@ -167,6 +169,33 @@ TEST(Simulation, StopsWithAnInstabilityErrorWhenTheTimeStepIsFarTooLarge) {
   b.physics.sound_speed = 1e-3;
   sph::Simulation simulation(std::move(b.particles), b.physics, b.domain);
   EXPECT_THROW(simulation.advance_to(1e6 * simulation.next_time_step()), sph::InstabilityError);
+}
+
+// Which thread computes a particle does not change what is computed: 300 steps on two threads
+// split by their measured speeds (work_partition.h), on two split equally and on one give the
+// same bits.
+TEST(Simulation, GivesTheSameBitsWhateverTheThreadSplit) {
+  Box b = periodic_box(sph::ViscosityForm::strain_rate, sph::DensityForm::continuity);
+  auto run = [&](bool measured, int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    sph::Physics physics = b.physics;
+    physics.measured_thread_split = measured;
+    sph::Simulation simulation(b.particles, physics, b.domain);
+    const double dt = simulation.next_time_step();
+    simulation.advance_to(300 * dt * (1.0 - 1e-9));
+    omp_set_num_threads(before);
+    return simulation.particles();
+  };
+  const sph::Particles measured = run(true, 2), equal = run(false, 2), one = run(true, 1);
+  for (const sph::Particles* other : {&equal, &one}) {
+    EXPECT_EQ(measured.x, other->x);
+    EXPECT_EQ(measured.y, other->y);
+    EXPECT_EQ(measured.vx, other->vx);
+    EXPECT_EQ(measured.vy, other->vy);
+    EXPECT_EQ(measured.rho, other->rho);
+  }
+  EXPECT_NE(measured.x, b.particles.x);  // the particles did move
 }
 
 TEST(TimeStepBounds, AreMorrisBounds) {

@@ -19,12 +19,14 @@ using namespace rbc_study_test;
 TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
   const std::string output = fresh_folder("bench");
   const Outcome o = rbc_study("bench --set scenes=channel,parachute_implicit --set particles=1000,4000 "
-                              "--set thread_counts=1,2 --set min_time=0.05 --set repeats=3 --output " + output);
+                              "--set thread_counts=1,2 --set thread_splits=measured,equal --set min_time=0.05 "
+                              "--set repeats=3 --output " + output);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   std::ifstream in(output + "/summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
-  // (2 channel sizes + 1 parachute) x (2 thread counts + the two independent copies)
-  ASSERT_EQ(summary["measurements"].size(), 9u);
+  // (2 channel sizes + 1 parachute) x (1 thread, 2 threads split by their speeds and split
+  // equally, the two independent copies)
+  ASSERT_EQ(summary["measurements"].size(), 12u);
   for (const auto& m : summary["measurements"]) {
     const std::string what = m["scene"].get<std::string>() + " " + std::to_string(m["particles"].get<int>());
     EXPECT_EQ(m["particle_steps_per_s"].size(), 3u) << what;
@@ -36,17 +38,22 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
       EXPECT_DOUBLE_EQ(m["speedup_over_fewest_threads"].get<double>(), 1.0);
     }
   }
-  // Every thread count of a case, and each of the two independent copies, steps the same stretch
-  // of its run: the same steps, and in them the same pairs.
-  for (std::size_t k = 0; k < summary["measurements"].size(); k += 3) {
+  // Every thread count and split of a case, and each of the two independent copies, steps the same
+  // stretch of its run: the same steps, and in them the same pairs.
+  for (std::size_t k = 0; k < summary["measurements"].size(); k += 4) {
     const auto &one = summary["measurements"][k], &two = summary["measurements"][k + 1],
-               &copies = summary["measurements"][k + 2];
+               &two_equal = summary["measurements"][k + 2], &copies = summary["measurements"][k + 3];
     ASSERT_EQ(one["threads"].get<int>(), 1);
     ASSERT_EQ(two["threads"].get<int>(), 2);
+    ASSERT_EQ(two_equal["threads"].get<int>(), 2);
+    EXPECT_EQ(one["thread_split"], "none");
+    EXPECT_EQ(two["thread_split"], "measured");
+    EXPECT_EQ(two_equal["thread_split"], "equal");
     ASSERT_EQ(one["independent_copies"].get<int>(), 0);
     ASSERT_EQ(two["independent_copies"].get<int>(), 0);
+    ASSERT_EQ(two_equal["independent_copies"].get<int>(), 0);
     ASSERT_EQ(copies["independent_copies"].get<int>(), 2);
-    for (const auto* m : {&two, &copies}) {
+    for (const auto* m : {&two, &two_equal, &copies}) {
       EXPECT_EQ(one["steps"].get<std::uint64_t>(), (*m)["steps"].get<std::uint64_t>()) << k;
       EXPECT_EQ(one["pair_interactions"].get<std::uint64_t>(), (*m)["pair_interactions"].get<std::uint64_t>()) << k;
       // The speedup: the median over the repeats of each repeat's pair (3 repeats: the middle one).
@@ -59,7 +66,7 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
   }
   // The channel's sizes: n x n fluid particles plus 3 wall rows on each side, n = sqrt(N).
   EXPECT_EQ(summary["measurements"][0]["particles"].get<int>(), 32 * 32 + 2 * 3 * 32);
-  EXPECT_EQ(summary["measurements"][6]["particles"].get<int>(), 2065);  // the thesis's cell at 0.5 um
+  EXPECT_EQ(summary["measurements"][8]["particles"].get<int>(), 2065);  // the thesis's cell at 0.5 um
   ASSERT_EQ(summary["size_flatness"].size(), 2u);
   EXPECT_GE(summary["size_flatness"][0]["max_over_min"].get<double>(), 1.0);
   EXPECT_TRUE(fs::exists(output + "/tables/throughput.md"));
@@ -93,7 +100,11 @@ INSTANTIATE_TEST_SUITE_P(
                  {"'scenes'", "'cube'", "channel, parachute, parachute_implicit"}},
         BadInput{"bench particle count too small", "bench --quick --set particles=10",
                  {"'particles'", "100"}},
-        BadInput{"bench thread count zero", "bench --quick --set thread_counts=0,2", {"'thread_counts'"}}),
+        BadInput{"bench thread count zero", "bench --quick --set thread_counts=0,2", {"'thread_counts'"}},
+        BadInput{"unknown bench thread split", "bench --quick --set thread_splits=measured,dynamic",
+                 {"'thread_splits'", "'dynamic'", "measured, equal"}},
+        BadInput{"bench thread split twice", "bench --quick --set thread_splits=equal,equal",
+                 {"'thread_splits'", "'equal' twice"}}),
     bad_input_name);
 
 }  // namespace
