@@ -7,8 +7,8 @@
 
 namespace sph {
 
-ImplicitViscosity::ImplicitViscosity(double theta, double tolerance, int max_iterations)
-    : theta_(theta), tolerance_(tolerance), max_iterations_(max_iterations) {
+ImplicitViscosity::ImplicitViscosity(double theta, double tolerance, int max_iterations, bool measured_split)
+    : theta_(theta), tolerance_(tolerance), max_iterations_(max_iterations), splits_(measured_split) {
   if (!(theta >= 0.5 && theta <= 1.0)) throw std::invalid_argument("implicit viscosity: theta must be in [1/2, 1]");
   if (!(tolerance > 0.0 && tolerance < 1.0))
     throw std::invalid_argument("implicit_viscosity_tolerance must be in (0, 1)");
@@ -67,6 +67,7 @@ void ImplicitViscosity::build_pattern(const Particles& p, const NeighbourList& l
     residual_[c].resize(unknowns);
     preconditioned_[c].resize(unknowns);
     direction_[c].resize(unknowns);
+    direction_product_[c].resize(unknowns);
     product_[c].resize(unknowns);
   }
   pattern_builds_ = list.builds();
@@ -102,6 +103,9 @@ void ImplicitViscosity::restore(const Particles& p, const NeighbourList& list, c
   iterations_ = state.iterations;
 }
 
+// One thread team per kick: the system's rows, the conjugate gradients and the update, each
+// loop over blocks of `block` rows split over the threads by their measured speeds
+// (work_partition.h), with barriers only where a loop reads what another thread wrote.
 bool ImplicitViscosity::kick(Particles& p, const NeighbourList& list, const ViscousOperator& op, double tau) {
   if (pattern_builds_ != list.builds() || pattern_particles_ != p.size()) build_pattern(p, list);
   const std::int32_t unknowns = static_cast<std::int32_t>(particle_.size());
@@ -112,41 +116,73 @@ bool ImplicitViscosity::kick(Particles& p, const NeighbourList& list, const Visc
   const double theta = half_steps_ < damped_start_half_steps ? 1.0 : theta_;
   ++half_steps_;
   const double implicit = tau * theta;
-  // A = M + tau theta K, rhs = tau (b - K v + M a), row by row.
-#pragma omp parallel for schedule(static)
-  for (std::int32_t u = 0; u < unknowns; ++u) {
-    const std::size_t i = particle_[u];
-    double diagonal = op.wall_diagonal[i];
-    double kv_x = op.wall_diagonal[i] * p.vx[i], kv_y = op.wall_diagonal[i] * p.vy[i];
-    for (std::uint32_t k = list.entries_begin(i); k < list.entries_end(i); ++k) {
-      if (slot_[k] < 0) continue;
-      const double w = op.weight[k];
-      const std::uint32_t j = list.entry(k);
-      value_[slot_[k]] = -implicit * w;
-      diagonal += w;
-      kv_x += w * (p.vx[i] - p.vx[j]);
-      kv_y += w * (p.vy[i] - p.vy[j]);
-    }
-    value_[diagonal_slot_[u]] = p.m[i] + implicit * diagonal;
-    inverse_diagonal_[u] = 1.0 / value_[diagonal_slot_[u]];
-    rhs_[0][u] = tau * (op.wall_source_x[i] - kv_x + p.m[i] * p.ax[i]);
-    rhs_[1][u] = tau * (op.wall_source_y[i] - kv_y + p.m[i] * p.ay[i]);
+  const std::int32_t blocks = (unknowns + block - 1) / block;
+  partial_sums_.resize(2 * static_cast<std::size_t>(most_sums) * blocks);
+  Outcome outcome;
+#pragma omp parallel
+  {
+    // A = M + tau theta K, rhs = tau (b - K v + M a), row by row.
+    splits_.rows.for_each(blocks, [&](std::size_t k) {
+      for (std::int32_t u = first_row(k); u < end_row(k, unknowns); ++u) {
+        const std::size_t i = particle_[u];
+        double diagonal = op.wall_diagonal[i];
+        double kv_x = op.wall_diagonal[i] * p.vx[i], kv_y = op.wall_diagonal[i] * p.vy[i];
+        for (std::uint32_t e = list.entries_begin(i); e < list.entries_end(i); ++e) {
+          if (slot_[e] < 0) continue;
+          const double w = op.weight[e];
+          const std::uint32_t j = list.entry(e);
+          value_[slot_[e]] = -implicit * w;
+          diagonal += w;
+          kv_x += w * (p.vx[i] - p.vx[j]);
+          kv_y += w * (p.vy[i] - p.vy[j]);
+        }
+        value_[diagonal_slot_[u]] = p.m[i] + implicit * diagonal;
+        inverse_diagonal_[u] = 1.0 / value_[diagonal_slot_[u]];
+        rhs_[0][u] = tau * (op.wall_source_x[i] - kv_x + p.m[i] * p.ax[i]);
+        rhs_[1][u] = tau * (op.wall_source_y[i] - kv_y + p.m[i] * p.ay[i]);
+      }
+    });
+#pragma omp barrier
+    const Outcome mine = conjugate_gradients(blocks);
+    if (mine.converged)
+      splits_.update.for_each(blocks, [&](std::size_t k) {
+        for (std::int32_t u = first_row(k); u < end_row(k, unknowns); ++u) {
+          const std::size_t i = particle_[u];
+          p.vx[i] += increment_[0][u];
+          p.vy[i] += increment_[1][u];
+        }
+      });
+    if (omp_get_thread_num() == 0) outcome = mine;
   }
-  if (!solve()) return false;
-#pragma omp parallel for schedule(static)
-  for (std::int32_t u = 0; u < unknowns; ++u) {
-    const std::size_t i = particle_[u];
-    p.vx[i] += increment_[0][u];
-    p.vy[i] += increment_[1][u];
-  }
-  return true;
+  ++solves_;
+  iterations_ += static_cast<std::uint64_t>(outcome.iterations);
+  last_error_ = outcome.error;
+  return outcome.converged;
 }
 
-// Preconditioned conjugate gradients (Hestenes & Stiefel 1952; Saad 2003, algorithm 9.1) with
-// M^-1 = diag(A)^-1, for the two components side by side; a component stops updating once
-// |r| <= tolerance |rhs|. The last increment is the first guess: consecutive kicks change the
-// velocities alike.
-bool ImplicitViscosity::solve() {
+// Preconditioned conjugate gradients with the Jacobi preconditioner M^-1 = diag(A)^-1, in
+// Chronopoulos & Gear's form (1989; Ghysels & Vanroose 2014, algorithm 2), for the two components
+// side by side: the two dot products of an iteration, (r, u) and (A u, u), are taken in one sweep,
+// after the matrix product, so that an iteration has two barriers (after the vector updates, after
+// the product) where Hestenes & Stiefel's has three:
+//
+//   r_0 = b - A x_0, u_0 = M^-1 r_0, w_0 = A u_0, gamma_0 = (r_0, u_0), alpha_0 = gamma_0 / (w_0, u_0)
+//   p_i = u_i + beta_i p_{i-1},  s_i = w_i + beta_i s_{i-1}          (s_i = A p_i; beta_0 = 0)
+//   x_{i+1} = x_i + alpha_i p_i,  r_{i+1} = r_i - alpha_i s_i,  u_{i+1} = M^-1 r_{i+1}
+//   w_{i+1} = A u_{i+1},  gamma_{i+1} = (r_{i+1}, u_{i+1}),  delta = (w_{i+1}, u_{i+1})
+//   beta_{i+1} = gamma_{i+1} / gamma_i,  alpha_{i+1} = gamma_{i+1} / (delta - beta_{i+1} gamma_{i+1} / alpha_i)
+//
+// A component stops updating once |r| <= tolerance |rhs|. The last increment is the first guess:
+// consecutive kicks change the velocities alike. Called by every thread of the kick's team; every
+// thread returns the same.
+//
+// Dot products: each block of rows sums its own part (in row order), then every thread sums the
+// blocks in block order itself, so the result does not depend on how the blocks are shared out
+// and every thread holds the same sums without waiting for one to write them. The vector updates
+// and the products write their blocks' sums to two buffers in turn: a buffer is written again
+// only after a barrier that every thread passes after reading it. Blocks of 64 rows: the thesis's
+// parachute at 0.5 um has 1585 unknowns, 25 blocks.
+ImplicitViscosity::Outcome ImplicitViscosity::conjugate_gradients(std::int32_t blocks) {
   const std::int32_t n = static_cast<std::int32_t>(particle_.size());
   const std::int32_t* row = row_start_.data();
   const std::int32_t* col = column_.data();
@@ -154,152 +190,131 @@ bool ImplicitViscosity::solve() {
   const double* d = inverse_diagonal_.data();
   double* x[2] = {increment_[0].data(), increment_[1].data()};
   double* r[2] = {residual_[0].data(), residual_[1].data()};
-  double* z[2] = {preconditioned_[0].data(), preconditioned_[1].data()};
-  double* s[2] = {direction_[0].data(), direction_[1].data()};
-  double* q[2] = {product_[0].data(), product_[1].data()};
+  double* u[2] = {preconditioned_[0].data(), preconditioned_[1].data()};
+  double* pd[2] = {direction_[0].data(), direction_[1].data()};
+  double* s[2] = {direction_product_[0].data(), direction_product_[1].data()};
+  double* w[2] = {product_[0].data(), product_[1].data()};
   const double* b[2] = {rhs_[0].data(), rhs_[1].data()};
-
-  // Dot products: each block of rows sums its own part (in row order), then every thread sums the
-  // blocks in block order itself, so the result does not depend on how the blocks are shared out
-  // and every thread holds the same sums without waiting for one to write them. The blocks' sums
-  // alternate between two buffers: a buffer is written again only after a barrier that every
-  // thread passes after reading it. Three barriers per iteration (the two products' loops, the
-  // direction's update). Blocks of 64 rows share out evenly: the thesis's parachute at 0.5 um has
-  // 1585 unknowns, 25 blocks of 64 (13 and 12 on two threads), where blocks of 256 made 7 (4 and 3).
-  constexpr std::int32_t block = 64;
-  const std::int32_t blocks = (n + block - 1) / block;
-  constexpr int most_sums = 6;
-  partial_sums_.resize(2 * static_cast<std::size_t>(most_sums) * blocks);
-  double* const buffers[2] = {partial_sums_.data(), partial_sums_.data() + most_sums * blocks};
+  double* const vector_sums = partial_sums_.data();
+  double* const product_sums = partial_sums_.data() + most_sums * blocks;
   auto add_blocks = [&](const double* partial, int count, double* sums) {
     for (int j = 0; j < count; ++j) sums[j] = 0.0;
     for (std::int32_t k = 0; k < blocks; ++k)
       for (int j = 0; j < count; ++j) sums[j] += partial[most_sums * k + j];
   };
+  // w = A u on the block's rows, and its sums (r, u), (w, u) per component.
+  auto product = [&](std::size_t k) {
+    double sums[4] = {0, 0, 0, 0};
+    for (std::int32_t v = first_row(k); v < end_row(k, n); ++v) {
+      double au0 = 0.0, au1 = 0.0;
+      for (std::int32_t e = row[v]; e < row[v + 1]; ++e) {
+        au0 += a[e] * u[0][col[e]];
+        au1 += a[e] * u[1][col[e]];
+      }
+      w[0][v] = au0;
+      w[1][v] = au1;
+      sums[0] += r[0][v] * u[0][v];
+      sums[1] += r[1][v] * u[1][v];
+      sums[2] += au0 * u[0][v];
+      sums[3] += au1 * u[1][v];
+    }
+    for (int j = 0; j < 4; ++j) product_sums[most_sums * k + j] = sums[j];
+  };
 
-  // What one thread returns (every thread has the same).
-  double result_bb[2] = {0, 0}, result_rr[2] = {0, 0};
-  int result_iterations = 0;
   const double tol2 = tolerance_ * tolerance_;
-#pragma omp parallel
+  double bb[2], rr[2], gamma[2], alpha[2] = {0, 0}, beta[2] = {0, 0};
+  // r = b - A x, u = M^-1 r; (b, b), (r, r).
+  splits_.residual.for_each(blocks, [&](std::size_t k) {
+    double sums[4] = {0, 0, 0, 0};
+    for (std::int32_t v = first_row(k); v < end_row(k, n); ++v) {
+      double ax0 = 0.0, ax1 = 0.0;
+      for (std::int32_t e = row[v]; e < row[v + 1]; ++e) {
+        ax0 += a[e] * x[0][col[e]];
+        ax1 += a[e] * x[1][col[e]];
+      }
+      r[0][v] = b[0][v] - ax0;
+      r[1][v] = b[1][v] - ax1;
+      u[0][v] = d[v] * r[0][v];
+      u[1][v] = d[v] * r[1][v];
+      sums[0] += b[0][v] * b[0][v];
+      sums[1] += b[1][v] * b[1][v];
+      sums[2] += r[0][v] * r[0][v];
+      sums[3] += r[1][v] * r[1][v];
+    }
+    for (int j = 0; j < 4; ++j) vector_sums[most_sums * k + j] = sums[j];
+  });
+#pragma omp barrier
   {
-    double bb[2], rr[2], rz[2], sq[2];
-    int iterations = 0;
-    // r = b - A x, z = D^-1 r, s = z; b . b, r . r, r . z.
-    double* partial = buffers[0];
+    double sums[4];
+    add_blocks(vector_sums, 4, sums);
+    bb[0] = sums[0], bb[1] = sums[1], rr[0] = sums[2], rr[1] = sums[3];
+  }
+  // A zero right-hand side has the solution 0, whatever the guess.
+  if (bb[0] == 0.0 || bb[1] == 0.0) {
+    const bool zero0 = bb[0] == 0.0, zero1 = bb[1] == 0.0;
 #pragma omp for schedule(static)
-    for (std::int32_t k = 0; k < blocks; ++k) {
-      double sums[6] = {0, 0, 0, 0, 0, 0};
-      for (std::int32_t u = k * block; u < std::min(n, (k + 1) * block); ++u) {
-        double ax0 = 0.0, ax1 = 0.0;
-        for (std::int32_t e = row[u]; e < row[u + 1]; ++e) {
-          ax0 += a[e] * x[0][col[e]];
-          ax1 += a[e] * x[1][col[e]];
-        }
-        r[0][u] = b[0][u] - ax0;
-        r[1][u] = b[1][u] - ax1;
-        z[0][u] = d[u] * r[0][u];
-        z[1][u] = d[u] * r[1][u];
-        s[0][u] = z[0][u];
-        s[1][u] = z[1][u];
-        sums[0] += b[0][u] * b[0][u];
-        sums[1] += b[1][u] * b[1][u];
-        sums[2] += r[0][u] * r[0][u];
-        sums[3] += r[1][u] * r[1][u];
-        sums[4] += r[0][u] * z[0][u];
-        sums[5] += r[1][u] * z[1][u];
-      }
-      for (int j = 0; j < 6; ++j) partial[most_sums * k + j] = sums[j];
+    for (std::int32_t v = 0; v < n; ++v) {
+      if (zero0) x[0][v] = r[0][v] = u[0][v] = 0.0;
+      if (zero1) x[1][v] = r[1][v] = u[1][v] = 0.0;
     }
-    {
-      double sums[6];
-      add_blocks(partial, 6, sums);
-      bb[0] = sums[0], bb[1] = sums[1], rr[0] = sums[2], rr[1] = sums[3], rz[0] = sums[4], rz[1] = sums[5];
-    }
-    // A zero right-hand side has the solution 0, whatever the guess.
-    if (bb[0] == 0.0 || bb[1] == 0.0) {
-      const bool zero0 = bb[0] == 0.0, zero1 = bb[1] == 0.0;
-#pragma omp for schedule(static)
-      for (std::int32_t u = 0; u < n; ++u) {
-        if (zero0) x[0][u] = r[0][u] = 0.0;
-        if (zero1) x[1][u] = r[1][u] = 0.0;
-      }
-      if (zero0) rr[0] = 0.0;
-      if (zero1) rr[1] = 0.0;
+    if (zero0) rr[0] = 0.0;
+    if (zero1) rr[1] = 0.0;
+  }
+  bool done[2] = {rr[0] <= tol2 * bb[0], rr[1] <= tol2 * bb[1]};
+  int iterations = 0;
+  if (!(done[0] && done[1]) && iterations < max_iterations_) {
+    // w_0 = A u_0, gamma_0 and alpha_0.
+    splits_.product.for_each(blocks, product);
+#pragma omp barrier
+    double sums[4];
+    add_blocks(product_sums, 4, sums);
+    for (int c = 0; c < 2; ++c) {
+      gamma[c] = sums[c];
+      alpha[c] = done[c] ? 0.0 : gamma[c] / sums[2 + c];
     }
     for (;;) {
       // Every thread holds the same sums here and takes the same decisions.
-      const bool done0 = rr[0] <= tol2 * bb[0], done1 = rr[1] <= tol2 * bb[1];
-      if ((done0 && done1) || iterations >= max_iterations_) break;
-      // q = A s, and s . q
-      partial = buffers[1];
-#pragma omp for schedule(static)
-      for (std::int32_t k = 0; k < blocks; ++k) {
+      // p = u + beta p, s = w + beta s (p = u, s = w at first), x += alpha p, r -= alpha s,
+      // u = M^-1 r; (r, r).
+      const bool first = iterations == 0;
+      splits_.vectors.for_each(blocks, [&](std::size_t k) {
         double sums[2] = {0, 0};
-        for (std::int32_t u = k * block; u < std::min(n, (k + 1) * block); ++u) {
-          double as0 = 0.0, as1 = 0.0;
-          for (std::int32_t e = row[u]; e < row[u + 1]; ++e) {
-            as0 += a[e] * s[0][col[e]];
-            as1 += a[e] * s[1][col[e]];
+        for (std::int32_t v = first_row(k); v < end_row(k, n); ++v)
+          for (int c = 0; c < 2; ++c) {
+            if (!done[c]) {
+              pd[c][v] = first ? u[c][v] : u[c][v] + beta[c] * pd[c][v];
+              s[c][v] = first ? w[c][v] : w[c][v] + beta[c] * s[c][v];
+              x[c][v] += alpha[c] * pd[c][v];
+              r[c][v] -= alpha[c] * s[c][v];
+              u[c][v] = d[v] * r[c][v];
+            }
+            sums[c] += r[c][v] * r[c][v];
           }
-          q[0][u] = as0;
-          q[1][u] = as1;
-          sums[0] += s[0][u] * as0;
-          sums[1] += s[1][u] * as1;
-        }
-        partial[most_sums * k] = sums[0];
-        partial[most_sums * k + 1] = sums[1];
+        vector_sums[most_sums * k] = sums[0];
+        vector_sums[most_sums * k + 1] = sums[1];
+      });
+#pragma omp barrier
+      add_blocks(vector_sums, 2, rr);
+      ++iterations;
+      for (int c = 0; c < 2; ++c) done[c] = done[c] || rr[c] <= tol2 * bb[c];
+      if ((done[0] && done[1]) || iterations >= max_iterations_) break;
+      splits_.product.for_each(blocks, product);
+#pragma omp barrier
+      add_blocks(product_sums, 4, sums);
+      for (int c = 0; c < 2; ++c) {
+        if (done[c]) continue;  // a finished component keeps its x: alpha 0 from now on
+        beta[c] = sums[c] / gamma[c];
+        gamma[c] = sums[c];
+        alpha[c] = gamma[c] / (sums[2 + c] - beta[c] * gamma[c] / alpha[c]);
       }
-      add_blocks(partial, 2, sq);
-      const double alpha0 = done0 ? 0.0 : rz[0] / sq[0], alpha1 = done1 ? 0.0 : rz[1] / sq[1];
-      const double rz0_old = rz[0], rz1_old = rz[1];
-      // x += alpha s, r -= alpha q, z = D^-1 r; r . r, r . z.
-      partial = buffers[0];
-#pragma omp for schedule(static)
-      for (std::int32_t k = 0; k < blocks; ++k) {
-        double sums[4] = {0, 0, 0, 0};
-        for (std::int32_t u = k * block; u < std::min(n, (k + 1) * block); ++u) {
-          x[0][u] += alpha0 * s[0][u];
-          x[1][u] += alpha1 * s[1][u];
-          r[0][u] -= alpha0 * q[0][u];
-          r[1][u] -= alpha1 * q[1][u];
-          z[0][u] = d[u] * r[0][u];
-          z[1][u] = d[u] * r[1][u];
-          sums[0] += r[0][u] * r[0][u];
-          sums[1] += r[1][u] * r[1][u];
-          sums[2] += r[0][u] * z[0][u];
-          sums[3] += r[1][u] * z[1][u];
-        }
-        for (int j = 0; j < 4; ++j) partial[most_sums * k + j] = sums[j];
-      }
-      {
-        double sums[4];
-        add_blocks(partial, 4, sums);
-        rr[0] = sums[0], rr[1] = sums[1], rz[0] = sums[2], rz[1] = sums[3];
-        ++iterations;
-      }
-      // s = z + beta s (a finished component keeps its s; its alpha is 0 from now on).
-      const double beta0 = done0 ? 0.0 : rz[0] / rz0_old, beta1 = done1 ? 0.0 : rz[1] / rz1_old;
-#pragma omp for schedule(static)
-      for (std::int32_t u = 0; u < n; ++u) {
-        s[0][u] = z[0][u] + beta0 * s[0][u];
-        s[1][u] = z[1][u] + beta1 * s[1][u];
-      }
-    }
-#pragma omp single nowait
-    {
-      result_bb[0] = bb[0], result_bb[1] = bb[1], result_rr[0] = rr[0], result_rr[1] = rr[1];
-      result_iterations = iterations;
     }
   }
-  const double* bb = result_bb;
-  const double* rr = result_rr;
-  const int iterations = result_iterations;
-  const bool converged = rr[0] <= tol2 * bb[0] && rr[1] <= tol2 * bb[1];
-  ++solves_;
-  iterations_ += static_cast<std::uint64_t>(iterations);
-  last_error_ = std::max(bb[0] > 0.0 ? std::sqrt(rr[0] / bb[0]) : 0.0, bb[1] > 0.0 ? std::sqrt(rr[1] / bb[1]) : 0.0);
-  return converged;
+  Outcome outcome;
+  outcome.converged = rr[0] <= tol2 * bb[0] && rr[1] <= tol2 * bb[1];
+  outcome.iterations = iterations;
+  outcome.error =
+      std::max(bb[0] > 0.0 ? std::sqrt(rr[0] / bb[0]) : 0.0, bb[1] > 0.0 ? std::sqrt(rr[1] / bb[1]) : 0.0);
+  return outcome;
 }
 
 }  // namespace sph

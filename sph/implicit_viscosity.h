@@ -15,8 +15,9 @@
 // which keeps the steady state of the explicit step exactly (dv = 0 where b - K v + M a = 0) and,
 // the body force being inside the solve, has no splitting error in the wall layers. This
 // is a symmetric positive definite system for the increment dv, solved by conjugate gradients with
-// the Jacobi preconditioner, both velocity components in the same sweeps over the matrix and one
-// thread team per solve (with a few thousand unknowns a solve is dozens of microseconds, and a
+// the Jacobi preconditioner (in Chronopoulos & Gear's form: one sweep for an iteration's dot
+// products), both velocity components in the same sweeps over the matrix and one thread team per
+// kick (with a few thousand unknowns a solve is dozens of microseconds, and a
 // general solver's per-operation threading and temporaries would cost more than the arithmetic;
 // the tests check this solver against Eigen's sparse LDLT factorisation of the same matrix). The
 // sparsity pattern is the Verlet neighbour list's (entries in the skin carry weight 0), rebuilt
@@ -24,11 +25,13 @@
 // (Simulation), which knows the kernel and the walls.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "neighbour_list.h"
 #include "particles.h"
+#include "work_partition.h"
 
 namespace sph {
 
@@ -50,7 +53,9 @@ class ImplicitViscosity {
  public:
   // theta: 1/2 Crank-Nicolson, 1 backward Euler. The conjugate gradients stop at |residual| <=
   // tolerance |right-hand side|; more than max_iterations is a failure (advance() returns false).
-  ImplicitViscosity(double theta, double tolerance, int max_iterations);
+  // measured_split: the loops over the rows split over the threads by their measured speeds
+  // (work_partition.h), or equally.
+  ImplicitViscosity(double theta, double tolerance, int max_iterations, bool measured_split = true);
 
   // One kick over tau of the velocities of every particle but the walls, with the operator `op` on
   // the pattern of `list` (whose lists were built at the particles' present order) and the
@@ -84,8 +89,23 @@ class ImplicitViscosity {
 
  private:
   void build_pattern(const Particles& p, const NeighbourList& list);
-  // Conjugate gradients on A dv = rhs from the last increment; false after max_iterations.
-  bool solve();
+  // What a solve gives every thread of the team.
+  struct Outcome {
+    bool converged = false;
+    int iterations = 0;
+    double error = 0.0;  // the largest relative residual of the two components
+  };
+  // Conjugate gradients on A dv = rhs from the last increment, by every thread of a team; not
+  // converged after max_iterations.
+  Outcome conjugate_gradients(std::int32_t blocks);
+
+  // The rows go to the threads, and their dot products are summed, in blocks of `block`.
+  static constexpr std::int32_t block = 64;
+  static constexpr int most_sums = 4;  // dot products per block in one sweep
+  static std::int32_t first_row(std::size_t k) { return static_cast<std::int32_t>(k) * block; }
+  static std::int32_t end_row(std::size_t k, std::int32_t rows) {
+    return std::min(rows, (static_cast<std::int32_t>(k) + 1) * block);
+  }
 
   double theta_, tolerance_;
   int max_iterations_;
@@ -97,9 +117,17 @@ class ImplicitViscosity {
   std::vector<std::int32_t> diagonal_slot_;  // per unknown
   std::vector<std::int32_t> row_start_, column_;
   std::vector<double> value_, inverse_diagonal_;
-  // Per component: right-hand side, increment (the solution), residual, preconditioned residual,
-  // search direction, A times the search direction.
-  std::vector<double> rhs_[2], increment_[2], residual_[2], preconditioned_[2], direction_[2], product_[2];
+  // Per component: right-hand side, increment (the solution), residual r, preconditioned residual
+  // u, search direction p, A p (s), A u (w).
+  std::vector<double> rhs_[2], increment_[2], residual_[2], preconditioned_[2], direction_[2],
+      direction_product_[2], product_[2];
+  // The thread split of each loop over the blocks (work_partition.h).
+  struct Splits {
+    explicit Splits(bool measured) : rows(measured), residual(measured), product(measured), vectors(measured),
+                                     update(measured) {}
+    WorkPartition rows, residual, product, vectors, update;
+  };
+  Splits splits_;
   // The conjugate gradients' dot products summed per block of rows, then over the blocks in
   // order: the same sums, bit for bit, whatever the thread count.
   std::vector<double> partial_sums_;

@@ -194,7 +194,8 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
                                   " needs viscosity_form = morris; allowed with strain_rate: explicit");
     const double theta = physics.viscous_integration == ViscousIntegration::crank_nicolson ? 0.5 : 1.0;
     implicit_viscosity_ = std::make_unique<ImplicitViscosity>(
-        theta, physics.implicit_viscosity_tolerance, physics.implicit_viscosity_max_iterations);
+        theta, physics.implicit_viscosity_tolerance, physics.implicit_viscosity_max_iterations,
+        physics.measured_thread_split);
   }
   choose_step_functions();
   update_neighbours(true);

@@ -173,29 +173,35 @@ TEST(Simulation, StopsWithAnInstabilityErrorWhenTheTimeStepIsFarTooLarge) {
 
 // Which thread computes a particle does not change what is computed: 300 steps on two threads
 // split by their measured speeds (work_partition.h), on two split equally and on one give the
-// same bits.
+// same bits, with explicit viscosity (strain-rate form, continuity density) and with Crank-
+// Nicolson viscosity (whose conjugate gradients sum their dot products block by block, in order).
 TEST(Simulation, GivesTheSameBitsWhateverTheThreadSplit) {
-  Box b = periodic_box(sph::ViscosityForm::strain_rate, sph::DensityForm::continuity);
-  auto run = [&](bool measured, int threads) {
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    sph::Physics physics = b.physics;
-    physics.measured_thread_split = measured;
-    sph::Simulation simulation(b.particles, physics, b.domain);
-    const double dt = simulation.next_time_step();
-    simulation.advance_to(300 * dt * (1.0 - 1e-9));
-    omp_set_num_threads(before);
-    return simulation.particles();
-  };
-  const sph::Particles measured = run(true, 2), equal = run(false, 2), one = run(true, 1);
-  for (const sph::Particles* other : {&equal, &one}) {
-    EXPECT_EQ(measured.x, other->x);
-    EXPECT_EQ(measured.y, other->y);
-    EXPECT_EQ(measured.vx, other->vx);
-    EXPECT_EQ(measured.vy, other->vy);
-    EXPECT_EQ(measured.rho, other->rho);
+  for (const bool implicit : {false, true}) {
+    Box b = implicit ? periodic_box(sph::ViscosityForm::morris, sph::DensityForm::summation)
+                     : periodic_box(sph::ViscosityForm::strain_rate, sph::DensityForm::continuity);
+    if (implicit) b.physics.viscous_integration = sph::ViscousIntegration::crank_nicolson;
+    auto run = [&](bool measured, int threads) {
+      const int before = omp_get_max_threads();
+      omp_set_num_threads(threads);
+      sph::Physics physics = b.physics;
+      physics.measured_thread_split = measured;
+      sph::Simulation simulation(b.particles, physics, b.domain);
+      const double dt = simulation.next_time_step();
+      simulation.advance_to(300 * dt * (1.0 - 1e-9));
+      omp_set_num_threads(before);
+      EXPECT_EQ(simulation.viscous_solves() > 0, implicit);
+      return simulation.particles();
+    };
+    const sph::Particles measured = run(true, 2), equal = run(false, 2), one = run(true, 1);
+    for (const sph::Particles* other : {&equal, &one}) {
+      EXPECT_EQ(measured.x, other->x) << implicit;
+      EXPECT_EQ(measured.y, other->y) << implicit;
+      EXPECT_EQ(measured.vx, other->vx) << implicit;
+      EXPECT_EQ(measured.vy, other->vy) << implicit;
+      EXPECT_EQ(measured.rho, other->rho) << implicit;
+    }
+    EXPECT_NE(measured.x, b.particles.x);  // the particles did move
   }
-  EXPECT_NE(measured.x, b.particles.x);  // the particles did move
 }
 
 TEST(TimeStepBounds, AreMorrisBounds) {
