@@ -32,10 +32,11 @@ class WorkPartition {
   // measured = false: equal ranges always (as schedule(static)), nothing timed.
   explicit WorkPartition(bool measured = true) : measured_(measured) {}
   // A copy starts from the same split, with nothing measured yet.
-  WorkPartition(const WorkPartition& other) : measured_(other.measured_), bounds_(other.bounds_) {}
+  WorkPartition(const WorkPartition& other) { *this = other; }
   WorkPartition& operator=(const WorkPartition& other) {
     measured_ = other.measured_;
     bounds_ = other.bounds_;
+    loop_rates_.assign(bounds_.empty() ? 0 : bounds_.size() - 1, 0.0);
     rates_.clear();
     loops_ = 0;
     return *this;

@@ -69,6 +69,34 @@ TEST(WorkPartition, MovesItsBoundToWhereTheThreadsEndTogether) {
   EXPECT_NEAR(last[10], 0.3125, 0.05);
 }
 
+// A copy (a simulation moved or copied holds its loops' partitions) starts from the same split
+// and goes on measuring.
+TEST(WorkPartition, ACopyKeepsTheSplitAndGoesOn) {
+  const std::size_t n = 2000;
+  sph::WorkPartition partition;
+  std::vector<double> sink(n);
+  const TwoThreads two_threads;
+  auto loops = [&](sph::WorkPartition& q, int count) {
+    for (int loop = 0; loop < count; ++loop) {
+#pragma omp parallel
+      q.for_each(n, [&](std::size_t i) { sink[i] = work(units_of(i, n)); });
+    }
+  };
+  loops(partition, 4 * sph::WorkPartition::window);
+  sph::WorkPartition copy(partition);
+  EXPECT_EQ(copy.bounds(), partition.bounds());
+  std::vector<int> visits(n, 0);
+  for (int loop = 0; loop < 4 * sph::WorkPartition::window; ++loop) {
+#pragma omp parallel
+    copy.for_each(n, [&](std::size_t i) {
+      ++visits[i];
+      sink[i] = work(units_of(i, n));
+    });
+  }
+  EXPECT_EQ(std::count(visits.begin(), visits.end(), 4 * sph::WorkPartition::window), static_cast<long>(n));
+  EXPECT_NEAR(copy.bounds()[1], 0.3125, 0.1);
+}
+
 TEST(WorkPartition, EqualSplitGivesEachThreadItsStaticRange) {
   const std::size_t n = 1001;
   sph::WorkPartition partition(false);
