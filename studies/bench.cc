@@ -122,9 +122,10 @@ class BenchStudy : public Study {
         throw InputError("parameter 'thread_splits' = '" + p.text("thread_splits") + "': unknown split '" + s +
                          "'; allowed: measured, equal");
     const std::vector<std::string> splits = p.text_list("thread_splits");
-    if (splits.size() == 2 && splits[0] == splits[1])
-      throw InputError("parameter 'thread_splits' = '" + p.text("thread_splits") + "': '" + splits[0] +
-                       "' twice; allowed: measured, equal, each at most once");
+    for (std::size_t k = 1; k < splits.size(); ++k)
+      if (std::find(splits.begin(), splits.begin() + k, splits[k]) != splits.begin() + k)
+        throw InputError("parameter 'thread_splits' = '" + p.text("thread_splits") + "': '" + splits[k] +
+                         "' twice; allowed: measured, equal, each at most once");
   }
 
   void run(const ParameterSet& p, const RunContext& context) const override {
@@ -163,10 +164,10 @@ class BenchStudy : public Study {
     // Each case's thread counts (and splits) step the very same stretch of its run, repeat by
     // repeat: from the state the repeat starts at, restored before each, the same number of steps
     // (as many as the first measurement takes in `min_time` in the first repeat). The equal split
-    // is a second simulation of the case (the split is chosen with its physics), restored alike. A run's cost per step
-    // changes as its flow develops, so a simulation per thread count, each stepping for a time,
-    // would compare different steps; alternating within the repeat puts the machine's drifting
-    // load on all thread counts alike.
+    // is a second simulation of the case (the split is chosen with its physics), restored alike.
+    // A run's cost per step changes as its flow develops, so a simulation per thread count, each
+    // stepping for a time, would compare different steps; alternating within the repeat puts the
+    // machine's drifting load on all thread counts alike.
     omp_set_max_active_levels(1);
     std::vector<Measurement> measurements;
     for (const BenchScene& c : cases) {

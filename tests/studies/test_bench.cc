@@ -103,7 +103,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"bench thread count zero", "bench --quick --set thread_counts=0,2", {"'thread_counts'"}},
         BadInput{"unknown bench thread split", "bench --quick --set thread_splits=measured,dynamic",
                  {"'thread_splits'", "'dynamic'", "measured, equal"}},
-        BadInput{"bench thread split twice", "bench --quick --set thread_splits=equal,equal",
+        BadInput{"bench thread split twice", "bench --quick --set thread_splits=equal,measured,equal",
                  {"'thread_splits'", "'equal' twice"}}),
     bad_input_name);
 
