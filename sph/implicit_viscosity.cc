@@ -202,15 +202,20 @@ ImplicitViscosity::Outcome ImplicitViscosity::conjugate_gradients(std::int32_t b
     for (std::int32_t k = 0; k < blocks; ++k)
       for (int j = 0; j < count; ++j) sums[j] += partial[most_sums * k + j];
   };
+  // Row v of A times the two components of y.
+  auto row_times = [&](std::int32_t v, double* const y[2], double& ay0, double& ay1) {
+    ay0 = 0.0, ay1 = 0.0;
+    for (std::int32_t e = row[v]; e < row[v + 1]; ++e) {
+      ay0 += a[e] * y[0][col[e]];
+      ay1 += a[e] * y[1][col[e]];
+    }
+  };
   // w = A u on the block's rows, and its sums (r, u), (w, u) per component.
   auto product = [&](std::size_t k) {
     double sums[4] = {0, 0, 0, 0};
     for (std::int32_t v = first_row(k); v < end_row(k, n); ++v) {
-      double au0 = 0.0, au1 = 0.0;
-      for (std::int32_t e = row[v]; e < row[v + 1]; ++e) {
-        au0 += a[e] * u[0][col[e]];
-        au1 += a[e] * u[1][col[e]];
-      }
+      double au0, au1;
+      row_times(v, u, au0, au1);
       w[0][v] = au0;
       w[1][v] = au1;
       sums[0] += r[0][v] * u[0][v];
@@ -227,11 +232,8 @@ ImplicitViscosity::Outcome ImplicitViscosity::conjugate_gradients(std::int32_t b
   splits_.residual.for_each(blocks, [&](std::size_t k) {
     double sums[4] = {0, 0, 0, 0};
     for (std::int32_t v = first_row(k); v < end_row(k, n); ++v) {
-      double ax0 = 0.0, ax1 = 0.0;
-      for (std::int32_t e = row[v]; e < row[v + 1]; ++e) {
-        ax0 += a[e] * x[0][col[e]];
-        ax1 += a[e] * x[1][col[e]];
-      }
+      double ax0, ax1;
+      row_times(v, x, ax0, ax1);
       r[0][v] = b[0][v] - ax0;
       r[1][v] = b[1][v] - ax1;
       u[0][v] = d[v] * r[0][v];
