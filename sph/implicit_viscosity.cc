@@ -264,52 +264,48 @@ ImplicitViscosity::Outcome ImplicitViscosity::conjugate_gradients(std::int32_t b
   }
   bool done[2] = {rr[0] <= tol2 * bb[0], rr[1] <= tol2 * bb[1]};
   int iterations = 0;
-  if (!(done[0] && done[1]) && iterations < max_iterations_) {
-    // w_0 = A u_0, gamma_0 and alpha_0.
+  while (!(done[0] && done[1])) {
+    // Every thread holds the same sums here and takes the same decisions.
+    // w = A u; gamma = (r, u), and alpha_0 = gamma_0 / (w_0, u_0) or the recurrence's beta, alpha.
     splits_.product.for_each(blocks, product);
 #pragma omp barrier
     double sums[4];
     add_blocks(product_sums, 4, sums);
     for (int c = 0; c < 2; ++c) {
-      gamma[c] = sums[c];
-      alpha[c] = done[c] ? 0.0 : gamma[c] / sums[2 + c];
-    }
-    for (;;) {
-      // Every thread holds the same sums here and takes the same decisions.
-      // p = u + beta p, s = w + beta s (p = u, s = w at first), x += alpha p, r -= alpha s,
-      // u = M^-1 r; (r, r).
-      const bool first = iterations == 0;
-      splits_.vectors.for_each(blocks, [&](std::size_t k) {
-        double sums[2] = {0, 0};
-        for (std::int32_t v = first_row(k); v < end_row(k, n); ++v)
-          for (int c = 0; c < 2; ++c) {
-            if (!done[c]) {
-              pd[c][v] = first ? u[c][v] : u[c][v] + beta[c] * pd[c][v];
-              s[c][v] = first ? w[c][v] : w[c][v] + beta[c] * s[c][v];
-              x[c][v] += alpha[c] * pd[c][v];
-              r[c][v] -= alpha[c] * s[c][v];
-              u[c][v] = d[v] * r[c][v];
-            }
-            sums[c] += r[c][v] * r[c][v];
-          }
-        vector_sums[most_sums * k] = sums[0];
-        vector_sums[most_sums * k + 1] = sums[1];
-      });
-#pragma omp barrier
-      add_blocks(vector_sums, 2, rr);
-      ++iterations;
-      for (int c = 0; c < 2; ++c) done[c] = done[c] || rr[c] <= tol2 * bb[c];
-      if ((done[0] && done[1]) || iterations >= max_iterations_) break;
-      splits_.product.for_each(blocks, product);
-#pragma omp barrier
-      add_blocks(product_sums, 4, sums);
-      for (int c = 0; c < 2; ++c) {
-        if (done[c]) continue;  // a finished component keeps its x: alpha 0 from now on
+      if (done[c]) continue;  // a finished component keeps its x: alpha 0 from now on
+      if (iterations == 0) {
+        gamma[c] = sums[c];
+        alpha[c] = gamma[c] / sums[2 + c];
+      } else {
         beta[c] = sums[c] / gamma[c];
         gamma[c] = sums[c];
         alpha[c] = gamma[c] / (sums[2 + c] - beta[c] * gamma[c] / alpha[c]);
       }
     }
+    // p = u + beta p, s = w + beta s (p = u, s = w at first), x += alpha p, r -= alpha s,
+    // u = M^-1 r; (r, r).
+    const bool first = iterations == 0;
+    splits_.vectors.for_each(blocks, [&](std::size_t k) {
+      double sums[2] = {0, 0};
+      for (std::int32_t v = first_row(k); v < end_row(k, n); ++v)
+        for (int c = 0; c < 2; ++c) {
+          if (!done[c]) {
+            pd[c][v] = first ? u[c][v] : u[c][v] + beta[c] * pd[c][v];
+            s[c][v] = first ? w[c][v] : w[c][v] + beta[c] * s[c][v];
+            x[c][v] += alpha[c] * pd[c][v];
+            r[c][v] -= alpha[c] * s[c][v];
+            u[c][v] = d[v] * r[c][v];
+          }
+          sums[c] += r[c][v] * r[c][v];
+        }
+      vector_sums[most_sums * k] = sums[0];
+      vector_sums[most_sums * k + 1] = sums[1];
+    });
+#pragma omp barrier
+    add_blocks(vector_sums, 2, rr);
+    ++iterations;
+    for (int c = 0; c < 2; ++c) done[c] = done[c] || rr[c] <= tol2 * bb[c];
+    if (iterations >= max_iterations_) break;
   }
   Outcome outcome;
   outcome.converged = rr[0] <= tol2 * bb[0] && rr[1] <= tol2 * bb[1];

@@ -83,14 +83,14 @@ void WorkPartition::for_each(std::size_t n, Body&& body) {
   const int t = omp_get_thread_num();
   // A split made for another team size is not used: the range is equal, and the last thread to
   // finish starts equal bounds for this one.
-  const bool measured = measured_ && static_cast<int>(bounds_.size()) == threads + 1;
-  const double lo = measured ? bounds_[t] : double(t) / threads;
-  const double hi = measured ? bounds_[t + 1] : double(t + 1) / threads;
+  const bool timed = measured_ && static_cast<int>(bounds_.size()) == threads + 1;
+  const double lo = timed ? bounds_[t] : double(t) / threads;
+  const double hi = timed ? bounds_[t + 1] : double(t + 1) / threads;
   const std::size_t begin = static_cast<std::size_t>(lo * double(n));
   const std::size_t end = t + 1 == threads ? n : static_cast<std::size_t>(hi * double(n));
-  const auto start = measured ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   for (std::size_t i = begin; i < end; ++i) body(i);
-  if (measured) {
+  if (timed) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     loop_rates_[t] = seconds > 0.0 && end > begin ? double(end - begin) / seconds : 0.0;
   }

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cell_scene.h"
@@ -117,15 +118,15 @@ class BenchStudy : public Study {
       if (s != "channel" && s != "parachute" && s != "parachute_implicit")
         throw InputError("parameter 'scenes' = '" + p.text("scenes") + "': unknown scene '" + s +
                          "'; allowed: channel, parachute, parachute_implicit");
-    for (const std::string& s : p.text_list("thread_splits"))
-      if (s != "measured" && s != "equal")
-        throw InputError("parameter 'thread_splits' = '" + p.text("thread_splits") + "': unknown split '" + s +
-                         "'; allowed: measured, equal");
     const std::vector<std::string> splits = p.text_list("thread_splits");
-    for (std::size_t k = 1; k < splits.size(); ++k)
+    for (std::size_t k = 0; k < splits.size(); ++k) {
+      if (splits[k] != "measured" && splits[k] != "equal")
+        throw InputError("parameter 'thread_splits' = '" + p.text("thread_splits") + "': unknown split '" +
+                         splits[k] + "'; allowed: measured, equal");
       if (std::find(splits.begin(), splits.begin() + k, splits[k]) != splits.begin() + k)
         throw InputError("parameter 'thread_splits' = '" + p.text("thread_splits") + "': '" + splits[k] +
                          "' twice; allowed: measured, equal, each at most once");
+    }
   }
 
   void run(const ParameterSet& p, const RunContext& context) const override {
@@ -178,8 +179,9 @@ class BenchStudy : public Study {
       omp_set_num_threads(runs.front().threads);
       sph::Simulation simulation = make_simulation(true);
       for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulation);
-      std::vector<sph::Simulation> equal_split;  // the case with equal ranges, if asked for
-      if (any_equal) equal_split.push_back(make_simulation(false));
+      std::optional<sph::Simulation> equal_split;  // the case with equal ranges, if asked for
+      if (any_equal) equal_split.emplace(make_simulation(false));
+      auto simulation_of = [&](bool equal) -> sph::Simulation& { return equal ? *equal_split : simulation; };
       std::vector<sph::Simulation> copy_simulations;
       for (int k = 0; k < copies; ++k) copy_simulations.push_back(make_simulation(true));
       const std::size_t first = measurements.size();
@@ -194,7 +196,7 @@ class BenchStudy : public Study {
         for (std::size_t k = 0; k < runs.size(); ++k) {
           Measurement& m = measurements[first + k];
           omp_set_num_threads(m.threads);
-          sph::Simulation& stepped = m.equal_split ? equal_split.front() : simulation;
+          sph::Simulation& stepped = simulation_of(m.equal_split);
           stepped.restore(start);
           const std::uint64_t steps0 = stepped.steps(), pairs0 = stepped.pair_interactions();
           const auto clock_start = std::chrono::steady_clock::now();
@@ -217,7 +219,7 @@ class BenchStudy : public Study {
                                          std::to_string(copies) + " copies");
         }
         // The next repeat goes on from where this one's measurements all ended.
-        start = (runs.back().equal_split ? equal_split.front() : simulation).state();
+        start = simulation_of(runs.back().equal_split).state();
       }
     }
     progress.finish();
@@ -297,7 +299,9 @@ class BenchStudy : public Study {
                                    {"particles", m.particles},
                                    {"threads", m.threads},
                                    {"independent_copies", m.copies},
-                                   {"thread_split", m.threads == 1 ? "none" : m.equal_split ? "equal" : "measured"},
+                                   {"thread_split", m.threads == 1 || m.copies > 0 ? "none"
+                                                    : m.equal_split                 ? "equal"
+                                                                                    : "measured"},
                                    {"steps", m.steps},
                                    {"pair_interactions", m.pair_interactions},
                                    {"seconds", m.seconds},

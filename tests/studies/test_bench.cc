@@ -49,6 +49,7 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
     EXPECT_EQ(one["thread_split"], "none");
     EXPECT_EQ(two["thread_split"], "measured");
     EXPECT_EQ(two_equal["thread_split"], "equal");
+    EXPECT_EQ(copies["thread_split"], "none");  // each copy runs on one thread
     ASSERT_EQ(one["independent_copies"].get<int>(), 0);
     ASSERT_EQ(two["independent_copies"].get<int>(), 0);
     ASSERT_EQ(two_equal["independent_copies"].get<int>(), 0);
