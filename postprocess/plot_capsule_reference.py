@@ -14,12 +14,12 @@ import sys
 import h5py
 import numpy as np
 
-from plotting import centroid, last_snapshot, plt, save
+from plotting import centroid, last_snapshot, plt, result_groups, save
 
 
 def main(results):
     with h5py.File(os.path.join(results, "results.h5"), "r") as f:
-        sets = list(f.keys())
+        sets = result_groups(f)
         figure, axes = plt.subplots(len(sets), 2, figsize=(12, 4 * len(sets)), squeeze=False)
         for row, name in enumerate(sets):
             meshes = sorted(f[name].keys(), key=lambda k: int(k[1:]))

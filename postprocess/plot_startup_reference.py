@@ -13,13 +13,13 @@ import sys
 
 import h5py
 
-from plotting import plt, save
+from plotting import plt, result_groups, save
 
 
 def main(results):
     with h5py.File(os.path.join(results, "results.h5"), "r") as h5:
         y = h5["y"][:] * 1e3
-        cases = [name for name in h5.keys() if name != "y"]
+        cases = [name for name in result_groups(h5) if name != "y"]
         columns = 4
         rows = (len(cases) + columns - 1) // columns
         figure, axes = plt.subplots(rows, columns, figsize=(4 * columns, 3.4 * rows), squeeze=False)

@@ -17,6 +17,12 @@ def centroid(x, y):
     return ((x + np.roll(x, -1)) * cross).sum() / (6 * area), ((y + np.roll(y, -1)) * cross).sum() / (6 * area)
 
 
+def result_groups(h5):
+    """The names of a results.h5's top-level entries that hold results: all but /checks, the
+    study's verdict (each check a group of attributes)."""
+    return [name for name in h5.keys() if name != "checks"]
+
+
 def last_snapshot(group):
     """The contour group tK of the largest K under an HDF5 group."""
     return group[max((k for k in group.keys() if k[0] == "t" and k[1:].isdigit()), key=lambda k: int(k[1:]))]

@@ -2,6 +2,7 @@
 # rbc-study command. The library is what the tests link.
 add_library(rbc_studies
   parameters.cc
+  check.cc
   output_directory.cc
   hdf5_file.cc
   checkpoint.cc

@@ -129,7 +129,8 @@ class BenchStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  // Throughput, not physics: the bench reports and checks nothing.
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     std::vector<BenchScene> cases;
     for (const std::string& s : p.text_list("scenes")) {
@@ -235,6 +236,7 @@ class BenchStudy : public Study {
                 << f["smallest_particles"] << " to " << f["largest_particles"] << " particles varies by a factor "
                 << Table::fixed(f["max_over_min"].get<double>(), 2) << "\n";
     std::cout << "results in " << out.root() << ": summary.json, tables/\n";
+    return {};
   }
 
  private:

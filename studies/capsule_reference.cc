@@ -37,6 +37,11 @@ struct LadderRun {
   coupling::ShapeDistance to_finest;  // of the last contour, both centred
 };
 
+const CheckDefinition mesh_convergence_check{
+    "shape_to_finest", "Hausdorff distance of the steady contour to the finest mesh's, in that mesh's spacings", "",
+    BoundKind::at_most, "0.1", "0.1", "the capsule on the finest mesh of the ladder",
+    "a reference for SPH shapes held to one particle spacing must itself be known to a tenth of its mesh spacing"};
+
 class CapsuleReferenceStudy : public Study {
  public:
   std::string name() const override { return "capsule-reference"; }
@@ -62,6 +67,11 @@ class CapsuleReferenceStudy : public Study {
     p.declare_real_list("snapshot_times", quick ? "0.005,0.01" : "0.01,0.02,0.03,0.04,0.05", "s",
                         "times of the contours kept (results.h5, vtk/), the last at the end time", 0.0, false);
     p.declare_real("diagnostics_interval", quick ? "5e-4" : "1e-3", "s", "time between diagnostics", 0.0, false);
+    declare_check(p, mesh_convergence_check, quick);
+    declare_check(p, velocity_ratio_check, quick);
+    // The steady parachute on the finest mesh, in the full run (the quick one ends before it forms).
+    if (!quick)
+      for (const CheckDefinition* d : {&rear_dimple_check, &front_dimple_check, &steady_check}) declare_check(p, *d, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -93,7 +103,7 @@ class CapsuleReferenceStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     const std::vector<long> meshes = p.integer_list("mesh_cells_across");
     const std::vector<std::string> sets = chosen_parameter_sets(p);
@@ -103,9 +113,11 @@ class CapsuleReferenceStudy : public Study {
       for (long n : meshes) work += double(n) * double(n) * double(n);
     Progress progress(work, name());
     std::vector<LadderRun> runs;
+    Verdict verdict(p, name());
     Hdf5File h5(out.file("results.h5"));
     for (const std::string& set : sets) {
       const CellScene scene = make_cell_scene(CellSceneKind::parachute, set, p);
+      const double width = scene.channel.width(0.0);
       const std::size_t first = runs.size();
       for (long n : meshes) {
         const reference_fem::CapsuleParameters parameters =
@@ -119,17 +131,34 @@ class CapsuleReferenceStudy : public Study {
       const sph::Contour& finest = runs.back().run.contours.back();
       double cx = 0.0, cy = 0.0;
       finest.centroid(cx, cy);
-      for (std::size_t k = first; k < runs.size(); ++k)
-        runs[k].to_finest = coupling::compare_shapes(coupling::centred(runs[k].run.contours.back(), cx, cy), finest);
+      for (std::size_t k = first; k < runs.size(); ++k) {
+        const CapsuleRun& r = runs[k].run;
+        const std::string where = set + ", " + std::to_string(r.cells_across) + " cells across";
+        runs[k].to_finest = coupling::compare_shapes(coupling::centred(r.contours.back(), cx, cy), finest);
+        if (k + 1 < runs.size())
+          verdict.add(mesh_convergence_check, where, runs[k].to_finest.hausdorff / (width / r.cells_across));
+        verdict.add(velocity_ratio_check, where, r.history.back().velocity_ratio());
+      }
+      const CapsuleRun& finest_run = runs.back().run;
+      const CellDiagnostics& end = finest_run.history.back();
+      if (!context.quick) {
+        const std::string where = set + ", " + std::to_string(finest_run.cells_across) + " cells across";
+        verdict.add(rear_dimple_check, where, end.rear_dimple / end.length_x);
+        verdict.add(front_dimple_check, where, end.front_dimple / end.length_x);
+        verdict.add(steady_check, where, finest_run.steady_change);
+      }
     }
     progress.finish();
+    const std::vector<Check> checks = verdict.checks();
+    write_checks(h5, checks);
     h5.close();
-    write_summary(out, p, context, runs);
+    write_summary(out, p, context, runs, checks);
+    return checks;
   }
 
  private:
   void write_summary(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
-                     const std::vector<LadderRun>& runs) const {
+                     const std::vector<LadderRun>& runs, const std::vector<Check>& checks) const {
     nlohmann::json summary;
     summary["study"] = name();
     summary["quick"] = context.quick;
@@ -180,7 +209,9 @@ class CapsuleReferenceStudy : public Study {
                         {"di_extents_difference", ladder.to_finest.di_extents_difference}};
       summary["runs"].push_back(j);
     }
+    summary["checks"] = checks_json(checks);
     out.write_text("summary.json", summary.dump(2) + "\n");
+    write_checks(out, checks);
     out.write_table("capsule", table, name() + ": the immersed-boundary capsule at its end time on each mesh");
     std::cout << table.text() << "\nresults in " << out.root() << ": summary.json, results.h5, tables/, vtk/\n";
   }

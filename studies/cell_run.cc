@@ -52,6 +52,7 @@ const std::vector<std::pair<const char*, double CellDiagnostics::*>>& diagnostic
       {"length_y", &CellDiagnostics::length_y},
       {"rear_dimple", &CellDiagnostics::rear_dimple},
       {"front_dimple", &CellDiagnostics::front_dimple},
+      {"self_crossing", &CellDiagnostics::self_crossing},
       {"u_mean", &CellDiagnostics::u_mean}};
   return fields;
 }
@@ -90,6 +91,7 @@ RunRecord cell_run_record(const CellRunResult& run, const CellDiagnostics& last,
   r.numbers["max_area_drift"] = run.max_area_drift;
   r.numbers["max_perimeter_drift"] = run.max_perimeter_drift;
   r.numbers["max_leaked"] = double(run.max_leaked);
+  r.numbers["self_crossings"] = double(run.self_crossings);
   r.numbers["stopped_early"] = run.stopped_early ? 1.0 : 0.0;
   r.numbers["wall_time"] = wall_time;
   return r;
@@ -107,6 +109,7 @@ void restore_cell_run(const RunRecord& r, CellRunResult& run, CellDiagnostics& l
   run.max_area_drift = r.number("max_area_drift");
   run.max_perimeter_drift = r.number("max_perimeter_drift");
   run.max_leaked = static_cast<std::size_t>(r.number("max_leaked"));
+  run.self_crossings = static_cast<std::size_t>(r.number("self_crossings"));
   run.stopped_early = r.number("stopped_early") != 0.0;
   run.wall_time = r.number("wall_time");
 }
@@ -200,6 +203,7 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
     run.max_area_drift = std::max(run.max_area_drift, std::abs(d.area_drift));
     run.max_perimeter_drift = std::max(run.max_perimeter_drift, std::abs(d.perimeter_drift));
     run.max_leaked = std::max(run.max_leaked, d.leaked);
+    run.self_crossings += d.self_crossing != 0.0;
   };
 
   CellDiagnostics last;
@@ -332,6 +336,7 @@ void write_cell_diagnostics(Hdf5File& h5, const std::string& group, const std::v
   column("rear_dimple", [](const CellDiagnostics& d) { return d.rear_dimple; });
   column("front_dimple", [](const CellDiagnostics& d) { return d.front_dimple; });
   column("leaked", [](const CellDiagnostics& d) { return double(d.leaked); });
+  column("self_crossing", [](const CellDiagnostics& d) { return d.self_crossing; });
 }
 
 namespace {
@@ -392,6 +397,7 @@ nlohmann::json cell_run_json(const CellRunResult& run) {
   j["max_abs_area_drift"] = run.max_area_drift;
   j["max_abs_perimeter_drift"] = run.max_perimeter_drift;
   j["max_leaked_particles"] = run.max_leaked;
+  j["membrane_self_crossings"] = run.self_crossings;
   j["steady_change"] = run.steady_change;
   j["steady"] = run.steady_change < 0.01;
   j["parachute"] = run.parachute;
@@ -407,6 +413,63 @@ nlohmann::json cell_run_json(const CellRunResult& run) {
   j["pair_interactions_per_s"] = double(run.pair_interactions) / run.wall_time;
   j["particle_steps_per_s"] = run.particle_steps_per_second();
   return j;
+}
+
+namespace {
+const std::string cell_model = "the cell at rest (its rest area A0 and perimeter L0, the membrane a simple ring)";
+const CheckDefinition area_drift_check{
+    "area_drift", "max |A/A0 - 1| of the cell over the run", "", BoundKind::at_most, "5e-3", "5e-3", cell_model,
+    "the cytoplasm is incompressible and the area penalty holds A0; five times the weakly compressible density "
+    "variation (Mach^2 ~ 1e-3) the SPH cytoplasm may show"};
+const CheckDefinition perimeter_drift_check{
+    "perimeter_drift", "max |L/L0 - 1| of the membrane over the run", "", BoundKind::at_most, "1e-2", "1e-2",
+    cell_model,
+    "the red cell's membrane is all but inextensible (the bilayer ruptures at 3-4% areal strain); 1% is what the "
+    "springs and the perimeter penalty must hold"};
+const CheckDefinition leak_check{
+    "leaks", "largest number of particles on the wrong side of the membrane at a diagnostics time", "",
+    BoundKind::at_most, "0", "0", cell_model,
+    "no plasma crosses a membrane, nor cytoplasm (a winding-number test of every particle; with "
+    "membrane_check_interval = 0 the run is not stopped at the first)"};
+const CheckDefinition self_crossing_check{
+    "self_crossing", "diagnostics times at which the membrane crossed itself", "", BoundKind::at_most, "0", "0",
+    cell_model, "a membrane is a simple closed curve; a crossing ring is a broken model"};
+}  // namespace
+
+const CheckDefinition velocity_ratio_check{
+    "velocity_ratio", "U_cell / U_mean at the end of the run (U_mean of the same run)", "", BoundKind::within,
+    "1,1.5", "1,1.5", "the Poiseuille flow of the same channel: its mean and its centreline velocity, 1.5 U_mean",
+    "a cell centred in Poiseuille flow moves faster than the mean (it sits where the fluid is fastest: the Fahraeus "
+    "effect) and slower than the centreline, 1.5 U_mean in 2D"};
+
+namespace {
+const std::string parachute_reference = "the parachute of the thesis (fig. 4-8) and of Secomb et al. 1986";
+}  // namespace
+
+const CheckDefinition rear_dimple_check{
+    "parachute_rear_dimple", "rear dimple / the cell's length along the flow, at the end", "", BoundKind::at_least,
+    number(parachute_rear_dimple), number(parachute_rear_dimple), parachute_reference,
+    "a parachute's rear face is concave, its dimple deeper than a tenth of the cell's length (the biconcave rest "
+    "shape across the flow has no dimple on the flow's axis at the rear deeper than that once it has turned)"};
+const CheckDefinition front_dimple_check{
+    "parachute_front_dimple", "front dimple / the cell's length along the flow, at the end", "", BoundKind::at_most,
+    number(parachute_front_dimple), number(parachute_front_dimple), parachute_reference,
+    "a parachute's front face is convex: a dimple under 2% of the length is the membrane particles' spacing"};
+const CheckDefinition steady_check{
+    "steady", "|U_cell(end) - U_cell(0.8 end)| / U_cell(end)", "", BoundKind::at_most, "1e-2", "1e-2",
+    "the cell's own velocity a fifth of the run earlier",
+    "a steady shape moves at a steady speed; 1% is the scatter of the particles' instantaneous velocities"};
+
+void declare_cell_checks(ParameterSet& p, bool quick) {
+  for (const CheckDefinition* d : {&area_drift_check, &perimeter_drift_check, &leak_check, &self_crossing_check})
+    declare_check(p, *d, quick);
+}
+
+void check_cell_run(Verdict& verdict, const CellRunResult& run) {
+  verdict.add(area_drift_check, run.tag, run.max_area_drift);
+  verdict.add(perimeter_drift_check, run.tag, run.max_perimeter_drift);
+  verdict.add(leak_check, run.tag, double(run.max_leaked));
+  verdict.add(self_crossing_check, run.tag, double(run.self_crossings));
 }
 
 void declare_cell_run_parameters(ParameterSet& p, const std::string& end_time, const std::string& snapshot_times,
@@ -469,11 +532,12 @@ Table cell_groups_table(const std::vector<CellRunResult>& runs) {
 }
 
 Table cell_outcome_table(const std::vector<CellRunResult>& runs) {
-  Table t({"run", "max |area drift|", "max |perimeter drift|", "leaked", "steady change", "parachute",
+  Table t({"run", "max |area drift|", "max |perimeter drift|", "leaked", "self-crossings", "steady change", "parachute",
            "particles", "steps", "wall time [s]", "particle-steps/s"});
   for (const CellRunResult& r : runs)
     t.add_row({r.tag, Table::scientific(r.max_area_drift, 2), Table::scientific(r.max_perimeter_drift, 2),
-               std::to_string(r.max_leaked), Table::scientific(r.steady_change, 2), r.parachute ? "yes" : "no",
+               std::to_string(r.max_leaked), std::to_string(r.self_crossings), Table::scientific(r.steady_change, 2),
+               r.parachute ? "yes" : "no",
                std::to_string(r.particles), std::to_string(r.steps), Table::fixed(r.wall_time, 1),
                Table::scientific(r.particle_steps_per_second(), 2)});
   return t;

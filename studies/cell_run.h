@@ -49,6 +49,7 @@ struct CellRunResult {
   // Over the whole run.
   double max_area_drift = 0.0, max_perimeter_drift = 0.0;  // largest |drift|
   std::size_t max_leaked = 0;
+  std::size_t self_crossings = 0;  // diagnostics at which the membrane crossed itself
   // |U_cell(end) - U_cell(0.8 end)| / |U_cell(end)|: the steady-state criterion of issue 4.
   double steady_change = 0.0;
   bool parachute = false;  // of the final shape (is_parachute)
@@ -99,6 +100,18 @@ class Table;
 Table cell_groups_table(const std::vector<CellRunResult>& runs);
 Table cell_outcome_table(const std::vector<CellRunResult>& runs);
 nlohmann::json cell_run_json(const CellRunResult& run);
+
+// The checks every cell run makes (the cell model's own: area and perimeter held, no particle on
+// the wrong side of the membrane, a membrane that never crosses itself), and the velocity ratio of
+// a cell in a straight channel, U_cell / U_mean at the end, between the mean flow and the
+// centreline's.
+void declare_cell_checks(ParameterSet& parameters, bool quick);
+void check_cell_run(Verdict& verdict, const CellRunResult& run);
+extern const CheckDefinition velocity_ratio_check;
+// The steady parachute at the end of a run long enough to form it: the rear dimple deeper than
+// parachute_rear_dimple of the length along the flow, the front one shallower than
+// parachute_front_dimple, U_cell steady over the last fifth.
+extern const CheckDefinition rear_dimple_check, front_dimple_check, steady_check;
 
 // Declares end_time, snapshot_times, diagnostics_interval and snapshots with these defaults.
 void declare_cell_run_parameters(ParameterSet& p, const std::string& end_time, const std::string& snapshot_times,

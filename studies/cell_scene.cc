@@ -320,11 +320,12 @@ CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene
   d.v_cell = cell_my / cell_mass;
   d.u_mean = flux / volume;
   d.leaked = sph::leaked_particles(p, c, domain).count;
+  d.self_crossing = c.self_intersects() ? 1.0 : 0.0;
   return d;
 }
 
 bool is_parachute(const CellDiagnostics& d) {
-  return d.rear_dimple > 0.1 * d.length_x && d.front_dimple < 0.02 * d.length_x;
+  return d.rear_dimple > parachute_rear_dimple * d.length_x && d.front_dimple < parachute_front_dimple * d.length_x;
 }
 
 }  // namespace studies

@@ -78,6 +78,7 @@ struct CellDiagnostics {
   // rest shape across the flow has both about 0.88 um; a parachute, a deep rear one only.
   double rear_dimple = 0.0, front_dimple = 0.0;
   std::size_t leaked = 0;
+  double self_crossing = 0.0;  // 1 where the membrane contour crosses itself, else 0
   double u_mean = 0.0;  // volume-weighted mean velocity of all the fluid (plasma, cell)
   double velocity_ratio() const { return u_mean != 0.0 ? u_cell / u_mean : 0.0; }
 };
@@ -92,6 +93,7 @@ CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene
 
 // "Parachute": the rear face concave (its dimple deeper than a tenth of the cell's length along
 // the flow) and the front face convex (its dimple shallower than 2% of that length).
+constexpr double parachute_rear_dimple = 0.1, parachute_front_dimple = 0.02;  // of the length along the flow
 bool is_parachute(const CellDiagnostics& d);
 
 }  // namespace studies

@@ -36,6 +36,21 @@ struct ShapeComparison {
   double u_cell = 0.0, u_cell_capsule = 0.0, u_mean = 0.0, u_mean_capsule = 0.0, di = 0.0, di_capsule = 0.0;
 };
 
+const std::string capsule_reference = "the finite-element immersed-boundary capsule of the same cell (deal.II)";
+const CheckDefinition distance_check{
+    "distance_to_capsule", "Hausdorff distance of the finest SPH contour to the capsule's at the end, in spacings", "",
+    BoundKind::at_most, "1", "1", capsule_reference,
+    "a contour of particles one spacing apart is known to a spacing: within one, the SPH shape is the capsule's"};
+const CheckDefinition closer_check{
+    "closer_at_finer", "Hausdorff distance to the capsule at the end, at a spacing over at the next coarser one", "",
+    BoundKind::at_most, "1", "1", capsule_reference,
+    "the SPH shape converges towards the capsule's: a finer spacing is closer"};
+const CheckDefinition speed_check{
+    "velocity_ratio_to_capsule", "|(U_cell / U_mean) / the capsule's - 1| at the end, at every spacing", "",
+    BoundKind::at_most, "0.05", "0.05", capsule_reference,
+    "twice the capsule's own mesh error in U_cell (2.5% between 10 and 20 cells across); U_cell / U_mean compares "
+    "the cells in their own channels' flow"};
+
 class CellShapeStudy : public Study {
  public:
   std::string name() const override { return "cell-shape"; }
@@ -67,6 +82,8 @@ class CellShapeStudy : public Study {
     declare_cell_run_parameters(p, quick ? "0.005" : "0.05", quick ? "0.0025,0.005" : "0.01,0.02,0.03,0.04,0.05",
                                 quick ? "5e-4" : "1e-3");
     p.set_default("snapshots", "false");  // the contours are kept (vtk/*_membrane.pvd, results.h5)
+    declare_cell_checks(p, quick);
+    for (const CheckDefinition* d : {&distance_check, &closer_check, &speed_check}) declare_check(p, *d, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -91,7 +108,7 @@ class CellShapeStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     const std::vector<std::string> sets = chosen_parameter_sets(p);
     const std::vector<double> spacings = p.real_list("spacings");
@@ -131,14 +148,31 @@ class CellShapeStudy : public Study {
       }
     }
 
+    Verdict verdict(p, name());
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+      const double capsule_ratio = capsules[s].history.back().velocity_ratio();
+      for (std::size_t k = 0; k < spacings.size(); ++k) {
+        const std::size_t r = s * spacings.size() + k;
+        check_cell_run(verdict, runs[r]);
+        const double hausdorff = comparisons[r].back().to_capsule.hausdorff;
+        if (k == 0) verdict.add(distance_check, runs[r].tag, hausdorff / spacings[k]);
+        if (k + 1 < spacings.size())
+          verdict.add(closer_check, runs[r].tag + " / " + runs[r + 1].tag,
+                      hausdorff / comparisons[r + 1].back().to_capsule.hausdorff);
+        verdict.add(speed_check, runs[r].tag, std::abs(runs[r].history.back().velocity_ratio() / capsule_ratio - 1.0));
+      }
+    }
+    const std::vector<Check> checks = verdict.checks();
     Hdf5File h5(out.file("results.h5"));
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
     for (const CapsuleRun& c : capsules) write_capsule_run(h5, "capsule/" + c.set + "_c" + std::to_string(n), c);
     for (std::size_t r = 0; r < runs.size(); ++r)
       write_comparison(h5, runs[r], spacings[r % spacings.size()], comparisons[r]);
+    write_checks(h5, checks);
     h5.close();
-    write_summary(out, p, context, spacings, runs, capsules, comparisons);
+    write_summary(out, p, context, spacings, runs, capsules, comparisons, checks);
     checkpoints.remove_all();
+    return checks;
   }
 
   bool restartable() const override { return true; }  // the SPH runs; the capsule runs again
@@ -208,7 +242,8 @@ class CellShapeStudy : public Study {
   void write_summary(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
                      const std::vector<double>& spacings, const std::vector<CellRunResult>& runs,
                      const std::vector<CapsuleRun>& capsules,
-                     const std::vector<std::vector<ShapeComparison>>& comparisons) const {
+                     const std::vector<std::vector<ShapeComparison>>& comparisons,
+                     const std::vector<Check>& checks) const {
     nlohmann::json summary;
     summary["study"] = name();
     summary["quick"] = context.quick;
@@ -219,8 +254,7 @@ class CellShapeStudy : public Study {
         "the same times from the same start, and the finest SPH run; contours compared centred on the reference's "
         "centroid";
     summary["capsule_differs_from_the_sph_scene"] = capsule_differences;
-    summary["criteria"] = {{"within_one_spacing", "Hausdorff distance to the capsule at the end time <= the spacing"},
-                           {"closer_at_finer", "that distance falls from each spacing to the next finer one"}};
+    summary["checks"] = checks_json(checks);
     Table table({"set", "spacing [um]", "t [s]", "Hausdorff to capsule [um]", "mean distance [um]",
                  "x_c - x_c(capsule) [um]", "U_cell [mm/s]", "U_cell capsule [mm/s]", "U_mean [mm/s]",
                  "U_mean capsule [mm/s]", "DI", "DI capsule",
@@ -258,14 +292,9 @@ class CellShapeStudy : public Study {
                            {"u_cell_relative_difference", end.u_cell / end.u_cell_capsule - 1.0},
                            {"u_mean_relative_difference", end.u_mean / end.u_mean_capsule - 1.0}};
         j["to_finest"] = {{"hausdorff_m", end.to_finest.hausdorff}, {"mean_m", end.to_finest.mean}};
-        j["within_one_spacing"] = end.to_capsule.hausdorff <= spacings[k];
+        j["hausdorff_to_capsule_in_spacings"] = end.to_capsule.hausdorff / spacings[k];
         set["runs"].push_back(j);
       }
-      bool closer = true;  // the spacings increase
-      for (std::size_t k = 1; k < spacings.size(); ++k)
-        closer = closer && comparisons[s * spacings.size() + k - 1].back().to_capsule.hausdorff <
-                               comparisons[s * spacings.size() + k].back().to_capsule.hausdorff;
-      set["closer_at_finer"] = closer;
       summary["sets"].push_back(set);
     }
     summary["units"] = {{"hausdorff_m", "m"}, {"u_cell_m_per_s", "m/s"}, {"time_s", "s"}};
@@ -274,6 +303,7 @@ class CellShapeStudy : public Study {
                     name() + ": SPH contours against the immersed-boundary capsule's (centred) and the finest run's");
     const Table outcome = cell_outcome_table(runs);
     out.write_table("outcome", outcome, name() + ": drifts, leaks, steady state, shape and cost of each SPH run");
+    write_checks(out, checks);
     std::cout << table.text() << "\n" << outcome.text() << "\nresults in " << out.root()
               << ": summary.json, results.h5, tables/, vtk/\n";
   }

@@ -26,6 +26,39 @@ namespace {
 
 enum class ChannelKind { straight, contraction };
 
+// The checks of the finite-element references: exact where the solution lies in the element
+// space, conservative where the element conserves exactly, convergent where there is neither.
+const CheckDefinition exact_error_check{
+    "exact_error", "max |u_h - u_exact| / U_max over each cell's Gauss-Lobatto points", "", BoundKind::at_most,
+    "1e-10", "1e-10", "the exact parabola (plane Poiseuille-Couette flow)",
+    "the exact flow lies in the Q2 velocity space, so the error is the solve's round-off (about 1e-13 here); 1e-10 "
+    "leaves three orders for larger meshes"};
+const CheckDefinition exact_flow_rate_check{
+    "exact_flow_rate", "|Q_h - Q_exact| / Q_exact", "", BoundKind::at_most, "1e-10", "1e-10",
+    "the exact flow rate F W^3 / (12 nu) + v_u W / 2", "the same round-off as the velocity's"};
+const CheckDefinition stretch_flux_check{
+    "stretch_flux", "max over the stretches between knots of |Q_stretch - Q_mean| / Q_mean", "", BoundKind::at_most,
+    "1e-10", "1e-10", "the flux averaged over the whole period",
+    "Taylor-Hood conserves the flux averaged over a stretch between mesh lines exactly ((psi, div u_h) = 0 for the "
+    "pressure function ramping across it): what is left is the linear solve's tolerance (1e-12)"};
+const CheckDefinition flow_rate_order_check{
+    "flow_rate_order", "observed order of the flow rate from the three finest levels", "", BoundKind::at_least, "3",
+    "3", "the finest mesh of the ladder",
+    "the flow rate is a linear functional, of order 2k = 4 for Q2 once the re-entrant corners are graded; on "
+    "uniform meshes the corner singularity holds it to 1.5"};
+const CheckDefinition flow_rate_richardson_check{
+    "flow_rate_richardson", "Richardson estimate of the finest level's flow-rate error, relative", "",
+    BoundKind::at_most, "1e-6", "1e-6", "the finest mesh of the ladder",
+    "a reference three orders more accurate than the SPH flow rates it judges (they differ from it by 1e-3 and "
+    "more), stated at 4 refinements and scaled by the order 4, 16 per refinement fewer"};
+const CheckDefinition probe_richardson_check{
+    "probe_richardson", "Richardson estimate of the finest level's largest probe velocity error / U_throat", "",
+    BoundKind::at_most, "1e-5", "1e-3", "the finest mesh of the ladder",
+    "a reference more accurate than the SPH profiles it judges (their errors are 1e-2 U_throat at 10 across the "
+    "throat and more): three orders at 4 refinements; the quick ladder's finest (2 refinements, its probes not yet "
+    "in the asymptotic range next to the corners) one order"};
+constexpr int richardson_bound_refinements = 4;  // the refinements the Richardson bounds are stated at
+
 void declare_channel_parameters(ParameterSet& p, ChannelKind kind) {
   if (kind == ChannelKind::straight) {  // the parachute channel of physics.md section 3
     p.declare_real("channel_width", "10e-6", "m", "distance between the walls", 0.0, false);
@@ -103,6 +136,23 @@ std::array<double, 2> straight_exact(const reference_fem::ChannelFlowParameters&
            0.0}};
 }
 
+// Q = int u dy of that exact flow.
+double straight_flow_rate(const reference_fem::ChannelFlowParameters& f) {
+  const double W = f.channel.width(0.0);
+  return f.body_force * W * W * W / (12.0 * f.kinematic_viscosity) + 0.5 * f.upper_wall_velocity * W;
+}
+
+// The largest relative difference of the flux averaged over a stretch between successive knots from
+// the mean over the period (collective: every rank calls it).
+double stretch_flux_difference(const reference_fem::ChannelFlow& flow, const reference_fem::ChannelShape& channel) {
+  const double Q = flow.mean_flow_rate();
+  double difference = 0.0;
+  for (std::size_t k = 0; k + 1 < channel.knot_x.size(); ++k)
+    difference = std::max(difference,
+                          std::abs(flow.averaged_flow_rate(channel.knot_x[k], channel.knot_x[k + 1]) - Q) / std::abs(Q));
+  return difference;
+}
+
 // The velocity scale errors are normalised by: U_max of the straight channel's exact flow, the
 // centreline velocity in the middle of the throat of the contraction.
 double reference_velocity(const reference_fem::ChannelFlow& flow, const reference_fem::ChannelFlowParameters& f,
@@ -173,6 +223,12 @@ class ChannelReferenceStudy : public Study {
                       "global refinements of the coarse mesh", 0, 10);
     p.declare_text("probe_points", "none",
                    "CSV file of points 'x,y' (m) where (u, v, p) is written to probes.csv; none: no probes");
+    if (kind_ == ChannelKind::straight) {
+      declare_check(p, exact_error_check, quick);
+      declare_check(p, exact_flow_rate_check, quick);
+    } else {
+      declare_check(p, stretch_flux_check, quick);
+    }
   }
 
   void validate(const ParameterSet& p) const override {
@@ -180,8 +236,9 @@ class ChannelReferenceStudy : public Study {
     if (p.text("probe_points") != "none") read_probe_points(p.text("probe_points"), f.channel);
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     const auto f = make_flow_parameters(p, kind_, int(p.integer("refinements")));
+    Verdict verdict(p, name());
     std::vector<std::array<double, 2>> probes;
     if (p.text("probe_points") != "none") probes = read_probe_points(p.text("probe_points"), f.channel);
     const bool writer = context.rank == 0;
@@ -203,9 +260,12 @@ class ChannelReferenceStudy : public Study {
       summary["U_max_m_per_s"] = U_ref;
       summary["max_velocity_error_over_U_max"] = error.max / U_ref;
       summary["rms_velocity_error_over_U_max"] = error.rms / U_ref;
+      verdict.add(exact_error_check, "", error.max / U_ref);
+      verdict.add(exact_flow_rate_check, "", std::abs(Q - straight_flow_rate(f)) / std::abs(straight_flow_rate(f)));
     } else {
       summary["throat_centre_velocity_m_per_s"] = U_ref;
       summary["Reynolds_number_throat"] = U_ref * f.channel.width(0.5 * f.channel.period) / f.kinematic_viscosity;
+      verdict.add(stretch_flux_check, "", stretch_flux_difference(flow, f.channel));
     }
     // Q(x) at the profile stations and knots: equal to the mean up to the discretisation error.
     std::vector<double> stations = f.channel.knot_x;
@@ -219,7 +279,9 @@ class ChannelReferenceStudy : public Study {
     std::vector<std::vector<reference_fem::PointValue>> profiles;
     for (double x : profile_stations(f.channel, kind_)) profiles.push_back(flow.evaluate(section_points(f.channel, x, 100)));
 
-    if (!writer) return;
+    if (!writer) return {};
+    const std::vector<Check> checks = verdict.checks();
+    summary["checks"] = checks_json(checks);
     PvdCollection pvd;
     pvd.add(0.0, "solution.vtu");
     pvd.write(out.file("vtk/solution.pvd"));
@@ -235,7 +297,9 @@ class ChannelReferenceStudy : public Study {
       h5.write(group, "y", y), h5.write(group, "u", u), h5.write(group, "v", v), h5.write(group, "p", pressure);
       h5.attribute(group, "x", profiles[k].front().x);
     }
+    write_checks(h5, checks);
     h5.close();
+    write_checks(out, checks);
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << name() << ": " << statistics.unknowns << " unknowns on " << statistics.ranks << " rank(s), "
               << statistics.linear_solver << ", " << statistics.newton_iterations << " Newton step(s); Q = " << Q
@@ -244,6 +308,7 @@ class ChannelReferenceStudy : public Study {
       std::cout << ", max |u - u_exact| / U_max = " << summary["max_velocity_error_over_U_max"].get<double>();
     std::cout << "\nresults in " << out.root() << ": summary.json, results.h5, "
               << (probes.empty() ? "" : "probes.csv, ") << "vtk/solution.pvd (ParaView)\n";
+    return checks;
   }
 
  private:
@@ -273,6 +338,9 @@ class FemConvergenceStudy : public Study {
     p.declare_text("probe_points", "none",
                    "CSV file of points 'x,y' (m) in the contraction compared across the ladder (their values on "
                    "the finest mesh go to probes.csv); none: 11 sections x 9 heights");
+    for (const CheckDefinition* d : {&exact_error_check, &exact_flow_rate_check, &stretch_flux_check,
+                                     &flow_rate_order_check, &flow_rate_richardson_check, &probe_richardson_check})
+      declare_check(p, *d, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -285,10 +353,11 @@ class FemConvergenceStudy : public Study {
       read_probe_points(p.text("probe_points"), make_flow_parameters(p, ChannelKind::contraction, 0).channel);
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     const bool writer = context.rank == 0;
     const OutputDirectory out(context.output_directory);
     nlohmann::json summary = {{"study", name()}, {"parameters", parameters_json(p)}};
+    Verdict verdict(p, name());
     std::optional<Hdf5File> h5;
     if (writer) h5.emplace(out.file("results.h5"));
 
@@ -304,10 +373,11 @@ class FemConvergenceStudy : public Study {
       const auto s = flow.statistics();
       const double U = reference_velocity(flow, f, ChannelKind::straight);
       const auto error = flow.velocity_error([&](double, double y) { return straight_exact(f, y); });
-      const double W = f.channel.width(0.0), Q_exact = f.body_force * W * W * W / (12.0 * f.kinematic_viscosity) +
-                                                        0.5 * f.upper_wall_velocity * W;
+      const double Q_exact = straight_flow_rate(f);
       const double Q_error = std::abs(flow.mean_flow_rate() - Q_exact) / std::abs(Q_exact);
       worst_straight = std::max(worst_straight, error.max / U);
+      verdict.add(exact_error_check, "straight, " + std::to_string(r) + " refinements", error.max / U);
+      verdict.add(exact_flow_rate_check, "straight, " + std::to_string(r) + " refinements", Q_error);
       straight.add_value("refinements", static_cast<unsigned long long>(r));
       straight.add_value("cells", static_cast<unsigned long long>(s.cells));
       straight.add_value("unknowns", static_cast<unsigned long long>(s.unknowns));
@@ -346,6 +416,8 @@ class FemConvergenceStudy : public Study {
       level.throat_velocity = reference_velocity(flow, f, ChannelKind::contraction);
       for (double q : flow.flow_rates(f.channel.knot_x))
         level.spread = std::max(level.spread, std::abs(q - level.flow_rate) / level.flow_rate);
+      verdict.add(stretch_flux_check, "contraction, " + std::to_string(r) + " refinements",
+                  stretch_flux_difference(flow, f.channel));
       std::cout << "fem-convergence: contraction, " << r << " refinements: " << level.statistics.unknowns
                 << " unknowns, Q = " << level.flow_rate << " m^2/s, solve " << level.statistics.solve_seconds
                 << " s\n";
@@ -408,6 +480,12 @@ class FemConvergenceStudy : public Study {
     }
     const double p_order = coupling::observed_order(probe_ab, probe_bf, 1.0, 2.0);
     const double p_estimate = probe_bf / (std::pow(2.0, p_order) - 1.0) / U_throat;
+    const std::string richardson_where = "contraction, levels " + std::to_string(a.refinements) + ", " +
+                                         std::to_string(b.refinements) + ", " + std::to_string(finest.refinements);
+    const double fewer = double(richardson_bound_refinements - finest.refinements);
+    verdict.add(flow_rate_order_check, richardson_where, q_order);
+    verdict.add(flow_rate_richardson_check, richardson_where, q_estimate, std::pow(16.0, fewer));
+    verdict.add(probe_richardson_check, richardson_where, p_estimate);
     summary["contraction"] = {{"levels", contraction_json},
                               {"reference", "the finest mesh, " + std::to_string(finest.refinements) + " refinements"},
                               {"probe_points", probes.size()},
@@ -416,7 +494,11 @@ class FemConvergenceStudy : public Study {
                               {"probe_order", p_order},
                               {"probe_richardson_error_of_finest_over_U_throat", p_estimate},
                               {"throat_centre_velocity_m_per_s", U_throat}};
-    if (!writer) return;
+    if (!writer) return {};
+    const std::vector<Check> checks = verdict.checks();
+    summary["checks"] = checks_json(checks);
+    write_checks(*h5, checks);
+    write_checks(out, checks);
     PvdCollection pvd;
     pvd.add(0.0, "contraction_finest.vtu");
     pvd.write(out.file("vtk/contraction_finest.pvd"));
@@ -443,6 +525,7 @@ class FemConvergenceStudy : public Study {
               << ", Richardson error of the finest " << q_estimate << " (relative); probes: order " << p_order
               << ", Richardson error of the finest " << p_estimate << " U_throat\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/, vtk/contraction_finest.pvd\n";
+    return checks;
   }
 
  private:

@@ -247,6 +247,8 @@ CheckpointedCommand read_checkpointed_command(const std::string& directory) {
 void require_same_parameters(const ParameterSet& parameters, const CheckpointedCommand& command,
                              const std::string& directory) {
   for (const auto& p : parameters.all()) {
+    // A check's bound judges the results and does not change them: a restart may set it anew.
+    if (p.name.rfind("check.", 0) == 0) continue;
     const auto it = command.parameters.find(p.name);
     if (it == command.parameters.end() || it->second != p.value)
       throw InputError("--restart '" + directory + "': parameter '" + p.name + "' = '" + p.value +

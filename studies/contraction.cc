@@ -26,6 +26,16 @@ struct Variant {
   std::string parameter, value;  // empty for the reference
 };
 
+const CheckDefinition throat_passed_check{
+    "throat_passed", "the centroid's x at the end / the throat's exit x", "", BoundKind::at_least, "1", "1",
+    "the throat's exit (the contraction's geometry)",
+    "the study's question is the transit through the throat: a cell that has not left it has no transit time"};
+const CheckDefinition transit_trend_check{
+    "transit_trend", "transit time at the largest modulus / at the smallest, each set and variant", "",
+    BoundKind::at_least, "0.99", "0.98", "the thesis's finding (figs. 4-19, 4-20): a stiffer cell crosses slower",
+    "stiffer is not faster: the ratio is at least 1 within the timing of the crossings, two diagnostics intervals "
+    "over a transit of about 2 ms (1e-5 s: 1%; quick, 2e-5 s: 2%)"};
+
 class ContractionStudy : public Study {
  public:
   std::string name() const override { return "contraction"; }
@@ -40,7 +50,12 @@ class ContractionStudy : public Study {
     declare_cell_run_parameters(p, quick ? "0.004" : "0.03", quick ? "0.001,0.002,0.004" : "0.001,0.002,0.004,0.006",
                                 quick ? "2e-5" : "1e-5");
     p.set_default("snapshots", quick ? "false" : "true");
-    if (quick) p.set_default("cell_x", "8e-6");  // closer to the throat: a transit within the quick run
+    if (quick) {
+      p.set_default("cell_x", "8e-6");  // closer to the throat: a transit within the quick run
+      // The physiological cell, driven a quarter as hard, reaches the throat after 11 ms: not within
+      // a quick run.
+      p.set_default("parameter_sets", "thesis");
+    }
     p.declare_real_list("thesis.moduli", quick ? "4e-3" : "4e-4,4e-3,2.5e-2,4e-2", "N/m",
                         "membrane moduli E_s, one run each (thesis: k = 8e2, 8e3, 5e4, 8e4 N/m^2 at 0.5 um) [thesis set]",
                         0.0, false);
@@ -54,6 +69,9 @@ class ContractionStudy : public Study {
                    "runs at each modulus: 'reference' and NAME=VALUE of a parameter of the set (thesis fig. 4-20) "
                    "[thesis set]");
     p.declare_text("physiological.variants", "reference", "runs at each modulus, as thesis.variants [physiological set]");
+    declare_cell_checks(p, quick);
+    declare_check(p, throat_passed_check, quick);
+    declare_check(p, transit_trend_check, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -68,7 +86,7 @@ class ContractionStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     const double entry = p.real("wide_length") + p.real("taper_length");
     const double exit = p.real("period") - entry;
@@ -91,16 +109,38 @@ class ContractionStudy : public Study {
     // The moduli and variants are independent runs: over MPI ranks, each rank runs its share.
     Checkpoints checkpoints(out, context.checkpoints);
     const std::vector<CellRunResult> runs = run_cell_scenes(std::move(cell_runs), checkpoints, out, context, name());
-    if (context.rank != 0) return;  // rank 0 writes what collects the runs
-
-    Hdf5File h5(out.file("results.h5"));
-    for (const CellRunResult& r : runs) write_cell_run(h5, r);
-    h5.close();
+    if (context.rank != 0) return {};  // rank 0 writes what collects the runs
 
     // Transit times, and their ratio to the reference modulus's in the same set and variant.
     std::vector<double> transit(runs.size());
     for (std::size_t k = 0; k < runs.size(); ++k)
       transit[k] = crossing_time(runs[k].history, exit) - crossing_time(runs[k].history, entry);
+    Verdict verdict(p, name());
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      check_cell_run(verdict, runs[k]);
+      verdict.add(throat_passed_check, runs[k].tag, runs[k].history.back().centroid_x / exit);
+    }
+    // The trend: the stiffest against the softest of each set and variant run at two moduli or more.
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      std::size_t softest = k, stiffest = k;
+      bool first = true;
+      for (std::size_t j = 0; j < runs.size(); ++j) {
+        if (plan[j].set != plan[k].set || plan[j].variant != plan[k].variant) continue;
+        first = first && j >= k;
+        if (plan[j].modulus < plan[softest].modulus) softest = j;
+        if (plan[j].modulus > plan[stiffest].modulus) stiffest = j;
+      }
+      if (first && softest != stiffest)
+        verdict.add(transit_trend_check,
+                    plan[k].set + ", " + plan[k].variant + ", E_s " + number(plan[stiffest].modulus) + " / " +
+                        number(plan[softest].modulus) + " N/m",
+                    transit[stiffest] / transit[softest]);
+    }
+    const std::vector<Check> checks = verdict.checks();
+    Hdf5File h5(out.file("results.h5"));
+    for (const CellRunResult& r : runs) write_cell_run(h5, r);
+    write_checks(h5, checks);
+    h5.close();
     auto reference_transit = [&](std::size_t k) {
       for (std::size_t j = 0; j < runs.size(); ++j)
         if (plan[j].set == plan[k].set && plan[j].variant == plan[k].variant &&
@@ -144,7 +184,9 @@ class ContractionStudy : public Study {
       summary["runs"].push_back(j);
     }
     summary["units"] = {{"time_s", "s"}, {"x", "m"}};
+    summary["checks"] = checks_json(checks);
     out.write_text("summary.json", summary.dump(2) + "\n");
+    write_checks(out, checks);
     const Table groups = cell_groups_table(runs), outcome = cell_outcome_table(runs);
     out.write_table("transit", table, "contraction: positions and transit times (thesis figs. 4-18 to 4-20)");
     out.write_table("groups", groups, "contraction: parameters and dimensionless groups of each run");
@@ -153,6 +195,7 @@ class ContractionStudy : public Study {
               << "results in " << out.root() << ": summary.json, results.h5, tables/"
               << (p.flag("snapshots") ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
     checkpoints.remove_all();
+    return checks;
   }
 
   bool restartable() const override { return true; }

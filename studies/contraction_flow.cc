@@ -67,6 +67,21 @@ double mean_flux(const sph::Simulation& s) {
 
 double relative_difference(double a, double reference) { return (a - reference) / reference; }
 
+const std::string fem_reference = "deal.II Taylor-Hood Q2/Q1 steady Navier-Stokes on the same channel";
+// The ladders of the full and the quick variant; their finest resolutions state the checks' bounds.
+const char* const full_ladder = "5,10,20";
+const char* const quick_ladder = "5,10";
+const ContractionChecks checks_against_mesh = contraction_checks(20, 10);
+const CheckDefinition field_order_check{
+    "field_order", "observed order of the field L2 error between successive resolutions", "", BoundKind::at_least,
+    "1.5", "1.5", fem_reference,
+    "second order in dx at fixed h/dx, less 0.5 for the pre-asymptotic range; the corners' singularity enters the "
+    "maximum, not the L2"};
+const CheckDefinition steady_flux_check{
+    "steady", "|Q(end) - Q(0.8 end)| / Q(end) of the mean flux", "", BoundKind::at_most, "1e-3", "1e-3",
+    "the run's own flux a fifth of the run earlier",
+    "the comparison is with the steady flow: the flux must be steady to a tenth of the 1% differences it judges"};
+
 class ContractionFlowStudy : public Study {
  public:
   std::string name() const override { return "contraction-flow"; }
@@ -76,7 +91,7 @@ class ContractionFlowStudy : public Study {
   }
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
-    p.declare_integer_list("throat_particles", quick ? "5,10" : "5,10,20",
+    p.declare_integer_list("throat_particles", quick ? quick_ladder : full_ladder,
                            "particles across the 5 um throat, one SPH run each (spacing = throat_width / n)", 2,
                            10000);
     p.declare_real("end_time", quick ? "4e-4" : "1e-3", "s",
@@ -101,6 +116,9 @@ class ContractionFlowStudy : public Study {
                       0, 10);
     p.declare_flag("snapshots", true, "write the particles with the FE velocity and the error to VTK at the end");
     declare_contraction_flow_scene_parameters(p);
+    for (const CheckDefinition* d : {&checks_against_mesh.flow_rate, &checks_against_mesh.field,
+                                     &checks_against_mesh.profile, &field_order_check, &steady_flux_check})
+      declare_check(p, *d, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -130,7 +148,7 @@ class ContractionFlowStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     const std::vector<long> resolutions = p.integer_list("throat_particles");
     const double end_time = p.real("end_time");
@@ -254,20 +272,42 @@ class ContractionFlowStudy : public Study {
     }
     progress.finish();
 
-    write_hdf5(out, runs, profile_x, fem_section_rates);
+    // The finest run against the mesh; every run steady; the order between successive runs.
+    Verdict verdict(p, name());
+    const ResolutionRun& finest = runs.back();
+    const std::string at_finest = "n = " + std::to_string(finest.throat_particles);
+    verdict.add(checks_against_mesh.flow_rate, at_finest,
+                std::abs(relative_difference(finest.mean_flow_rate, fem_flow_rate)));
+    verdict.add(checks_against_mesh.field, at_finest, finest.field.errors.l2);
+    for (std::size_t k = 0; k < profile_x.size(); ++k)
+      verdict.add(checks_against_mesh.profile, at_finest + ", x = " + number(profile_x[k]) + " m",
+                  finest.profiles[k].errors.l2);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const ResolutionRun& run = runs[r];
+      verdict.add(steady_flux_check, "n = " + std::to_string(run.throat_particles), run.steady_change);
+      if (r > 0)
+        verdict.add(field_order_check, "n = " + std::to_string(runs[r - 1].throat_particles) + " -> " +
+                                           std::to_string(run.throat_particles),
+                    order(runs[r - 1], run, runs[r - 1].field.errors.l2, run.field.errors.l2));
+    }
+    const std::vector<Check> checks = verdict.checks();
+    write_hdf5(out, runs, profile_x, fem_section_rates, checks);
+    write_checks(out, checks);
     const Table rates = flow_rate_table(runs, profile_x, fem_flow_rate, fem_section_rates);
     const Table errors = error_table(runs, profile_x);
     const Table cost = cost_table(runs);
     out.write_table("flow_rate", rates, name() + ": SPH flow rates against deal.II");
     out.write_table("errors", errors, name() + ": SPH velocity against deal.II, relative to U_ref");
     out.write_table("cost", cost, name() + ": cost of each SPH run");
-    out.write_text("summary.json",
-                   summary(p, context, runs, flow, U_ref, fem_flow_rate, profile_x, fem_section_rates).dump(2) + "\n");
+    nlohmann::json j = summary(p, context, runs, flow, U_ref, fem_flow_rate, profile_x, fem_section_rates);
+    j["checks"] = checks_json(checks);
+    out.write_text("summary.json", j.dump(2) + "\n");
     std::cout << "reference: deal.II Q" << fem.degree << "/Q" << fem.degree - 1 << ", "
               << flow.statistics().unknowns << " unknowns; U_ref = " << U_ref << " m/s\n"
               << rates.text() << "\n" << errors.text() << "\n" << cost.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/"
               << (snapshots ? ", vtk/ (sph_nNNN.vtp beside fem_contraction.vtu in ParaView)" : "") << "\n";
+    return checks;
   }
 
  private:
@@ -348,7 +388,8 @@ class ContractionFlowStudy : public Study {
   }
 
   static void write_hdf5(const OutputDirectory& out, const std::vector<ResolutionRun>& runs,
-                         const std::vector<double>& profile_x, const std::vector<double>& fem_section_rates) {
+                         const std::vector<double>& profile_x, const std::vector<double>& fem_section_rates,
+                         const std::vector<Check>& checks) {
     Hdf5File h5(out.file("results.h5"));
     h5.write("fem", "profile_x", profile_x);
     h5.write("fem", "section_flow_rates", fem_section_rates);
@@ -374,6 +415,7 @@ class ContractionFlowStudy : public Study {
         h5.write(pg, "v_fem", c.fem.v);
       }
     }
+    write_checks(h5, checks);
     h5.close();
   }
 

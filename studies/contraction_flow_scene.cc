@@ -101,3 +101,23 @@ FieldComparison compare_with_fem(const sph::Simulation& simulation, const refere
 }
 
 }  // namespace studies
+
+namespace studies {
+
+ContractionChecks contraction_checks(int full_finest, int quick_finest) {
+  auto at = [](int n) { return number(2e-2 * 10.0 / double(n)); };
+  const std::string reference = "deal.II Taylor-Hood Q2/Q1 steady Navier-Stokes on the same channel";
+  const std::string ladder = ", at the ladder's finest, " + std::to_string(full_finest) + " across the throat (quick: " +
+                             std::to_string(quick_finest) + "), by the first-order factor 10/n";
+  return {{"field_L2", "L2 error of every fluid particle's velocity / U_throat, at the finest resolution", "",
+           BoundKind::at_most, at(full_finest), at(quick_finest), reference,
+           "SPH within 2% of the mesh at 0.5 um (10 particles across the 5 um throat), the acceptance of SPH against "
+           "the mesh in the contraction" + ladder},
+          {"profile_L2", "L2 error of the velocity profile across each section / U_throat, at the finest resolution", "",
+           BoundKind::at_most, at(full_finest), at(quick_finest), reference, "the field's acceptance, 2% at 0.5 um" + ladder},
+          {"flow_rate", "|Q_SPH - Q_FE| / Q_FE of the mean flux over the period, at the finest resolution", "",
+           BoundKind::at_most, at(full_finest), at(quick_finest), reference,
+           "SPH within 2% of the mesh's flow rate at 0.5 um" + ladder}};
+}
+
+}  // namespace studies

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "check.h"
 #include "coupling/channel_geometry.h"
 #include "coupling/error_norms.h"
 #include "parameters.h"
@@ -50,5 +51,14 @@ struct FieldComparison {
 };
 FieldComparison compare_with_fem(const sph::Simulation& simulation, const reference_fem::ChannelFlow& flow,
                                  double reference_velocity);
+
+// The checks of SPH against the mesh in the contraction at the finest resolution of a study's full
+// and quick ladders: the field error, the profiles' and the flow rate's, each within the acceptance
+// of 2% at 0.5 um (10 particles across the 5 um throat), stated at the finest by the first-order
+// factor 10/n.
+struct ContractionChecks {
+  CheckDefinition field, profile, flow_rate;
+};
+ContractionChecks contraction_checks(int full_finest, int quick_finest);
 
 }  // namespace studies

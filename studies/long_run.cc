@@ -105,6 +105,24 @@ struct BoxRun {
   double wall_time = 0.0, particles = 0.0;
 };
 
+const CheckDefinition volume_drift_check{
+    "volume_drift", "max over the samples of |sum m/rho / (sum m/rho)(0) - 1| of the fluid", "", BoundKind::at_most,
+    "1e-2", "1e-2", "the fluid's volume at the start",
+    "a weakly compressible fluid's density deviates from rho0 by about Ma^2 = 1e-2 at the scene's Mach number 0.1; "
+    "a creeping volume would exceed it over a long run"};
+const CheckDefinition cross_momentum_check{
+    "cross_momentum", "max over the samples of |P_y| / |P_x(end)|", "", BoundKind::at_most, "1e-12", "1e-12",
+    "zero: the flow between the plates has no momentum across them",
+    "the walls and the pair forces are symmetric across the channel, so P_y is round-off (1e-14 over 1e6 steps)"};
+const CheckDefinition box_momentum_check{
+    "box_momentum", "max over the samples of |P - P(0)| / sum m |v|(0) in the doubly periodic box", "",
+    BoundKind::at_most, "1e-13", "1e-13", "the box's momentum at the start (no walls, no force)",
+    "the SPH pair forces are antisymmetric: momentum changes by round-off only, a few hundred machine epsilons"};
+const CheckDefinition memory_growth_check{
+    "memory_growth", "resident memory at the end minus after the first sample", "kB", BoundKind::at_most, "1024",
+    "1024", "the process's resident memory after the first sample",
+    "no allocation inside a time step: the memory after the first sample stays, up to the allocator's pages (1 MB)"};
+
 class LongRunStudy : public Study {
  public:
   std::string name() const override { return "long-run"; }
@@ -116,8 +134,18 @@ class LongRunStudy : public Study {
   void declare_parameters(ParameterSet& p, bool quick) const override {
     p.declare_integer("steps", quick ? "20000" : "1000000", "time steps to take", 100, 1000000000);
     p.declare_integer("samples", quick ? "20" : "100", "samples of the conserved quantities over the run", 2, 100000);
-    p.declare_integer("resolution", quick ? "10" : "20", "particles across the plates", 4, 100000);
+    p.declare_integer("resolution", "20", "particles across the plates", 4, 100000);
     declare_startup_scene_parameters(p, StartupFlowKind::poiseuille);
+    declare_check(p, steady_error_check(), quick);
+    for (const CheckDefinition* d : {&volume_drift_check, &cross_momentum_check, &box_momentum_check,
+                                     &memory_growth_check})
+      declare_check(p, *d, quick);
+  }
+
+  // The error of the steady flow at the end, against the series, bound as the start-up's.
+  static CheckDefinition steady_error_check() {
+    return startup_checks("the series solution (Morris, Fox & Zhu 1997, section 4.2) at the end time", 20, 20)
+        .l2_developed;
   }
 
   void validate(const ParameterSet& p) const override {
@@ -132,7 +160,7 @@ class LongRunStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     StartupScene scene = make_startup_scene(StartupFlowKind::poiseuille, int(p.integer("resolution")), p);
     // The step of the stability bounds, fixed, so that the run takes exactly `steps` steps (the
@@ -186,13 +214,13 @@ class LongRunStudy : public Study {
       box_run.momentum_drift.push_back(std::hypot(m.x - box_start.x, m.y - box_start.y) / box_start.scale);
     }
     box_run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - box_begin).count();
-    write_results(out, p, context, series, wall_time, particles, steady_momentum, dt, box_run);
+    return write_results(out, p, context, series, wall_time, particles, steady_momentum, dt, box_run);
   }
 
  private:
-  void write_results(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
-                     const std::vector<Sample>& series, double wall_time, double particles, double steady_momentum,
-                     double dt, const BoxRun& box) const {
+  std::vector<Check> write_results(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
+                                   const std::vector<Sample>& series, double wall_time, double particles,
+                                   double steady_momentum, double dt, const BoxRun& box) const {
     const Sample &first = series.front(), &last = series.back();
     // The second half of the run is steady: the momentum's drift over it.
     const Sample& middle = series[series.size() / 2];
@@ -207,6 +235,16 @@ class LongRunStudy : public Study {
     for (const Sample& s : series) resident_peak = std::max(resident_peak, s.resident_kb);
     const Sample& after_first = series[1];  // the first sample after stepping began
     const double growth_kb = last.resident_kb - after_first.resident_kb;
+
+    double box_drift = 0.0;
+    for (double d : box.momentum_drift) box_drift = std::max(box_drift, d);
+    Verdict verdict(p, name());
+    verdict.add(steady_error_check(), "n = " + std::to_string(p.integer("resolution")) + ", end", last.l2);
+    verdict.add(volume_drift_check, "", volume_drift);
+    verdict.add(cross_momentum_check, "", cross_momentum);
+    verdict.add(box_momentum_check, "", box_drift);
+    verdict.add(memory_growth_check, "", growth_kb);
+    const std::vector<Check> checks = verdict.checks();
 
     Hdf5File h5(out.file("results.h5"));
     auto column = [&](auto field) {
@@ -223,13 +261,12 @@ class LongRunStudy : public Study {
     h5.write("poiseuille", "L2", column([](const Sample& s) { return s.l2; }));
     h5.write("poiseuille", "resident_kB", column([](const Sample& s) { return s.resident_kb; }));
     h5.attribute("poiseuille", "steady_momentum", steady_momentum);
+    write_checks(h5, checks);
     h5.close();
     Hdf5File box_h5(out.file("box.h5"));
     box_h5.write("box", "steps", box.steps);
     box_h5.write("box", "momentum_drift", box.momentum_drift);
     box_h5.close();
-    double box_drift = 0.0;
-    for (double d : box.momentum_drift) box_drift = std::max(box_drift, d);
 
     nlohmann::json j;
     j["study"] = name();
@@ -266,7 +303,9 @@ class LongRunStudy : public Study {
                 {"momentum_drift", box_drift},
                 {"definition", "max over samples |P(t) - P(0)| / sum m |v|(0): a doubly periodic box, no walls, "
                                "no force"}};
+    j["checks"] = checks_json(checks);
     out.write_text("summary.json", j.dump(2) + "\n");
+    write_checks(out, checks);
 
     Table table({"quantity", "value"});
     table.add_row({"steps", std::to_string(last.steps)});
@@ -286,6 +325,7 @@ class LongRunStudy : public Study {
               << " steps, " << Table::fixed(box.wall_time, 1) << " s): max |P - P(0)| / sum m|v| = "
               << Table::scientific(box_drift, 2) << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, box.h5, tables/\n";
+    return checks;
   }
 };
 

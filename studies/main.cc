@@ -4,8 +4,9 @@
 //   rbc-study run STUDY [--set name=value ...] [--prm FILE] [--output DIR] [--threads N] [--quick]
 //                 [--no-plots] [--checkpoint-interval S] [--restart DIR]
 //   rbc-study bench [options of run]     (the same as: rbc-study run bench ...)
-// Exit codes: 0 success; 2 bad input (nothing written); 3 the run became unstable; 128 + the signal
-// when stopped by SIGINT or SIGTERM (after writing a checkpoint); 1 anything else.
+// Exit codes: 0 success, every check passed; 2 bad input (nothing written); 3 the run became
+// unstable; 4 a check failed (after every result was written); 128 + the signal when stopped by
+// SIGINT or SIGTERM (after writing a checkpoint); 1 anything else.
 #include <omp.h>
 
 #include <cstring>
@@ -25,6 +26,7 @@ namespace {
 
 constexpr int exit_bad_input = 2;
 constexpr int exit_unstable = 3;
+constexpr int exit_check_failed = 4;
 
 void print_usage(std::ostream& out) {
   out << "usage:\n"
@@ -46,8 +48,10 @@ void print_usage(std::ostream& out) {
          "                      (default 300; 0: only when stopped and at the end of each run)\n"
          "  --restart DIR       continue the stopped run whose results folder is DIR, from its\n"
          "                      checkpoints (its study, variant and parameters are read from there)\n"
-         "exit codes: 0 success, 2 bad input (nothing written), 3 the run became unstable,\n"
-         "            130/143 stopped by SIGINT/SIGTERM after writing a checkpoint\n";
+         "  --set check.NAME=V  tighten or relax the bound of one of the study's checks (listed by params)\n"
+         "exit codes: 0 success, every check passed; 2 bad input (nothing written); 3 the run became\n"
+         "            unstable; 4 a check failed (every result written); 130/143 stopped by SIGINT/SIGTERM\n"
+         "            after writing a checkpoint\n";
 }
 
 struct Command {
@@ -172,8 +176,9 @@ int run(const Command& c) {
   }
   reference_fem::MpiSession::barrier();
   if (study.restartable()) studies::install_stop_handlers();
+  std::vector<studies::Check> checks;
   try {
-    study.run(parameters, context);
+    checks = study.run(parameters, context);
   } catch (const studies::Interrupted& e) {
     if (context.rank == 0)
       std::cerr << "\nrbc-study: " << e.what() << "\n"
@@ -183,8 +188,16 @@ int run(const Command& c) {
                 << (c.threads > 0 ? " --threads " + std::to_string(c.threads) : std::string()) << "\n";
     return 128 + e.signal();
   }
-  if (c.plots && context.rank == 0) studies::make_plots(study, context.output_directory);
-  return 0;
+  if (context.rank != 0) return 0;
+  if (c.plots) studies::make_plots(study, context.output_directory);
+  studies::print_verdict(std::cout, checks);
+  const std::size_t failed = studies::failures(checks);
+  if (failed == 0) return 0;
+  std::cerr << "\nrbc-study: " << failed << " of " << checks.size() << " checks failed (tables/checks.txt in "
+            << context.output_directory << "):\n";
+  for (const studies::Check& check : checks)
+    if (!check.passed()) std::cerr << "  " << check.statement() << "\n";
+  return exit_check_failed;
 }
 
 }  // namespace

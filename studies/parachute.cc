@@ -31,6 +31,11 @@ class ParachuteStudy : public Study {
     declare_cell_scene_parameters(p, CellSceneKind::parachute, quick);
     declare_cell_run_parameters(p, quick ? "0.003" : "0.025", quick ? "0.001,0.002,0.003" : "0.001,0.005,0.01,0.015,0.02,0.025",
                                 quick ? "1e-4" : "2.5e-4");
+    declare_cell_checks(p, quick);
+    declare_check(p, velocity_ratio_check, quick);
+    if (!quick)
+      for (const CheckDefinition* d : {&rear_dimple_check, &front_dimple_check, &steady_check})
+        declare_check(p, *d, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -40,7 +45,7 @@ class ParachuteStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     const std::vector<std::string> sets = chosen_parameter_sets(p);
     std::vector<PlannedCellRun> plan;
@@ -52,10 +57,23 @@ class ParachuteStudy : public Study {
     // The parameter sets are independent runs: over MPI ranks, each rank runs its share.
     Checkpoints checkpoints(out, context.checkpoints);
     const std::vector<CellRunResult> runs = run_cell_scenes(std::move(plan), checkpoints, out, context, name());
-    if (context.rank != 0) return;  // rank 0 writes what collects the runs
+    if (context.rank != 0) return {};  // rank 0 writes what collects the runs
 
+    Verdict verdict(p, name());
+    for (const CellRunResult& r : runs) {
+      check_cell_run(verdict, r);
+      const CellDiagnostics& end = r.history.back();
+      verdict.add(velocity_ratio_check, r.tag, end.velocity_ratio());
+      if (!context.quick) {
+        verdict.add(rear_dimple_check, r.tag, end.rear_dimple / end.length_x);
+        verdict.add(front_dimple_check, r.tag, end.front_dimple / end.length_x);
+        verdict.add(steady_check, r.tag, r.steady_change);
+      }
+    }
+    const std::vector<Check> checks = verdict.checks();
     Hdf5File h5(out.file("results.h5"));
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
+    write_checks(h5, checks);
     h5.close();
 
     nlohmann::json summary;
@@ -65,10 +83,7 @@ class ParachuteStudy : public Study {
     summary["ranks"] = context.ranks;
     for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
     for (const CellRunResult& r : runs) summary["runs"].push_back(cell_run_json(r));
-    summary["criteria"] = {{"area_drift", "max |A/A0 - 1| over the run <= 0.005"},
-                           {"perimeter_drift", "max |L/L0 - 1| over the run <= 0.01"},
-                           {"steady", "|U_cell(end) - U_cell(0.8 end)| / U_cell(end) < 0.01"},
-                           {"parachute", "rear dimple > 0.1 x length along the flow, front dimple < 0.02 x it"}};
+    summary["checks"] = checks_json(checks);
     summary["units"] = {{"time_s", "s"}, {"u_cell_m_per_s", "m/s"}, {"drift", "1 (relative)"}};
     out.write_text("summary.json", summary.dump(2) + "\n");
 
@@ -76,10 +91,12 @@ class ParachuteStudy : public Study {
     out.write_table("shapes", shapes, "parachute: the cell at the snapshot times (thesis fig. 4-8)");
     out.write_table("groups", groups, "parachute: parameters and dimensionless groups of each set");
     out.write_table("outcome", outcome, "parachute: drifts, leaks, steady state, shape and cost of each run");
+    write_checks(out, checks);
     std::cout << groups.text() << "\n" << shapes.text() << "\n" << outcome.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/"
               << (p.flag("snapshots") ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
     checkpoints.remove_all();
+    return checks;
   }
 
   bool restartable() const override { return true; }

@@ -50,6 +50,8 @@ class ParachuteSweepStudy : public Study {
                      "the value of " + set + "." + d_.parameter + " the velocity ratios refer to (one of the sweep)",
                      0.0, false);
     }
+    declare_cell_checks(p, quick);
+    declare_check(p, velocity_ratio_check, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -66,7 +68,7 @@ class ParachuteSweepStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     struct Planned {
       std::string set, tag;
@@ -85,10 +87,17 @@ class ParachuteSweepStudy : public Study {
     // The values are independent runs: over MPI ranks, each rank runs its share.
     Checkpoints checkpoints(out, context.checkpoints);
     const std::vector<CellRunResult> runs = run_cell_scenes(std::move(runs_planned), checkpoints, out, context, name());
-    if (context.rank != 0) return;  // rank 0 writes what collects the runs
+    if (context.rank != 0) return {};  // rank 0 writes what collects the runs
 
+    Verdict verdict(p, name());
+    for (const CellRunResult& r : runs) {
+      check_cell_run(verdict, r);
+      verdict.add(velocity_ratio_check, r.tag, r.history.back().velocity_ratio());
+    }
+    const std::vector<Check> checks = verdict.checks();
     Hdf5File h5(out.file("results.h5"));
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
+    write_checks(h5, checks);
     h5.close();
 
     // The reference run of each set, for the thesis's velocity ratio.
@@ -121,7 +130,9 @@ class ParachuteSweepStudy : public Study {
       summary["runs"].push_back(j);
     }
     summary["units"] = {{"value", d_.unit.empty() ? "1" : d_.unit}, {"u_cell_m_per_s", "m/s"}};
+    summary["checks"] = checks_json(checks);
     out.write_text("summary.json", summary.dump(2) + "\n");
+    write_checks(out, checks);
     const Table groups = cell_groups_table(runs), outcome = cell_outcome_table(runs);
     out.write_table("sweep", sweep, name() + ": steady cell velocity and shape against " + d_.parameter + " (" +
                                         d_.figures + ")");
@@ -130,6 +141,7 @@ class ParachuteSweepStudy : public Study {
     std::cout << sweep.text() << "\n" << outcome.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/" << "\n";
     checkpoints.remove_all();
+    return checks;
   }
 
   bool restartable() const override { return true; }

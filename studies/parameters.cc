@@ -92,6 +92,7 @@ std::string ParameterSet::Parameter::allowed() const {
     }
     case Type::flag: return "true or false";
     case Type::text: return "a non-empty text";
+    case Type::interval: return "two numbers lower,upper with lower <= upper";
   }
   return "";
 }
@@ -168,6 +169,13 @@ void ParameterSet::declare_text(const std::string& name, const std::string& defa
   declare(std::move(p));
 }
 
+void ParameterSet::declare_interval(const std::string& name, const std::string& default_value,
+                                    const std::string& unit, const std::string& meaning) {
+  Parameter p = make(name, default_value, unit, meaning);
+  p.type = Type::interval;
+  declare(std::move(p));
+}
+
 void ParameterSet::declare_flag(const std::string& name, bool default_value, const std::string& meaning) {
   Parameter p = make(name, default_value ? "true" : "false", "", meaning);
   p.type = Type::flag;
@@ -228,6 +236,14 @@ void ParameterSet::check_value(const Parameter& p, const std::string& value) con
     case Type::text:
       if (trim(value).empty()) refuse(p, value, "empty");
       break;
+    case Type::interval: {
+      const auto items = split_list(value);
+      double lower, upper;
+      if (items.size() != 2) refuse(p, value, "not two numbers");
+      if (!parse_real(items[0], lower) || !parse_real(items[1], upper)) refuse(p, value, "not two numbers");
+      if (lower > upper) refuse(p, value, "lower > upper");
+      break;
+    }
   }
 }
 
@@ -312,11 +328,21 @@ std::vector<long> ParameterSet::integer_list(const std::string& name) const {
   return values;
 }
 
+bool ParameterSet::given(const std::string& name) const { return find(name).given; }
+
 std::string ParameterSet::choice(const std::string& name) const { return trim(find(name).value); }
 
 bool ParameterSet::flag(const std::string& name) const { return trim(find(name).value) == "true"; }
 
 std::string ParameterSet::text(const std::string& name) const { return trim(find(name).value); }
+
+std::pair<double, double> ParameterSet::interval(const std::string& name) const {
+  const auto items = split_list(find(name).value);
+  double lower = 0.0, upper = 0.0;
+  parse_real(items.at(0), lower);
+  parse_real(items.at(1), upper);
+  return {lower, upper};
+}
 
 std::vector<std::string> ParameterSet::text_list(const std::string& name) const { return split_list(text(name)); }
 

@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace studies {
@@ -14,7 +15,7 @@ std::string number(double value);
 
 class ParameterSet {
  public:
-  enum class Type { real, integer, real_list, integer_list, choice, flag, text };
+  enum class Type { real, integer, real_list, integer_list, choice, flag, text, interval };
 
   struct Parameter {
     std::string name, default_value, unit, meaning;
@@ -45,6 +46,9 @@ class ParameterSet {
   void declare_choice(const std::string& name, const std::string& default_value,
                       const std::string& meaning, const std::vector<std::string>& choices);
   void declare_flag(const std::string& name, bool default_value, const std::string& meaning);
+  // Two numbers "lower,upper" with lower <= upper, any sign (a range a value must lie in).
+  void declare_interval(const std::string& name, const std::string& default_value, const std::string& unit,
+                        const std::string& meaning);
   // Free text that must not be empty (a file name); what it means is checked by the study.
   void declare_text(const std::string& name, const std::string& default_value, const std::string& meaning);
   // Changes the default of a declared parameter (a study's quick variant).
@@ -67,10 +71,13 @@ class ParameterSet {
   std::string choice(const std::string& name) const;
   bool flag(const std::string& name) const;
   std::string text(const std::string& name) const;
+  std::pair<double, double> interval(const std::string& name) const;
   // A text parameter as a comma-separated list, each item trimmed (a trailing comma gives an
   // empty last item).
   std::vector<std::string> text_list(const std::string& name) const;
 
+  // Whether the parameter was set (by --set, a .prm file or set()) rather than left at its default.
+  bool given(const std::string& name) const;
   const std::vector<Parameter>& all() const { return parameters_; }
   void print_table(std::ostream&) const;
   void print_prm(std::ostream&) const;

@@ -102,6 +102,18 @@ struct Sweep {
   }
 };
 
+const CheckDefinition stable_at_bound_check{
+    "stable_at_bound", "largest stable time-step factor of each swept value (the cell model's regime: Re < 1)", "",
+    BoundKind::at_least, "1", "1", "the stability bounds of physics.md section 1 (Morris, Fox & Zhu 1997)",
+    "the bounds are sufficient: every run at the bound (factor 1) must be stable; the parachute at Re >= 1, a "
+    "hundred times the thesis's flow, breaks at any step (the membrane no longer keeps the plasma out) and is "
+    "mapped, not checked"};
+const CheckDefinition viscous_limit_check{
+    "viscous_limit", "smallest unstable time-step factor where the viscous bound binds", "", BoundKind::at_most,
+    "4", "4", "the explicit diffusion limit",
+    "the explicit viscous step must break by 4 times Morris's 0.125 h^2/nu (0.5 h^2/nu, twice the five-point "
+    "Laplacian's dx^2/(4 nu)); a map that finds no boundary there has a viscous term too weak"};
+
 class StabilityMapStudy : public Study {
  public:
   std::string name() const override { return "stability-map"; }
@@ -137,6 +149,8 @@ class StabilityMapStudy : public Study {
     p.declare_real_list("parachute_spacings", quick ? "1e-6" : "0.5e-6,1e-6", "m",
                         "particle spacings of the parachute resolution sweep (each must divide the 10 um width)", 0.0,
                         false);
+    declare_check(p, stable_at_bound_check, quick);
+    declare_check(p, viscous_limit_check, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -154,7 +168,7 @@ class StabilityMapStudy : public Study {
 
   bool distributed() const override { return true; }  // the points over the ranks
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     std::vector<Planned> planned = plan(p);
     std::vector<double> work;
@@ -165,7 +179,7 @@ class StabilityMapStudy : public Study {
     const std::vector<nlohmann::json> points =
         ranks.run([&](std::size_t k) { return nlohmann::json(run_point(planned[k], p.integer("steps"), progress)); });
     progress.finish();
-    if (context.rank != 0) return;  // rank 0 writes the map
+    if (context.rank != 0) return {};  // rank 0 writes the map
     std::vector<Sweep> sweeps;
     for (std::size_t k = 0; k < planned.size(); ++k) {
       const Planned& s = planned[k];
@@ -175,7 +189,9 @@ class StabilityMapStudy : public Study {
       if (sweep.values.empty() || sweep.values.back() != s.value) sweep.values.push_back(s.value);
       sweep.points.push_back(points[k].get<Point>());
     }
-    write_results(out, p, context, sweeps);
+    const std::vector<Check> checks = check_sweeps(p, sweeps);
+    write_results(out, p, context, sweeps, checks);
+    return checks;
   }
 
  private:
@@ -304,8 +320,29 @@ class StabilityMapStudy : public Study {
     return point;
   }
 
+  std::vector<Check> check_sweeps(const ParameterSet& p, const std::vector<Sweep>& sweeps) const {
+    Verdict verdict(p, name());
+    for (const Sweep& sweep : sweeps) {
+      const std::vector<double> largest = sweep.largest_stable_factor();
+      for (std::size_t v = 0; v < sweep.values.size(); ++v) {
+        const std::string where = sweep.flow + ", " + sweep.axis + " = " + number(sweep.values[v]);
+        const Point& first = sweep.points[v * sweep.factors.size()];
+        if (!(sweep.flow == "parachute" && first.reynolds >= 1.0))
+          verdict.add(stable_at_bound_check, where, largest[v]);
+        if (first.bound == "viscous") {
+          double smallest_unstable = INFINITY;
+          for (std::size_t f = 0; f < sweep.factors.size(); ++f)
+            if (!sweep.points[v * sweep.factors.size() + f].stable)
+              smallest_unstable = std::min(smallest_unstable, sweep.factors[f]);
+          verdict.add(viscous_limit_check, where, smallest_unstable);
+        }
+      }
+    }
+    return verdict.checks();
+  }
+
   void write_results(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
-                     const std::vector<Sweep>& sweeps) const {
+                     const std::vector<Sweep>& sweeps, const std::vector<Check>& checks) const {
     Hdf5File h5(out.file("results.h5"));
     nlohmann::json summary;
     summary["study"] = name();
@@ -378,8 +415,11 @@ class StabilityMapStudy : public Study {
                           " (ok: stable; otherwise the check that stopped the run)");
       printed << sweep.flow << ", time-step factor against " << sweep.axis << ":\n" << table.text() << "\n";
     }
+    write_checks(h5, checks);
     h5.close();
+    summary["checks"] = checks_json(checks);
     out.write_text("summary.json", summary.dump(2) + "\n");
+    write_checks(out, checks);
     std::cout << printed.str() << "results in " << out.root() << ": summary.json, results.h5, tables/\n";
   }
 };

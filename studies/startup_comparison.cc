@@ -35,6 +35,8 @@ namespace {
 using reference_fem::StartupProblem;
 
 const std::vector<std::string> all_cases{"couette", "poiseuille", "pulsatile", "two_layer"};
+const std::string sundials_reference =
+    "the SUNDIALS (CVODE) solution on spectral elements (reference_fem/startup_integration)";
 
 struct CaseRun {
   std::string name;
@@ -57,8 +59,9 @@ class StartupComparisonStudy : public Study {
   void declare_parameters(ParameterSet& p, bool quick) const override {
     p.declare_text("cases", "couette,poiseuille,pulsatile,two_layer",
                    "cases to run, comma-separated: couette, poiseuille, pulsatile, two_layer");
-    p.declare_integer_list("resolutions", quick ? "10,20" : "20,40", "particles across the plates, one run each", 4,
-                           100000);
+    // Not coarser in the quick variant: at 10 across the two-layer case's lower layer (0.3 l) holds
+    // 3 particles, short of the asymptotic range.
+    p.declare_integer_list("resolutions", "20,40", "particles across the plates, one run each", 4, 100000);
     p.declare_real_list("times", quick ? "0.0225,0.225" : "0.0225,0.045,0.1125,0.225,1.0", "l^2/nu",
                         "comparison times in units of l^2 / nu (two_layer: the larger nu of the layers); the runs end at the last", 0.0,
                         false);
@@ -77,6 +80,8 @@ class StartupComparisonStudy : public Study {
                    false);
     declare_startup_scene_parameters(p, StartupFlowKind::poiseuille);
     p.declare_real("wall_velocity", "2.5e-5", "m/s", "couette: velocity v0 of the upper plate from t = 0", 0.0, false);
+    declare_startup_checks(p, startup_checks(sundials_reference, 40, 40), quick);
+    declare_check(p, sundials_against_series_check, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -97,7 +102,7 @@ class StartupComparisonStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     const std::vector<std::string> cases = chosen_cases(p);
     const std::vector<long> resolutions = p.integer_list("resolutions");
@@ -155,11 +160,13 @@ class StartupComparisonStudy : public Study {
     }
     progress.finish();
 
+    const std::vector<Check> checks = check_runs(p, cases, runs);
     Hdf5File h5(out.file("results.h5"));
     for (const CaseRun& run : runs) {
       const std::string group = run.name + "/" + resolution_tag(run.resolution);
       write_comparisons(h5, group, run.comparisons, "u_reference");
     }
+    write_checks(h5, checks);
     h5.close();
 
     const Table errors = error_table(runs, times), cost = cost_table(runs);
@@ -197,12 +204,39 @@ class StartupComparisonStudy : public Study {
              {"Linf", order(runs[r - 1], runs[r], runs[r - 1].comparisons[k].errors.linf,
                             runs[r].comparisons[k].errors.linf)}});
     }
+    j["checks"] = checks_json(checks);
+    write_checks(out, checks);
     out.write_text("summary.json", j.dump(2) + "\n");
     std::cout << errors.text() << "\n" << cost.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/\n";
+    return checks;
   }
 
  private:
+  // Every case's ladder against its SUNDIALS solution; the observed order of the cases whose plates
+  // are at rest (the couette case runs the Poiseuille numerics here, whose summation density slips
+  // at first order at a sliding plate: couette-convergence checks its order with the Couette
+  // numerics); SUNDIALS against the series where there is one.
+  std::vector<Check> check_runs(const ParameterSet& p, const std::vector<std::string>& cases,
+                                const std::vector<CaseRun>& runs) const {
+    Verdict verdict(p, name());
+    const StartupChecks checks = startup_checks(sundials_reference, 40, 40);
+    for (const std::string& c : cases) {
+      std::vector<StartupRung> ladder;
+      for (const CaseRun& run : runs)
+        if (run.name == c) ladder.push_back({run.resolution, &run.comparisons});
+      check_startup_ladder(verdict, checks, c, ladder, problem(p, c).viscous_time(), c != "couette");
+      for (const CaseRun& run : runs)
+        if (run.name == c)
+          for (std::size_t k = 0; k < run.series_difference.size(); ++k)
+            verdict.add(sundials_against_series_check,
+                        c + ", n = " + std::to_string(run.resolution) + ", t = " + number(run.comparisons[k].time) +
+                            " s",
+                        run.series_difference[k]);
+    }
+    return verdict.checks();
+  }
+
   static std::vector<std::string> chosen_cases(const ParameterSet& p) {
     std::vector<std::string> cases;
     for (const std::string& c : p.text_list("cases")) {

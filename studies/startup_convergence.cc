@@ -29,6 +29,12 @@ namespace studies {
 
 namespace {
 
+const std::string series_reference = "the series solution (Morris, Fox & Zhu 1997, sections 4.1-4.2)";
+// The ladders of the full and the quick variant; their finest resolutions state the checks' bounds.
+const char* const full_ladder = "10,20,40,80";
+const char* const quick_ladder = "10,20";
+constexpr int full_finest = 80, quick_finest = 20;
+
 struct RunResult {
   int resolution = 0;
   std::size_t particles = 0, fluid_particles = 0;
@@ -54,12 +60,13 @@ class StartupConvergenceStudy : public Study {
   }
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
-    p.declare_integer_list("resolutions", quick ? "10,20" : "10,20,40,80",
+    p.declare_integer_list("resolutions", quick ? quick_ladder : full_ladder,
                            "particles across the channel, one run each", 4, 100000);
     p.declare_real_list("times", quick ? "0.0225,0.225" : "0.0225,0.045,0.1125,0.225,1.0", "s",
                         "comparison times; the run ends at the last", 0.0, false);
     p.declare_flag("snapshots", true, "write a VTK particle snapshot at every comparison time");
     declare_startup_scene_parameters(p, kind_);
+    declare_startup_checks(p, startup_checks(series_reference, full_finest, quick_finest), quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -73,7 +80,7 @@ class StartupConvergenceStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     const std::vector<long> resolutions = p.integer_list("resolutions");
     const std::vector<double> times = p.real_list("times");
     const bool snapshots = p.flag("snapshots");
@@ -168,7 +175,7 @@ class StartupConvergenceStudy : public Study {
     };
     const std::vector<nlohmann::json> records = sweep.run(run_one);
     progress.finish();
-    if (context.rank != 0) return;  // rank 0 writes what collects the runs
+    if (context.rank != 0) return {};  // rank 0 writes what collects the runs
 
     std::vector<RunResult> runs;
     Hdf5File h5(out.file("results.h5"));
@@ -192,23 +199,37 @@ class StartupConvergenceStudy : public Study {
       write_run_to_hdf5(h5, scene_name, run);
       runs.push_back(std::move(run));
     }
+    const double viscous_time = std::pow(p.real("channel_width"), 2) / p.real("kinematic_viscosity");
+    const std::vector<Check> checks = check_runs(p, runs, viscous_time);
+    write_checks(h5, checks);
     h5.close();
 
     const reference_fem::StartupFlow& exact = *setups.front().scene.exact;  // the same at every resolution
-    const nlohmann::json summary =
-        make_summary(p, context, runs, exact.reference_velocity(), exact.description());
+    nlohmann::json summary = make_summary(p, context, runs, exact.reference_velocity(), exact.description());
+    summary["checks"] = checks_json(checks);
     write_tables(out, runs);
+    write_checks(out, checks);
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << convergence_table(runs).text() << "\n" << cost_table(runs).text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/"
               << (snapshots ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
     checkpoints.remove_all();
+    return checks;
   }
 
   bool restartable() const override { return true; }
   bool distributed() const override { return true; }  // the resolutions over the ranks
 
  private:
+  std::vector<Check> check_runs(const ParameterSet& p, const std::vector<RunResult>& runs,
+                                double viscous_time) const {
+    Verdict verdict(p, name());
+    std::vector<StartupRung> ladder;
+    for (const RunResult& run : runs) ladder.push_back({run.resolution, &run.comparisons});
+    check_startup_ladder(verdict, startup_checks(series_reference, full_finest, quick_finest), "", ladder, viscous_time, true);
+    return verdict.checks();
+  }
+
   static void write_run_to_hdf5(Hdf5File& h5, const std::string& scene, const RunResult& run) {
     const std::string group = scene + "/" + resolution_tag(run.resolution);
     h5.attribute(group, "particles_across", double(run.resolution));

@@ -18,6 +18,7 @@
 #include "reference_fem/startup_flow.h"
 #include "reference_fem/startup_integration.h"
 #include "reference_fem/startup_problem.h"
+#include "startup_scene.h"
 #include "study.h"
 #include "table.h"
 #include "vtk_snapshot.h"
@@ -27,6 +28,18 @@ namespace studies {
 namespace {
 
 using namespace reference_fem;
+
+const CheckDefinition sundials_check{
+    "sundials", "max |u_SUNDIALS - u_ref| / U_ref over the plates, the cases without a series", "",
+    BoundKind::at_most, "1e-8", "1e-8",
+    "the exact long-time solution (reference_fem/startup_problem) or the same integration with twice the elements "
+    "and a tenfold tighter tolerance",
+    "as against the series: three orders below the SPH errors it judges, 1000 times CVODE's relative tolerance"};
+const CheckDefinition fem_startup_check{
+    "fem_startup", "max |u_FE - u_series| / U_ref at the centre section, divided by (dt/t)^2", "",
+    BoundKind::at_most, "1", "1", "the series solution (Morris, Fox & Zhu 1997, sections 4.1-4.2)",
+    "BDF2's global error after an impulsive start, whose u_tt ~ U_ref / t^2, is about (dt/t)^2 U_ref; the "
+    "spatial error of 32 Q2 cells across is below it"};
 
 double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0.0;
@@ -43,7 +56,7 @@ class StartupReferenceStudy : public Study {
   }
   bool distributed() const override { return true; }  // the deal.II cases; the 1D ones run on every rank
 
-  void declare_parameters(ParameterSet& p, bool) const override {
+  void declare_parameters(ParameterSet& p, bool quick) const override {
     p.declare_real("gap", "1e-3", "m", "distance l between the plates (physics.md section 2)", 0.0, false);
     p.declare_real("kinematic_viscosity", "1e-6", "m^2/s", "nu of the fluid", 0.0, false);
     p.declare_real("density", "1e3", "kg/m^3", "rho of the fluid", 0.0, false);
@@ -65,6 +78,8 @@ class StartupReferenceStudy : public Study {
     p.declare_real("fem_period", "0.25e-3", "m", "deal.II BDF2 cases: period of the 2D channel", 0.0, false);
     p.declare_integer("fem_cells_across", "8", "deal.II BDF2 cases: coarse cells across the gap", 1, 1024);
     p.declare_integer("fem_refinements", "2", "deal.II BDF2 cases: global refinements", 0, 8);
+    for (const CheckDefinition* d : {&sundials_against_series_check, &sundials_check, &fem_startup_check})
+      declare_check(p, *d, quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -88,9 +103,10 @@ class StartupReferenceStudy : public Study {
     }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     const OutputDirectory out(context.output_directory);
     const bool writer = context.rank == 0;
+    Verdict verdict(p, name());
     const double l = p.real("gap"), nu = p.real("kinematic_viscosity");
     std::vector<double> y(201);
     for (std::size_t i = 0; i < y.size(); ++i) y[i] = l * double(i) / double(y.size() - 1);
@@ -133,6 +149,8 @@ class StartupReferenceStudy : public Study {
         }
         const double difference = max_difference(u, reference) / U;
         if (c.series) worst_series = std::max(worst_series, difference);
+        verdict.add(c.series ? sundials_against_series_check : sundials_check,
+                    c.name + ", t = " + number(t_scaled) + " l^2/nu", difference);
         const auto s = integrated.statistics();
         rows.push_back({{"time_over_viscous_time", t_scaled}, {"reference", against},
                         {"max_difference_over_U_ref", difference}});
@@ -181,6 +199,8 @@ class StartupReferenceStudy : public Study {
         for (const auto& value : flow.evaluate(points)) u.push_back(value.u);
         const std::vector<double> reference = series->velocity(y, t);
         const double difference = max_difference(u, reference) / U;
+        verdict.add(fem_startup_check, case_name + ", t = " + number(t / t_unit) + " l^2/nu",
+                    difference / std::pow(p.real("fem_time_step") / t, 2));
         rows.push_back({{"time_over_viscous_time", t / t_unit}, {"reference", "series"},
                         {"max_difference_over_U_ref", difference}});
         const auto s = flow.statistics();
@@ -211,7 +231,9 @@ class StartupReferenceStudy : public Study {
                              {"wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}});
       std::cout << "startup-reference: " << case_name << " done\n";
     }
-    if (!writer) return;
+    if (!writer) return {};
+    const std::vector<Check> checks = verdict.checks();
+    write_checks(*h5, checks);
     h5->close();
     nlohmann::json summary = {{"study", name()},
                               {"cases", results},
@@ -219,12 +241,15 @@ class StartupReferenceStudy : public Study {
                               {"max_difference_to_series_over_U_ref", worst_series},
                               {"slowest_case_seconds", slowest},
                               {"gap_m", l},
-                              {"kinematic_viscosity_m2_per_s", nu}};
+                              {"kinematic_viscosity_m2_per_s", nu},
+                              {"checks", checks_json(checks)}};
+    write_checks(out, checks);
     out.write_table("startup_reference", table, "startup-reference: CVODE and deal.II against their references");
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << "\n" << table.text() << "\nmax difference to the series: " << worst_series
               << " U_ref; slowest case " << slowest << " s\nresults in " << out.root()
               << ": summary.json, results.h5, tables/, vtk/fem_couette.pvd, vtk/fem_poiseuille.pvd (ParaView)\n";
+    return checks;
   }
 
  private:

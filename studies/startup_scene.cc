@@ -181,3 +181,69 @@ std::vector<ComparisonAtTime> comparisons_from_record(const RunRecord& record, c
 }
 
 }  // namespace studies
+
+namespace studies {
+
+namespace {
+constexpr double developed_time = 0.225;  // in viscous times l^2/nu: past the impulsive start
+
+// The start-up acceptance at 40 across, at n across by the first-order factor 40/n.
+std::string at_resolution(double at_40, int n) { return number(at_40 * 40.0 / double(n)); }
+}  // namespace
+
+const CheckDefinition sundials_against_series_check{
+    "sundials_against_series", "max |u_SUNDIALS - u_series| / U_ref over the plates", "", BoundKind::at_most, "1e-8",
+    "1e-8", "the series solution (Morris, Fox & Zhu 1997, sections 4.1-4.2)",
+    "a reference must be three orders more accurate than the SPH errors it judges (1e-5 U_ref and up); 1e-8 is also "
+    "1000 times CVODE's relative tolerance (1e-11), what a BDF integration's global error may grow to"};
+
+StartupChecks startup_checks(const std::string& reference, int full_finest, int quick_finest) {
+  const std::string ladder = " at the ladder's finest, " + std::to_string(full_finest) + " across (quick: " +
+                             std::to_string(quick_finest) + "), by the first-order factor 40/n";
+  return {
+      {"L2", "L2 error / U_ref at the finest resolution, every comparison time", "", BoundKind::at_most,
+       at_resolution(1e-2, full_finest), at_resolution(1e-2, quick_finest), reference,
+       "the start-up acceptance, 1% of U_ref at 40 particles across (PySPH's transport-velocity Poiseuille example "
+       "publishes 0.69% at 60)," + ladder},
+      {"L2_developed", "L2 error / U_ref at the finest resolution, comparison times t >= 0.225 l^2/nu", "",
+       BoundKind::at_most, at_resolution(3e-3, full_finest), at_resolution(3e-3, quick_finest), reference,
+       "past the impulsive start the profile is smooth and the error is the scheme's: 0.3% of U_ref at 40 across," +
+           ladder},
+      {"Linf", "Linf error / U_ref at the finest resolution, every comparison time", "", BoundKind::at_most,
+       at_resolution(2.5e-2, full_finest), at_resolution(2.5e-2, quick_finest), reference,
+       "2.5 times the L2 acceptance (the start's error sits in the rows next to the walls, where the largest is 2-3 "
+       "times the root mean square; a local defect, a slipping wall, exceeds it)," + ladder},
+      {"L2_order", "observed order of the L2 error between successive resolutions, every comparison time", "",
+       BoundKind::at_least, "1.5", "1.5", reference,
+       "the scheme is second order in dx at fixed h/dx; 0.5 below 2 leaves room for the pre-asymptotic range, and a "
+       "first-order error (a slipping wall, a smoothing length too short for the kernel) falls below it"}};
+}
+
+void declare_startup_checks(ParameterSet& p, const StartupChecks& checks, bool quick) {
+  for (const CheckDefinition* d : {&checks.l2, &checks.l2_developed, &checks.linf, &checks.order})
+    declare_check(p, *d, quick);
+}
+
+void check_startup_ladder(Verdict& verdict, const StartupChecks& checks, const std::string& label,
+                          const std::vector<StartupRung>& ladder, double viscous_time, bool with_order) {
+  const std::string prefix = label.empty() ? "" : label + ", ";
+  auto where = [&](const std::string& n, double t) { return prefix + "n = " + n + ", t = " + number(t) + " s"; };
+  const StartupRung& finest = ladder.back();
+  for (const ComparisonAtTime& c : *finest.comparisons) {
+    const std::string n = std::to_string(finest.resolution);
+    verdict.add(checks.l2, where(n, c.time), c.errors.l2);
+    if (c.time >= developed_time * viscous_time * (1.0 - 1e-12)) verdict.add(checks.l2_developed, where(n, c.time), c.errors.l2);
+    verdict.add(checks.linf, where(n, c.time), c.errors.linf);
+  }
+  if (!with_order) return;
+  for (std::size_t k = 1; k < ladder.size(); ++k)
+    for (std::size_t t = 0; t < ladder[k].comparisons->size(); ++t) {
+      const ComparisonAtTime& c = (*ladder[k].comparisons)[t];
+      verdict.add(checks.order,
+                  where(std::to_string(ladder[k - 1].resolution) + " -> " + std::to_string(ladder[k].resolution), c.time),
+                  coupling::observed_order((*ladder[k - 1].comparisons)[t].errors.l2, c.errors.l2,
+                                           ladder[k - 1].resolution, ladder[k].resolution));
+    }
+}
+
+}  // namespace studies

@@ -9,6 +9,7 @@
 
 #include "coupling/channel_geometry.h"
 #include "coupling/error_norms.h"
+#include "check.h"
 #include "checkpoint.h"
 #include "hdf5_file.h"
 #include "parameters.h"
@@ -60,5 +61,37 @@ void write_comparisons(Hdf5File& h5, const std::string& group, const std::vector
 // errors and the exact values are computed again from the particles' (y, u), the same bits.
 void add_to_record(RunRecord& record, const std::vector<ComparisonAtTime>& comparisons);
 std::vector<ComparisonAtTime> comparisons_from_record(const RunRecord& record, const StartupScene& scene);
+
+}  // namespace studies
+
+namespace studies {
+
+// The checks of an SPH start-up ladder against its reference (the series, or the SUNDIALS-
+// integrated solution): at the ladder's finest resolution L2 and Linf at every comparison time and
+// L2 once the start is past; the observed order between successive resolutions. The bounds are the
+// start-up acceptance at 40 particles across (L2 1% of U_ref, 0.3% once developed), stated for the
+// finest resolution of the study's full and quick ladders by the first-order factor 40/n, the least a
+// consistent scheme gives (the order check asks for the second): a ladder run coarser than its
+// variant's is held to them and fails.
+struct StartupChecks {
+  CheckDefinition l2, l2_developed, linf, order;
+};
+StartupChecks startup_checks(const std::string& reference, int full_finest, int quick_finest);
+void declare_startup_checks(ParameterSet& parameters, const StartupChecks& checks, bool quick);
+
+// SUNDIALS against the series: the integrated start-up's largest difference from the series over
+// the plates, relative to U_ref, at each comparison time.
+extern const CheckDefinition sundials_against_series_check;
+
+// One rung of a ladder: its resolution and its comparisons at the comparison times.
+struct StartupRung {
+  int resolution = 0;
+  const std::vector<ComparisonAtTime>* comparisons = nullptr;
+};
+// Adds the checks of one ladder (the rungs in increasing resolution, the same comparison times);
+// `label` names its case in each check's where ("" for none). The order is checked only
+// `with_order`.
+void check_startup_ladder(Verdict& verdict, const StartupChecks& checks, const std::string& label,
+                          const std::vector<StartupRung>& ladder, double viscous_time, bool with_order);
 
 }  // namespace studies

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "check.h"
 #include "checkpoint.h"
 #include "parameters.h"
 
@@ -28,8 +29,11 @@ class Study {
   virtual void declare_parameters(ParameterSet& parameters, bool quick) const = 0;
   // Checks everything that can be checked before anything is written; throws InputError.
   virtual void validate(const ParameterSet& parameters) const = 0;
-  // Runs and writes results; prints where they are. Throws sph::InstabilityError (exit 3).
-  virtual void run(const ParameterSet& parameters, const RunContext& context) const = 0;
+  // Runs, writes results and returns its verdict: the checks of its results against their bounds
+  // (studies/check.h), which it has written too (summary.json, tables/checks.*, results.h5). Rank
+  // 0 returns them; the other ranks of a distributed study return none. Prints where the results
+  // are. Throws sph::InstabilityError (exit 3).
+  virtual std::vector<Check> run(const ParameterSet& parameters, const RunContext& context) const = 0;
   // Whether the study runs on several MPI ranks: the finite-element studies distribute their
   // meshes (deal.II), the sweeps spread their independent runs (studies/rank_sweep.h); the others
   // refuse to start on more than one rank.

@@ -60,11 +60,20 @@ std::string Table::markdown() const {
 }
 
 std::string Table::latex(const std::string& caption) const {
+  // Every character LaTeX reads as a command, in text mode.
   auto escape = [](const std::string& s) {
     std::string r;
     for (char ch : s) {
-      if (ch == '_' || ch == '%' || ch == '&' || ch == '#') r += '\\';
-      r += ch;
+      switch (ch) {
+        case '_': case '%': case '&': case '#': case '$': case '{': case '}': r += '\\', r += ch; break;
+        case '^': r += "\\^{}"; break;
+        case '~': r += "\\textasciitilde{}"; break;
+        case '|': r += "\\textbar{}"; break;
+        case '<': r += "\\textless{}"; break;
+        case '>': r += "\\textgreater{}"; break;
+        case '\\': r += "\\textbackslash{}"; break;
+        default: r += ch;
+      }
     }
     return r;
   };

@@ -169,6 +169,20 @@ std::vector<double> error_levels(const std::vector<const Run*>& front) {
   return levels;
 }
 
+// The physics work-precision checks: the reference scheme's errors, bound as in the studies of its
+// flows (poiseuille-convergence, contraction-flow); the other schemes are what is measured, and time
+// is reported, not checked.
+const CheckDefinition& poiseuille_reference_check() {
+  static const CheckDefinition check =
+      startup_checks("the series solution (Morris, Fox & Zhu 1997, section 4.2), the reference scheme", 40, 20).l2;
+  return check;
+}
+
+const CheckDefinition& contraction_reference_check() {
+  static const CheckDefinition check = contraction_checks(10, 10).field;
+  return check;
+}
+
 class WorkPrecisionStudy : public Study {
  public:
   std::string name() const override { return "work-precision"; }
@@ -199,6 +213,8 @@ class WorkPrecisionStudy : public Study {
                       "global refinements of the deal.II reference of the contraction (Q2/Q1, corner-graded)", 0, 8);
     p.declare_integer("repeats", "1", "runs of each point; the wall time is their median (errors are deterministic)", 1,
                       100);
+    declare_check(p, poiseuille_reference_check(), quick);
+    declare_check(p, contraction_reference_check(), quick);
   }
 
   void validate(const ParameterSet& p) const override {
@@ -222,7 +238,7 @@ class WorkPrecisionStudy : public Study {
       }
   }
 
-  void run(const ParameterSet& p, const RunContext& context) const override {
+  std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     OutputDirectory out(context.output_directory);
     const std::vector<Flow> flows = parse_flows(p);
     const std::vector<Scheme> schemes = parse_schemes(p);
@@ -298,6 +314,18 @@ class WorkPrecisionStudy : public Study {
     }
     progress.finish();
 
+    // The reference scheme at each flow's finest resolution.
+    Verdict verdict(p, name());
+    for (const Run& r : runs)
+      if (r.scheme == "reference" && r.resolution == resolutions(p, r.flow).back()) {
+        const std::string where = to_string(r.flow) + ", n = " + std::to_string(r.resolution);
+        // An unstable reference holds no bound: its error is not a number.
+        const double l2 = r.stable ? r.errors.l2 : std::nan("");
+        verdict.add(r.flow == Flow::poiseuille ? poiseuille_reference_check() : contraction_reference_check(), where,
+                    l2);
+      }
+    const std::vector<Check> checks = verdict.checks();
+
     nlohmann::json summary;
     summary["study"] = name();
     summary["quick"] = context.quick;
@@ -367,9 +395,13 @@ class WorkPrecisionStudy : public Study {
         h5.write(g, "Linf", linf);
       }
     }
+    write_checks(h5, checks);
     h5.close();
+    summary["checks"] = checks_json(checks);
     out.write_text("summary.json", summary.dump(2) + "\n");
+    write_checks(out, checks);
     std::cout << printed.str() << "results in " << out.root() << ": summary.json, results.h5, tables/\n";
+    return checks;
   }
 
  private:

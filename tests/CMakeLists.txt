@@ -30,6 +30,7 @@ rbc_test(test_studies
           studies/test_determinism.cc studies/test_checkpoint.cc studies/test_run_time_checks.cc
           studies/test_stability_map.cc studies/test_long_run.cc
           studies/test_rank_sweep.cc studies/test_capsule_reference.cc studies/test_cell_shape.cc
+          studies/test_check.cc studies/test_verdicts.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -38,6 +39,12 @@ add_dependencies(test_studies rbc-study)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES} ${HDF5_C_LIBRARIES}
                       MPI::MPI_C)
 target_include_directories(test_studies PRIVATE ${HDF5_C_INCLUDE_DIRS})
+
+# The verdict: every study's quick variant, every check of every study must pass (exit code 0;
+# 4 if a check fails). The longest test: it starts first.
+add_test(NAME verify_every_check_passes
+         COMMAND rbc-study run verify --output ${PROJECT_BINARY_DIR}/verify-results)
+set_tests_properties(verify_every_check_passes PROPERTIES COST 100000 TIMEOUT 1800)
 
 # The deal.II reference: its own executable with an MPI-initialising main.
 add_executable(test_channel_flow reference_fem/test_channel_flow.cc)

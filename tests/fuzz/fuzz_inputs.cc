@@ -29,6 +29,7 @@ studies::ParameterSet declared_parameters() {
   p.declare_integer_list("resolutions", "10,20", "particles across", 4, 100000);
   p.declare_flag("snapshots", true, "snapshots");
   p.declare_text("parameter_sets", "thesis", "names");
+  p.declare_interval("check.range", "1,1.5", "", "a check's range");
   return p;
 }
 
@@ -50,6 +51,7 @@ void read_parameters(const std::string& text, bool as_assignments) {
       case studies::ParameterSet::Type::choice: (void)p.choice(parameter.name); break;
       case studies::ParameterSet::Type::flag: (void)p.flag(parameter.name); break;
       case studies::ParameterSet::Type::text: (void)p.text_list(parameter.name); break;
+      case studies::ParameterSet::Type::interval: (void)p.interval(parameter.name); break;
     }
   }
   sph::Physics physics;

@@ -45,8 +45,7 @@ TEST(CellShapeStudy, AShortRunComparesTwoSpacingsWithTheCapsule) {
   EXPECT_LT(d_fine, 0.625e-6);
   EXPECT_LT(d_fine, d_coarse);
   EXPECT_LT(d_coarse, 1e-6);
-  EXPECT_TRUE(fine["within_one_spacing"].get<bool>());
-  EXPECT_TRUE(set["closer_at_finer"].get<bool>());
+  EXPECT_DOUBLE_EQ(fine["hausdorff_to_capsule_in_spacings"].get<double>(), d_fine / 0.625e-6);
   for (const auto& run : set["runs"]) {
     EXPECT_EQ(run["max_leaked_particles"].get<int>(), 0) << run.dump();
     EXPECT_LT(std::abs(run["to_capsule"]["u_cell_relative_difference"].get<double>()), 0.1) << run.dump();

@@ -314,9 +314,12 @@ TEST(Checkpoint, BadRestartsAreRefused) {
   o = rbc_study("run poiseuille-convergence --restart " + folder + " --output " + folder + "_elsewhere");
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_FALSE(fs::exists(folder + "_elsewhere"));
-  // The same parameters given again are fine: it continues.
-  o = rbc_study("run poiseuille-convergence --restart " + folder + " --set resolutions=20,40 --no-plots");
-  EXPECT_EQ(o.exit_code, 0) << o.output;
+  // The same parameters given again are fine, and a check's bound may change (it judges the results,
+  // it does not change them): it continues, and is judged by the bound given.
+  o = rbc_study("run poiseuille-convergence --restart " + folder +
+                " --set resolutions=20,40 --set check.L2_order=3 --no-plots");
+  EXPECT_EQ(o.exit_code, 4) << o.output;
+  EXPECT_NE(o.output.find("L2_order [n = 20 -> 40"), std::string::npos) << o.output;
 }
 
 }  // namespace

@@ -18,11 +18,13 @@ namespace {
 
 using namespace rbc_study_test;
 
+// A run's dataset; `exit_code` is what the run must end with (4 where its verdict fails: what is
+// tested here is that the results are the same, whatever their accuracy).
 std::vector<double> run_and_read(const std::string& name, const std::string& arguments, int threads,
-                                 const std::string& dataset) {
+                                 const std::string& dataset, int exit_code) {
   const std::string output = fresh_folder(name + "_" + std::to_string(threads));
   const Outcome o = rbc_study(arguments + " --no-plots --threads " + std::to_string(threads) + " --output " + output);
-  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(o.exit_code, exit_code) << o.output;
   return read_dataset(output + "/results.h5", dataset);
 }
 
@@ -35,10 +37,11 @@ double max_relative_difference(const std::vector<double>& a, const std::vector<d
   return d / scale;
 }
 
-void expect_deterministic(const std::string& name, const std::string& arguments, const std::string& dataset) {
-  const std::vector<double> first = run_and_read(name + "_a", arguments, 2, dataset);
-  const std::vector<double> second = run_and_read(name + "_b", arguments, 2, dataset);
-  const std::vector<double> one_thread = run_and_read(name + "_c", arguments, 1, dataset);
+void expect_deterministic(const std::string& name, const std::string& arguments, const std::string& dataset,
+                          int exit_code = 0) {
+  const std::vector<double> first = run_and_read(name + "_a", arguments, 2, dataset, exit_code);
+  const std::vector<double> second = run_and_read(name + "_b", arguments, 2, dataset, exit_code);
+  const std::vector<double> one_thread = run_and_read(name + "_c", arguments, 1, dataset, exit_code);
   ASSERT_FALSE(first.empty()) << dataset;
   ASSERT_EQ(first.size(), second.size());
   ASSERT_EQ(first.size(), one_thread.size());
@@ -52,10 +55,12 @@ TEST(Determinism, StartupFlowIsBitwiseRepeatableAndAgreesAcrossThreadCounts) {
 }
 
 TEST(Determinism, ImplicitViscosityIsBitwiseRepeatableAndAgreesAcrossThreadCounts) {
+  // At the acoustic step Crank-Nicolson's time error dominates the impulsive start (L2 at t =
+  // 0.0225 s does not fall from 10 to 20 across): the order check fails, exit code 4.
   expect_deterministic("determinism_crank_nicolson",
                        "run poiseuille-convergence --quick --set snapshots=false --set viscous_integration=crank_nicolson "
                        "--set time_step_factor=4",
-                       "poiseuille/n020/t1/u_sph");
+                       "poiseuille/n020/t1/u_sph", 4);
 }
 
 TEST(Determinism, CellRunIsBitwiseRepeatableAndAgreesAcrossThreadCounts) {

@@ -14,6 +14,15 @@ TEST(Table, WritesTextMarkdownAndLatex) {
   EXPECT_NE(latex.find("\\begin{tabular}{rr}"), std::string::npos);
   EXPECT_NE(latex.find("n across & L2\\_rel \\\\"), std::string::npos);
   EXPECT_NE(latex.find("\\caption{errors, 100\\%}"), std::string::npos);
+  // What LaTeX reads as commands is escaped: a check's bound, a unit with a power, a bar.
+  studies::Table bound({"bound [m^2/s]", "|u|"});
+  bound.add_row({"<= 0.01", "a > b, {c}, $d, ~e, \\f"});
+  const std::string escaped = bound.latex("checks");
+  EXPECT_NE(escaped.find("bound [m\\^{}2/s] & \\textbar{}u\\textbar{} \\\\"), std::string::npos) << escaped;
+  EXPECT_NE(escaped.find("\\textless{}= 0.01 & a \\textgreater{} b, \\{c\\}, \\$d, \\textasciitilde{}e, "
+                         "\\textbackslash{}f"),
+            std::string::npos)
+      << escaped;
   EXPECT_THROW(t.add_row({"1"}), std::logic_error);
 }
 

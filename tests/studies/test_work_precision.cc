@@ -17,10 +17,12 @@ namespace {
 
 using namespace rbc_study_test;
 
-nlohmann::json run_summary(const std::string& name, const std::string& arguments) {
+// The study's summary; `exit_code` is what the run must end with (4: a check of the reference scheme
+// fails, every result written).
+nlohmann::json run_summary(const std::string& name, const std::string& arguments, int exit_code = 0) {
   const std::string output = fresh_folder(name);
   const Outcome o = rbc_study("run work-precision --quick --no-plots " + arguments + " --output " + output);
-  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(o.exit_code, exit_code) << o.output;
   std::ifstream in(output + "/summary.json");
   return in ? nlohmann::json::parse(in) : nlohmann::json();
 }
@@ -28,8 +30,12 @@ nlohmann::json run_summary(const std::string& name, const std::string& arguments
 TEST(WorkPrecisionStudy, NamesTheParetoFrontAndTheFastestRunForEachErrorLevel) {
   // The quick schemes (reference, kernel=wendland_c2, wall_model=adami, wall_model=morris) at 10 and
   // 20 across the plates and 4 and 5 across the throat.
-  const nlohmann::json s = run_summary("work_precision", "--set contraction_resolutions=4,5");
+  // The contraction's ladder stops at 5 across the throat, coarser than the quick variant's 10 its
+  // bound is stated at: that check fails, and the study writes every result.
+  const nlohmann::json s = run_summary("work_precision", "--set contraction_resolutions=4,5", 4);
   ASSERT_TRUE(s.contains("flows"));
+  for (const auto& check : s["checks"])
+    EXPECT_EQ(check["passed"].get<bool>(), check["where"] != "contraction, n = 5") << check.dump();
   for (const std::string flow : {"poiseuille", "contraction"}) {
     const nlohmann::json& runs = s["flows"][flow]["runs"];
     // Morris walls are Poiseuille's default and Adami walls the contraction's: each runs there as
