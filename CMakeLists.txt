@@ -26,7 +26,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 # deal.II links the OpenMPI build of HDF5; two HDF5 libraries in one binary are undefined
-# behaviour, so every target here uses that same parallel build (architecture.md, pitfalls).
+# behaviour, so every target here uses that same parallel build (docs/architecture.md, pitfalls).
 set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 if(NOT HDF5_IS_PARALLEL)

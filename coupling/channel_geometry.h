@@ -1,7 +1,7 @@
-// The one description of a channel (architecture.md): SPH scenes fill it with particles, the
+// The one description of a channel (docs/architecture.md): SPH scenes fill it with particles, the
 // finite-element reference meshes it, tests and plots read its lengths. Walls at
 // y = centre_y -+ W(x)/2 with a piecewise-linear width W(x), periodic in x with `period`: the
-// plain data of reference_fem::ChannelShape, plus a name and the channels of physics.md.
+// plain data of reference_fem::ChannelShape, plus a name and the channels of docs/physics.md.
 #pragma once
 
 #include <string>
@@ -11,7 +11,7 @@
 
 namespace coupling {
 
-// The converging-diverging channel of physics.md section 3 (thesis section 4.2.2), in metres:
+// The converging-diverging channel of docs/physics.md section 3 (thesis section 4.2.2), in metres:
 // wide ends of `wide_width` over `wide_length` at each end, linear tapers of `taper_length`,
 // and the throat of `throat_width` over what remains of the period.
 struct ContractionLengths {

@@ -1,4 +1,4 @@
-// SPH fields at arbitrary points (physics.md section 5, "Comparison protocol"): kernel
+// SPH fields at arbitrary points (docs/physics.md section 5, "Comparison protocol"): kernel
 // interpolation of the particles' values, Shepard-normalised or first-order corrected by moving
 // least squares, so that a profile across a channel or a mesh point reads the particles without
 // binning. The particles come as positions and volumes V_j = m_j / rho_j; any number of fields is

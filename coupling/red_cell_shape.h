@@ -1,7 +1,7 @@
-// The red blood cell's rest shape (physics.md section 3; thesis eq. 2.4): the Evans & Fung 1972
+// The red blood cell's rest shape (docs/physics.md section 3; thesis eq. 2.4): the Evans & Fung 1972
 // biconcave section, as Pozrikidis 2005 (Phys. Fluids 17, eq. 31) writes it,
 //   x = a c cos(phi),  y = (a c / 2) sin(phi) (c1 + c2 cos^2 phi + c3 cos^4 phi),
-// the one description read by the SPH cell, the tests and (issue 5) the immersed-boundary capsule.
+// the one description read by the SPH cell, the tests and the immersed-boundary capsule.
 #pragma once
 
 #include "sph/contour.h"

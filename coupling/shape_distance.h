@@ -1,4 +1,4 @@
-// How far one cell shape is from another (physics.md section 5; issue 5): the symmetric Hausdorff
+// How far one cell shape is from another (docs/physics.md section 5): the symmetric Hausdorff
 // distance and the mean distance between the two closed contours, and the differences of their
 // area, perimeter and deformation indices. The reference is the second shape (the finest SPH run,
 // the immersed-boundary capsule).

@@ -1,4 +1,4 @@
-// Velocity profiles across a channel at a given x (physics.md section 5): the velocity at the
+// Velocity profiles across a channel at a given x (docs/physics.md section 5): the velocity at the
 // Gauss-Legendre points of the section between the walls, read from the particles by kernel
 // interpolation (not bin averages of scattered particles) or from any other field, and the
 // section's flow rate Q(x) = int u dy integrated by the same rule (exact for the parabola with

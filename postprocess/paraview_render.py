@@ -1,4 +1,4 @@
-"""Renders a study's SPH particles beside its finite-element field with ParaView, headless (issue 5).
+"""Renders a study's SPH particles beside its finite-element field with ParaView, headless.
 
     xvfb-run -a pvbatch postprocess/paraview_render.py RESULTS_DIR     (no display: Debian's pvbatch needs X)
     pvbatch postprocess/paraview_render.py RESULTS_DIR                 (with a display)

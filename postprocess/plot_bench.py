@@ -1,12 +1,12 @@
 #!/usr/bin/python3
-"""Plot of the study `bench` (issue 6): throughput of the SPH step.
+"""Plot of the study `bench`: throughput of the SPH step.
 
     postprocess/plot_bench.py RESULTS_DIR
 
 reads RESULTS_DIR/summary.json (bench writes its measurements there, no results.h5) and writes
 RESULTS_DIR/plots/bench.{png,pdf}: the median time per particle-step against the particle count
 for each scene and thread count, with the spread of the repeated measurements as error bars (the
-flatness issue 6 asks is the ratio of the largest to the smallest on one line), and the speedup
+flatness is the ratio of the largest to the smallest on one line), and the speedup
 of the most threads over the fewest as bench reports it (the median over the repeats of the ratio
 of each repeat's back-to-back pair), beside that of as many independent copies as threads, one
 thread each (open markers: what the cores give for work that shares nothing), and, when bench

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot of the study `capsule-reference` (issue 5): the immersed-boundary capsule on each mesh.
+"""Plot of the study `capsule-reference`: the immersed-boundary capsule on each mesh.
 
     postprocess/plot_capsule_reference.py RESULTS_DIR
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of the cell studies (issue 4): `parachute`, `parachute-stiffness`, `parachute-density-ratio`,
+"""Plots of the cell studies: `parachute`, `parachute-stiffness`, `parachute-density-ratio`,
 `parachute-viscosity-ratio`, `contraction`.
 
     postprocess/plot_cell_runs.py RESULTS_DIR
@@ -10,7 +10,7 @@ reads RESULTS_DIR/results.h5 and writes to RESULTS_DIR/plots/:
   diagnostics.{png,pdf}  each run's U_cell / U_mean, deformation index (extents) and area and
                          perimeter drift against time
 The reference of these studies is the thesis's figures (shapes) and the cell's own rest shape
-(drifts); the mesh-based reference for the shape is `cell-shape` (issue 5).
+(drifts); the mesh-based reference for the shape is `cell-shape`.
 """
 import os
 import sys

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot of the study `cell-shape` (issue 5): SPH contours against the immersed-boundary capsule.
+"""Plot of the study `cell-shape`: SPH contours against the immersed-boundary capsule.
 
     postprocess/plot_cell_shape.py RESULTS_DIR
 

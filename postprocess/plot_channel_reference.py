@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of the studies `channel-reference` and `contraction-reference` (issue 3).
+"""Plots of the studies `channel-reference` and `contraction-reference`.
 
     postprocess/plot_channel_reference.py RESULTS_DIR
 

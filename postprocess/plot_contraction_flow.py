@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of the study `contraction-flow` (issue 5): SPH against deal.II in the 15 -> 5 um contraction.
+"""Plots of the study `contraction-flow`: SPH against deal.II in the 15 -> 5 um contraction.
 
     postprocess/plot_contraction_flow.py RESULTS_DIR
 

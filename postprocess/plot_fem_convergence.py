@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot of the study `fem-convergence` (issue 3): the deal.II ladders.
+"""Plot of the study `fem-convergence`: the deal.II ladders.
 
     postprocess/plot_fem_convergence.py RESULTS_DIR
 

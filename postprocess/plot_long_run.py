@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot of the study `long-run` (issue 7): what must not drift over a million steps.
+"""Plot of the study `long-run`: what must not drift over a million steps.
 
     postprocess/plot_long_run.py RESULTS_DIR
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot of the study `stability-map` (issue 7): where the SPH solver breaks.
+"""Plot of the study `stability-map`: where the SPH solver breaks.
 
     postprocess/plot_stability_map.py RESULTS_DIR
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of the study `startup-comparison` (issue 5): SPH start-up flows against SUNDIALS.
+"""Plots of the study `startup-comparison`: SPH start-up flows against SUNDIALS.
 
     postprocess/plot_startup_comparison.py RESULTS_DIR
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of the studies `poiseuille-convergence` and `couette-convergence` (issue 2).
+"""Plots of the studies `poiseuille-convergence` and `couette-convergence`.
 
     postprocess/plot_startup_convergence.py RESULTS_DIR
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot of the study `startup-reference` (issue 3): the SUNDIALS-integrated start-up flows.
+"""Plot of the study `startup-reference`: the SUNDIALS-integrated start-up flows.
 
     postprocess/plot_startup_reference.py RESULTS_DIR
 

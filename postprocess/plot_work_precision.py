@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot of the study `work-precision` (issue 5): error against wall time for every SPH scheme.
+"""Plot of the study `work-precision`: error against wall time for every SPH scheme.
 
     postprocess/plot_work_precision.py RESULTS_DIR
 

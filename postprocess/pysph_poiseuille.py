@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""PySPH's own Poiseuille example beside this project's solver on the identical case (issue 6).
+"""PySPH's own Poiseuille example beside this project's solver on the identical case.
 
 Runs, in one invocation and on the same threads:
   1. PySPH's examples/poiseuille.py as shipped (Debian python3-pysph: transport-velocity SPH,
@@ -11,7 +11,7 @@ Runs, in one invocation and on the same threads:
      is a thousand times larger, is one acoustic sub-step per advection step); and with
      Crank-Nicolson viscosity;
 and prints each whole command's wall time, each L2 error of the fluid particles' u against the
-startup series at the final time (normalised by U_max = F l^2 / (8 nu), physics.md section 2), and
+startup series at the final time (normalised by U_max = F l^2 / (8 nu), docs/physics.md section 2), and
 the wall-time ratios. The series here is the one of reference_fem/startup_flow.h, checked against
 the values rbc-study writes (u_exact in its results.h5) before it is used.
 

@@ -1,4 +1,4 @@
-// The finite-element reference for steady channel flow (issue 3), in the shape of deal.II's
+// The finite-element reference for steady channel flow, in the shape of deal.II's
 // step-22 (Stokes), step-55 (parallel block preconditioner) and step-57 (Newton for
 // Navier-Stokes). The weak form solved, per unit depth, for (u, p) with u = wall values on the
 // walls and periodic in x:

@@ -1,4 +1,4 @@
-// Steady flow through a periodic channel by finite elements (physics.md section 4, issue 3):
+// Steady flow through a periodic channel by finite elements (docs/physics.md section 4):
 // Taylor-Hood Q(k)/Q(k-1) on a mesh of the channel's own description, periodic in x, no-slip or
 // moving walls, driven by a body force; Stokes, or Navier-Stokes by Newton's method (step-57).
 // Distributed over MPI ranks (parallel::distributed::Triangulation, Trilinos); a direct solver
@@ -113,7 +113,7 @@ class ChannelFlow {
   std::unique_ptr<Implementation> implementation_;
 };
 
-// MPI for the executables that link deal.II (architecture.md: initialise it in every one).
+// MPI for the executables that link deal.II (docs/architecture.md: initialise it in every one).
 class MpiSession {
  public:
   MpiSession(int& argc, char**& argv);

@@ -1,4 +1,4 @@
-// The channel as plain data (architecture.md): what coupling::ChannelGeometry, the one
+// The channel as plain data (docs/architecture.md): what coupling::ChannelGeometry, the one
 // description of a channel, hands down to the mesh and to the particle fill.
 #pragma once
 

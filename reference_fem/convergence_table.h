@@ -1,4 +1,4 @@
-// deal.II's ConvergenceTable behind a header without deal.II (issue 3: the mesh-convergence
+// deal.II's ConvergenceTable behind a header without deal.II (the mesh-convergence
 // tables as text, Markdown and LaTeX, with the rates deal.II computes), so that the study
 // drivers that fill it compile in seconds.
 #pragma once

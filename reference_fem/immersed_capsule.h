@@ -1,4 +1,4 @@
-// A capsule in Stokes flow by the finite-element immersed boundary method (issue 5, item 2; Boffi,
+// A capsule in Stokes flow by the finite-element immersed boundary method (Boffi,
 // Gastaldi, Heltai & Peskin 2008, "On the hyper-elastic formulation of the immersed boundary
 // method"; deal.II step-60/step-70's codimension-one coupling): the mesh-based reference for cell
 // shapes. A closed membrane of N markers X_k, with the membrane laws of the SPH cell

@@ -8,7 +8,7 @@ namespace reference_fem {
 
 namespace {
 
-constexpr double series_tolerance = 1e-14;  // relative to U_ref (issue 2)
+constexpr double series_tolerance = 1e-14;  // relative to U_ref
 
 void check(const PlateFlowParameters& parameters) {
   if (!(parameters.gap > 0.0) || !(parameters.kinematic_viscosity > 0.0)) {

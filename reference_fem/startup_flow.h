@@ -1,7 +1,7 @@
-// Startup flows between parallel plates (physics.md section 2, Morris 1997): the exact series
+// Startup flows between parallel plates (docs/physics.md section 2, Morris 1997): the exact series
 // solutions of u_t = nu u_yy + F on 0 < y < l, fluid at rest at t = 0. One description of each
 // exact solution, read by the studies, the tests and the plots alike. A SUNDIALS-integrated
-// solution of the same problems (issue 3) implements the same interface, so that a study can take
+// solution of the same problems implements the same interface, so that a study can take
 // either as its reference.
 #pragma once
 

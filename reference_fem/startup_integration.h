@@ -1,4 +1,4 @@
-// SUNDIALS-integrated startup flows (physics.md section 2, issue 3): the StartupProblem
+// SUNDIALS-integrated startup flows (docs/physics.md section 2): the StartupProblem
 // semi-discretised in y by spectral elements and integrated in time by CVODE (BDF, variable
 // order and step, tolerance-driven). It implements the StartupFlow interface of the series
 // solutions, so that a study takes either as its reference, and it covers what has no series:

@@ -1,5 +1,5 @@
 // The startup flows between parallel plates with driving that has no series solution
-// (physics.md section 2): a body force F(t) and plate velocities v(t) that may pulsate, and
+// (docs/physics.md section 2): a body force F(t) and plate velocities v(t) that may pulsate, and
 // several fluid layers of different density and viscosity. One description of such a problem,
 // read by the SUNDIALS-integrated solution, by its exact long-time solution and by the studies.
 //
@@ -15,7 +15,7 @@
 namespace reference_fem {
 
 // s(t) = mean (1 + pulsation sin(angular_frequency t)) for t > 0, zero before: switched on at
-// t = 0 (an impulsive start), then pulsating (physics.md: F(t) = F0 (1 + a sin(omega t))).
+// t = 0 (an impulsive start), then pulsating (docs/physics.md: F(t) = F0 (1 + a sin(omega t))).
 struct PulsatileSignal {
   double mean = 0.0;
   double pulsation = 0.0;          // a, relative amplitude
@@ -37,7 +37,7 @@ struct StartupProblem {
   PulsatileSignal body_force;      // F(t), m/s^2, along the plates
   PulsatileSignal lower_wall_velocity, upper_wall_velocity;  // m/s
 
-  // Single-fluid problems of physics.md section 2.
+  // Single-fluid problems of docs/physics.md section 2.
   static StartupProblem couette(double gap, double density, double kinematic_viscosity, double wall_velocity);
   static StartupProblem poiseuille(double gap, double density, double kinematic_viscosity, double body_force);
 
@@ -46,7 +46,7 @@ struct StartupProblem {
   // Poiseuille), the scale every error of these flows is normalised by.
   double reference_velocity() const;
   // l^2 / nu with nu the largest kinematic viscosity of the layers: the unit of the comparison
-  // times of physics.md (1 s for the thesis's flows).
+  // times of docs/physics.md (1 s for the thesis's flows).
   double viscous_time() const;
   // Throws std::invalid_argument naming the first bad value.
   void check() const;

@@ -9,7 +9,7 @@ packages=(
   libdeal.ii-dev           # reference_fem/ (brings OpenMPI and the OpenMPI build of HDF5)
   libsuitesparse-dev       # reference_fem/sparse_lu (UMFPACK; deal.II brings it too)
   libsundials-dev          # reference_fem/ startup flows (CVODE/ARKode)
-  libhdf5-openmpi-dev      # results.h5: the same HDF5 build deal.II links (architecture.md)
+  libhdf5-openmpi-dev      # results.h5: the same HDF5 build deal.II links (docs/architecture.md)
   libvtk9-dev              # particle snapshots (.vtp/.pvd)
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev       # summary.json
@@ -17,7 +17,7 @@ packages=(
   python3-h5py python3-matplotlib python3-numpy   # postprocess/ plots
 )
 
-# Optional: PySPH, for the side-by-side comparison of postprocess/pysph_poiseuille.py (issue 6).
+# Optional: PySPH, for the side-by-side comparison of postprocess/pysph_poiseuille.py.
 if [ "${1:-}" = "--pysph" ]; then packages+=(python3-pysph); fi
 
 missing=()

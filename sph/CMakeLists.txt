@@ -1,4 +1,4 @@
-# The particle solver: depends on Eigen and OpenMP only (architecture.md).
+# The particle solver: depends on Eigen and OpenMP only (docs/architecture.md).
 set(rbc_sph_sources
   kernels.cc
   particles.cc
@@ -18,7 +18,7 @@ target_link_libraries(rbc_sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 # The same core with only the Poiseuille scene's policies compiled in (RBC_SPH_POLICIES_ONLY in
 # simulation.cc): what the general core's cost for a fluid-only scene is measured against
-# (tests/benchmarks/policy_cost.cc, issue 6). Not linked by anything but that benchmark.
+# (tests/benchmarks/policy_cost.cc). Not linked by anything but that benchmark.
 add_library(rbc_sph_poiseuille_policies ${rbc_sph_sources})
 target_compile_definitions(rbc_sph_poiseuille_policies PRIVATE RBC_SPH_POLICIES_ONLY)
 target_include_directories(rbc_sph_poiseuille_policies PUBLIC ${PROJECT_SOURCE_DIR})

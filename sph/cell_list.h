@@ -46,7 +46,7 @@ struct Domain {
 class CellList {
  public:
   // Throws std::invalid_argument if the period is shorter than twice the support radius
-  // (physics.md section 1: the minimum image must be unique).
+  // (docs/physics.md section 1: the minimum image must be unique).
   CellList(const Domain& domain, double support_radius);
 
   // Sorts particle indices into cells. Positions must already be wrapped into the period;

@@ -1,6 +1,6 @@
 // Fills a channel with particles: fluid on a square lattice between the walls, and rows of wall
-// particles behind each wall line, as deep as the kernel support (physics.md section 1, "Walls").
-// The channel arrives as plain data (architecture.md: its one description lives in coupling/).
+// particles behind each wall line, as deep as the kernel support (docs/physics.md section 1, "Walls").
+// The channel arrives as plain data (docs/architecture.md: its one description lives in coupling/).
 #pragma once
 
 #include <vector>
@@ -50,7 +50,7 @@ struct ProfiledChannel {
   double upper(double x) const;
 };
 
-// Walls of any shape (physics.md section 1, "Walls"): one square lattice of spacing about
+// Walls of any shape (docs/physics.md section 1, "Walls"): one square lattice of spacing about
 // `spacing` (x adjusted to fit the period, rows from the lowest point of the lower wall) over the
 // whole channel; lattice points between the walls are fluid, those behind a wall line by less than
 // wall_rows x spacing are wall particles, with the unit normal into the fluid and the depth behind
@@ -60,7 +60,7 @@ struct ProfiledChannel {
 ChannelParticles fill_profiled_channel(const ProfiledChannel& channel, double spacing, int wall_rows,
                                        const FluidProperties& fluid);
 
-// A cell in the channel (physics.md section 3): membrane particles at the vertices of `membrane`
+// A cell in the channel (docs/physics.md section 3): membrane particles at the vertices of `membrane`
 // (counterclockwise, unwrapped, inside the channel), ring positions 0 .. N-1 in order; the fluid
 // particles closer than `clearance` (at least half a spacing) to the membrane removed, those
 // inside become cytoplasm. A clearance of the membrane repulsion's range makes the rest state an

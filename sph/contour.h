@@ -1,4 +1,4 @@
-// A closed polygon in the plane: the membrane of a cell as a contour (physics.md section 3,
+// A closed polygon in the plane: the membrane of a cell as a contour (docs/physics.md section 3,
 // "Diagnostics"). Vertices in order, counterclockwise for a positive area, the last joined to the
 // first; coordinates unwrapped (no jump across a periodic seam).
 #pragma once

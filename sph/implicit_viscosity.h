@@ -1,5 +1,5 @@
 // Implicit viscosity: the viscous term of the momentum equation as a linear operator on the
-// velocities of every particle that is not a wall (physics.md section 1; Morris 1997 eq. 30 and,
+// velocities of every particle that is not a wall (docs/physics.md section 1; Morris 1997 eq. 30 and,
 // with several phases, Hu & Adams 2006 eq. 8),
 //
 //   m_i dv_i/dt = sum_j w_ij (v_j - v_i) - d_i v_i + b_i  =  (b - K v)_i,

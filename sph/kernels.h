@@ -1,4 +1,4 @@
-// Smoothing kernels in 2D (physics.md section 1). Each kernel is a small value type built from the
+// Smoothing kernels in 2D (docs/physics.md section 1). Each kernel is a small value type built from the
 // smoothing length h; the step loop is instantiated per kernel so that value() and derivative()
 // inline into the pair loops.
 #pragma once

@@ -1,4 +1,4 @@
-// The cell membrane (physics.md section 3; thesis section 2.2.4): a closed ring of membrane
+// The cell membrane (docs/physics.md section 3; thesis section 2.2.4): a closed ring of membrane
 // particles that are SPH particles too (Hosseini & Feng 2009) and carry, besides the fluid forces,
 // the forces of the membrane laws, each optional and each the gradient of an energy per unit depth
 // (J/m) of the ring x_0 .. x_{N-1}, edges e_k = x_{k+1} - x_k:
@@ -68,7 +68,7 @@ void ring_particles(const Particles& particles, std::size_t expected_size, std::
 Contour membrane_contour(const Particles& particles, const std::vector<std::uint32_t>& ring_index,
                          const Domain& domain);
 
-// Leaked particles (physics.md section 3): plasma (Kind::fluid) inside the membrane contour and
+// Leaked particles (docs/physics.md section 3): plasma (Kind::fluid) inside the membrane contour and
 // cytoplasm outside it, each particle tested at its periodic image nearest the contour.
 struct LeakCount {
   std::size_t count = 0;

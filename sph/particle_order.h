@@ -1,4 +1,4 @@
-// The order the particles are kept in memory (architecture.md, "The SPH core, shaped for speed"):
+// The order the particles are kept in memory (docs/architecture.md, "The SPH core, shaped for speed"):
 // in rows one particle spacing high, bottom to top, and along each row by x. On a lattice this is
 // the fill's own row order, and a flow that shears along x (every channel here) keeps it: a
 // particle's neighbours then lie in a few short runs of memory, and the neighbour list of each

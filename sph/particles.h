@@ -1,4 +1,4 @@
-// The particle state as a structure of arrays (architecture.md, "The SPH core, shaped for speed").
+// The particle state as a structure of arrays (docs/architecture.md, "The SPH core, shaped for speed").
 // Every per-particle quantity is one contiguous array; a particle is an index. Particles are
 // put back in row order from time to time (RowOrder), so `id` is what identifies a particle across snapshots.
 #pragma once
@@ -8,7 +8,7 @@
 
 namespace sph {
 
-// The VTK `kind` array carries these values (architecture.md, contracts).
+// The VTK `kind` array carries these values (docs/architecture.md, contracts).
 enum class Kind : std::uint8_t { fluid = 0, wall = 1, membrane = 2, cytoplasm = 3 };
 
 struct Particles {

@@ -1,4 +1,4 @@
-// The physics of one run, chosen once (architecture.md): every option of physics.md section 1 is
+// The physics of one run, chosen once (docs/architecture.md): every option of docs/physics.md section 1 is
 // a field here, and Simulation instantiates its step loop for the kernel, viscosity form and wall
 // model chosen, so that a run pays nothing for the options it does not use.
 #pragma once
@@ -12,7 +12,7 @@
 
 namespace sph {
 
-// Continuity / density (physics.md section 1).
+// Continuity / density (docs/physics.md section 1).
 enum class DensityForm {
   summation,             // thesis eq. 3.42: rho_i = sum_j m_j W_ij
   number_density,        // Hu & Adams 2006: rho_i = m_i sum_j W_ij
@@ -63,7 +63,7 @@ enum class TimeStepping { single, dual };
 // velocity jump, rho_i / c sum_j V_j (p_i - p_j) W'_ij / rho0_ij over the fluid neighbours, linear
 // in the pressure difference: it damps the sound waves that dual time stepping's held viscous
 // force pumps; full: also the pair pressure of approaching particles raised by rho0 w min(3 w, c)
-// (w = -v_ij . x_ij / r > 0), which a shear flow feels too (README, issue 6).
+// (w = -v_ij . x_ij / r > 0), which a shear flow feels too (README).
 enum class RiemannDissipation { none, density, full };
 
 // The viscosity a pair of particles of two phases shares (Hu & Adams 2006).
@@ -168,7 +168,7 @@ struct Physics {
   double time_step_factor = 1.0;
   // The membrane's bound 0.5 sqrt(m / k_eff) times this, at most 4 (kick-drift-kick's limit
   // omega dt < 2 on an undamped spring). Above 1 only with implicit viscosity, whose damping of the
-  // membrane's fastest modes in the same kick keeps the step stable (README, issue 6).
+  // membrane's fastest modes in the same kick keeps the step stable (README).
   double membrane_time_step_factor = 1.0;
   double forced_time_step = 0.0;
 
@@ -188,7 +188,7 @@ struct Physics {
   bool measured_thread_split = true;
 };
 
-// Morris 1997 time-step bounds (physics.md section 1), each in s; and the membrane's,
+// Morris 1997 time-step bounds (docs/physics.md section 1), each in s; and the membrane's,
 // 0.5 sqrt(m / k_eff) with k_eff the largest stiffness of its laws (a quarter of the limit
 // omega dt < 2 of kick-drift-kick on a spring), infinite without a membrane.
 struct TimeStepBounds {

@@ -46,7 +46,7 @@ inline double morris_wall_factor(const Particles& p, std::size_t b, double dx, d
 }
 
 // The velocity difference v_ij = v_i - v_j a pair sees in the viscous term, with the wall model's
-// velocity for a wall particle (physics.md section 1, "Walls").
+// velocity for a wall particle (docs/physics.md section 1, "Walls").
 template <WallModel wall>
 inline void viscous_velocity_difference(const Particles& p, std::size_t i, std::size_t j, double dx,
                                         double dy, double beta_max, double& vx, double& vy) {
@@ -293,7 +293,7 @@ void Simulation::restore(const SimulationState& s) {
 // implicit, strain rate) and wall model, single- or multiphase. A build with RBC_SPH_POLICIES_ONLY
 // (sph/CMakeLists.txt: rbc_sph_poiseuille_policies) holds the Poiseuille scene's policies alone,
 // the quintic kernel, explicit Morris viscosity, Morris walls and one phase: what "skip what a
-// scene doesn't need" is measured against (issue 6, item 4; tests/benchmarks/policy_cost.cc).
+// scene doesn't need" is measured against (tests/benchmarks/policy_cost.cc).
 void Simulation::choose_step_functions() {
 #ifdef RBC_SPH_POLICIES_ONLY
   if (physics_.kernel != KernelType::quintic_spline || physics_.viscosity != ViscosityForm::morris ||
@@ -566,7 +566,7 @@ void Simulation::update_neighbours(bool due) {
   neighbours_.build(particles_.x, particles_.y);
 }
 
-// Density (physics.md section 1). Summation forms: thesis eq. 3.42 and 3.43, Hu & Adams 2006;
+// Density (docs/physics.md section 1). Summation forms: thesis eq. 3.42 and 3.43, Hu & Adams 2006;
 // continuity, thesis eq. 3.45, integrated as rho^{n+1} = rho^n + dt (d rho/dt)(x^{n+1}, v^{n+1/2});
 // number_density_continuity integrates the number density's own rate, m_i sum_j v_ij . grad_i W_ij,
 // which across phases of different rest density carries no spurious rate from the density jump.
@@ -973,7 +973,7 @@ void Simulation::scan_stability(std::size_t i, std::size_t& first_nonfinite, std
     first_dense = std::min(first_dense, i);
 }
 
-// Run-time checks (architecture.md, exit code 3): every fluid particle finite, inside the domain,
+// Run-time checks (docs/architecture.md, exit code 3): every fluid particle finite, inside the domain,
 // slower than the speed limit and within the density deviation limit. A failure names the check
 // of the root cause first: a non-finite value before a particle out of the domain, before a
 // speed, before a density (a particle gone wrong disturbs the densities of its neighbours, which
@@ -1020,7 +1020,7 @@ void Simulation::check_stability() const {
 
 namespace sph {
 
-// The membrane checks (physics.md section 3; exit code 3): the ring must not cross itself and no
+// The membrane checks (docs/physics.md section 3; exit code 3): the ring must not cross itself and no
 // particle may be on the wrong side of it.
 void Simulation::check_membrane() const {
   const Contour contour = membrane_contour();

@@ -1,4 +1,4 @@
-// Weakly compressible SPH (Morris, Fox & Zhu 1997; physics.md section 1) advanced in time by
+// Weakly compressible SPH (Morris, Fox & Zhu 1997; docs/physics.md section 1) advanced in time by
 // kick-drift-kick. The public face is advance_to(); one step is
 //
 //   v^{n+1/2} = v^n + dt/2 a^n                        (kick)
@@ -23,7 +23,7 @@
 // The kernel, the viscosity form, the wall model and whether the scene has several phases are
 // template parameters of the step, chosen once in the constructor; the other options are whole
 // passes that run or not. A scene with several phases (a cell: a membrane ring between plasma and
-// cytoplasm, physics.md section 3; or fluid layers of different density or viscosity) takes the
+// cytoplasm, docs/physics.md section 3; or fluid layers of different density or viscosity) takes the
 // multiphase momentum equation of Hu & Adams 2006; with a cell also the membrane repulsion in the
 // pair loop and the membrane-law forces after it. A single-phase scene pays for none of it.
 #pragma once
@@ -45,7 +45,7 @@
 
 namespace sph {
 
-// The run became unstable (architecture.md: exit code 3). what() says which check, when, where.
+// The run became unstable (docs/architecture.md: exit code 3). what() says which check, when, where.
 class InstabilityError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -56,7 +56,7 @@ class InstabilityError : public std::runtime_error {
 // sub-steps of dual time stepping, which hold the viscous acceleration of the advection step).
 enum class ViscousTerm { morris, strain_rate, implicit_morris, none };
 
-// Everything a run's next steps depend on beyond its scene (issue 7, checkpoint and restart): the
+// Everything a run's next steps depend on beyond its scene (checkpoint and restart): the
 // particles in their present order, the clock and the counters, the positions the neighbour lists
 // were last built at (the lists are rebuilt from them, the same lists), the viscous operator of the
 // last step and the implicit viscosity's starting guess. A simulation of the same scene restored

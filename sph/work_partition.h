@@ -1,5 +1,5 @@
 // How a particle loop is split over the threads of a team: one contiguous range each, sized by
-// the threads' measured speeds (architecture.md, "The SPH core, shaped for speed").
+// the threads' measured speeds (docs/architecture.md, "The SPH core, shaped for speed").
 //
 // An equal split (schedule(static)) ends a loop when its slowest thread ends. The cores of a
 // shared machine do not always run alike: on this VM the same one-thread work took 382-391 ns per

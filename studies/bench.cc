@@ -1,4 +1,4 @@
-// Study `bench` (issue 6), also `rbc-study bench`: the throughput of the SPH step, in particle-steps
+// Study `bench`, also `rbc-study bench`: the throughput of the SPH step, in particle-steps
 // and pair interactions per second of wall time, for the scenes of the studies at their default
 // physics: the fluid-only channel (the Poiseuille scene, square, from 1e3 to 1e6 particles), and the
 // thesis's parachute cell (0.5 um, 2065 particles, two phases and a membrane) with explicit and with

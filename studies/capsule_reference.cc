@@ -1,7 +1,7 @@
-// Study `capsule-reference` (issue 5, item 2): the parachute scene's cell as a finite-element
+// Study `capsule-reference`: the parachute scene's cell as a finite-element
 // immersed-boundary capsule (reference_fem/immersed_capsule.h), the mesh-based reference for cell
 // shapes. The channel, the cell's rest shape and place, the membrane laws and the driving are the
-// parachute scene's (studies/cell_scene.h, physics.md section 3), read from the same parameters;
+// parachute scene's (studies/cell_scene.h, docs/physics.md section 3), read from the same parameters;
 // what the capsule takes differently is said in the summary (studies/capsule_run.h: no area
 // penalty, the flow being incompressible; k = E_s / l0 at the markers' own rest spacing; the
 // viscosity jump smoothed over a band of mesh cells). Each
@@ -47,7 +47,7 @@ class CapsuleReferenceStudy : public Study {
   std::string name() const override { return "capsule-reference"; }
   std::string summary() const override {
     return "the parachute's cell as a finite-element immersed-boundary capsule (deal.II, Stokes) on a ladder of meshes: "
-           "its steady shape, the mesh-based reference for cell shapes (issue 5)";
+           "its steady shape, the mesh-based reference for cell shapes";
   }
   std::string plot_script() const override { return "plot_capsule_reference.py"; }
 

@@ -1,5 +1,5 @@
-// One run of a cell scene (studies/cell_scene.h) with its outputs, shared by the studies of
-// issue 4: diagnostics at a fixed interval, particle snapshots and membrane contours at the
+// One run of a cell scene (studies/cell_scene.h) with its outputs, shared by the cell
+// studies: diagnostics at a fixed interval, particle snapshots and membrane contours at the
 // snapshot times (VTK .vtp + .pvd; the membrane as a closed polyline), the time series and
 // contours in results.h5, and the run's figures as JSON for summary.json.
 #pragma once
@@ -50,7 +50,7 @@ struct CellRunResult {
   double max_area_drift = 0.0, max_perimeter_drift = 0.0;  // largest |drift|
   std::size_t max_leaked = 0;
   std::size_t self_crossings = 0;  // diagnostics at which the membrane crossed itself
-  // |U_cell(end) - U_cell(0.8 end)| / |U_cell(end)|: the steady-state criterion of issue 4.
+  // |U_cell(end) - U_cell(0.8 end)| / |U_cell(end)|: the steady-state criterion (docs/physics.md section 3).
   double steady_change = 0.0;
   bool parachute = false;  // of the final shape (is_parachute)
   double particle_steps_per_second() const { return double(particles) * double(steps) / wall_time; }

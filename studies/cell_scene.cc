@@ -22,7 +22,7 @@ const std::vector<std::string>& cell_parameter_sets() {
 namespace {
 
 // The parameters that differ between the two sets, with the thesis's and the physiological
-// defaults (physics.md section 3). The thesis gives no driving force: both sets are driven to a
+// defaults (docs/physics.md section 3). The thesis gives no driving force: both sets are driven to a
 // centreline velocity of about 1 mm/s without the cell (capillary flow speeds; Re about 0.01).
 struct SetDefault {
   const char* name;
@@ -64,7 +64,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
   const bool parachute = kind == CellSceneKind::parachute;
   p.declare_text("parameter_sets", "thesis,physiological",
                  "which parameter sets to run, comma-separated: thesis, physiological");
-  // Geometry (physics.md section 3; um in the thesis).
+  // Geometry (docs/physics.md section 3; um in the thesis).
   if (parachute) {
     p.declare_real("channel_width", "10e-6", "m", "width W of the straight channel", 0.0, false);
     p.declare_real("channel_length", "40e-6", "m", "periodic length L of the channel", 0.0, false);
@@ -83,13 +83,13 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
   p.declare_choice("kernel", "quintic_spline", "smoothing kernel", sph::kernel_type_names());
   p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true, 4.0, true);
   p.declare_choice("wall_model", "adami",
-                   "wall boundary model (physics.md section 1; Adami: the Morris and dummy walls sum their own "
+                   "wall boundary model (docs/physics.md section 1; Adami: the Morris and dummy walls sum their own "
                    "density, which the outer rows lack, and pull on the fluid at rest with the relative equation of state)",
                    sph::wall_model_names());
   p.declare_choice("density_form", "number_density",
                    "continuity / density form (number density: Hu & Adams 2006, for phases of different density; "
                    "number_density_continuity: the number density by its rate, which takes riemann_dissipation = "
-                   "density against the pressure noise of the particles the cell disorders, README issue 4)",
+                   "density against the pressure noise of the particles the cell disorders, README)",
                    sph::density_form_names());
   p.declare_choice("viscosity_form", "morris", "viscous term", sph::viscosity_form_names());
   p.declare_choice("interface_viscosity", "harmonic",
@@ -113,7 +113,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
   declare_viscous_integration_parameters(p);
   p.declare_real("membrane_time_step_factor", "1", "",
                  "the membrane's time-step bound 0.5 sqrt(m/k_eff) times this: at most 1 with explicit viscosity, "
-                 "at most 4 with implicit viscosity (its damping keeps the membrane stable; README, issue 6)",
+                 "at most 4 with implicit viscosity (its damping keeps the membrane stable; README)",
                  0.0, false, 4.0, true);
   p.declare_integer("membrane_check_interval", "20", "steps between the leak and self-crossing checks (0: off)", 0,
                     1000000);
@@ -248,7 +248,7 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   laws.repulsion_range = p.real("repulsion_range") * spacing;
   scene.membrane = sph::make_membrane(contour, laws);
 
-  // Dimensionless groups (physics.md section 3), with the centreline velocity at the narrowest
+  // Dimensionless groups (docs/physics.md section 3), with the centreline velocity at the narrowest
   // section by lubrication theory, U = 1.5 Q / W_min (exact for the straight channel, F W^2/(8 nu)).
   scene.channel_velocity = 1.5 * channel.lubrication_flow_rate(physics.body_force.x, mu_p / rho_p) / narrowest;
   physics.speed_limit = 20.0 * scene.channel_velocity;

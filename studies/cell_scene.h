@@ -1,8 +1,8 @@
-// The scenes with a red blood cell (physics.md section 3; thesis section 4.2): `parachute`, the
+// The scenes with a red blood cell (docs/physics.md section 3; thesis section 4.2): `parachute`, the
 // cell in pressure-driven flow in a straight 10 um channel, and `contraction`, the cell entering
 // the 15 -> 5 um contraction. Each has two parameter sets, the thesis's and a physiological one,
 // declared side by side as `thesis.NAME` and `physiological.NAME`; numerics and geometry are
-// shared. The cell's diagnostics (physics.md section 3, "Diagnostics") are computed here too.
+// shared. The cell's diagnostics (docs/physics.md section 3, "Diagnostics") are computed here too.
 #pragma once
 
 #include <string>
@@ -21,14 +21,14 @@ namespace studies {
 enum class CellSceneKind { parachute, contraction };
 std::string to_string(CellSceneKind);
 
-// The two parameter sets of issue 4 (physics.md section 3).
+// The two parameter sets (docs/physics.md section 3).
 const std::vector<std::string>& cell_parameter_sets();  // {"thesis", "physiological"}
 
 // Declares the scene's parameters with the thesis's and the physiological defaults; `quick`
 // gives the quick variant's spacing and times.
 void declare_cell_scene_parameters(ParameterSet& parameters, CellSceneKind kind, bool quick);
 
-// The dimensionless groups reported with every run (physics.md section 3).
+// The dimensionless groups reported with every run (docs/physics.md section 3).
 struct DimensionlessGroups {
   double capillary_number = 0.0;     // Ca = mu_out U_max / E_s
   double confinement = 0.0;          // 2 R0 / W, R0 = L0 / (2 pi) (W the narrowest width)
@@ -63,7 +63,7 @@ struct CellScene {
 // period, or a period too short for the kernel.
 CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const ParameterSet& parameters);
 
-// The cell's state at one time (physics.md section 3, "Diagnostics").
+// The cell's state at one time (docs/physics.md section 3, "Diagnostics").
 struct CellDiagnostics {
   double time = 0.0;
   double centroid_x = 0.0, centroid_y = 0.0;  // of the enclosed area; x continued across the seam

@@ -1,11 +1,11 @@
-// Study `cell-shape` (issue 5, item 3; physics.md section 5): the parachute scene's cell by SPH at
+// Study `cell-shape` (docs/physics.md section 5): the parachute scene's cell by SPH at
 // several spacings against the mesh-based reference, the finite-element immersed-boundary capsule
 // of the same cell in the same channel (studies/capsule_run.h), and against the finest SPH run. At
 // every snapshot time both contours are taken from the same start, and compared centred on the
 // reference's centroid (symmetric Hausdorff and mean distance, coupling/shape_distance.h: the
 // shape, not the place); the place is compared apart, as the centroid's distance along the flow,
-// and so are the velocity and the deformation index. Issue 5's numbers: the SPH contour within one
-// spacing (0.5 um) of the capsule's at 0.5 um, and closer at finer spacings.
+// and so are the velocity and the deformation index. Its checks: the finest SPH contour within one
+// spacing of the capsule's, closer at each finer spacing, and U_cell / U_mean the capsule's.
 #include <omp.h>
 
 #include <algorithm>
@@ -56,14 +56,14 @@ class CellShapeStudy : public Study {
   std::string name() const override { return "cell-shape"; }
   std::string summary() const override {
     return "the parachute contour by SPH at several spacings against the deal.II immersed-boundary capsule and the "
-           "finest SPH run, physiological set (issue 5)";
+           "finest SPH run, physiological set";
   }
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
     declare_cell_scene_parameters(p, CellSceneKind::parachute, quick);
     p.set_default("parameter_sets", "physiological");
     // The physiological cytoplasm's viscous bound is 5.6e-9 s at 0.5 um: implicit viscosity
-    // (README, issue 6) takes the step to the acoustic bound.
+    // (README) takes the step to the acoustic bound.
     p.set_default("viscous_integration", "crank_nicolson");
     p.set_default("membrane_time_step_factor", "4");
     p.declare_real_list("spacings", quick ? "0.625e-6,1e-6" : "0.4e-6,0.5e-6,1e-6", "m",

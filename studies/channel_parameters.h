@@ -1,4 +1,4 @@
-// The contraction's lengths as study parameters (physics.md section 3): declared once, with the
+// The contraction's lengths as study parameters (docs/physics.md section 3): declared once, with the
 // defaults of coupling::ContractionLengths, for every study that builds the contraction (the
 // deal.II references and the cell scene), and read back into the one channel description.
 #pragma once

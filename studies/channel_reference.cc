@@ -1,4 +1,4 @@
-// The finite-element reference studies of the channels (issue 3): `channel-reference` and
+// The finite-element reference studies of the channels: `channel-reference` and
 // `contraction-reference` (one solve with probes), and `fem-convergence` (a ladder of uniform
 // refinements of both channels, against the exact solution where there is one and against the
 // finest mesh, with a Richardson estimate of its error, where there is none).
@@ -60,12 +60,12 @@ const CheckDefinition probe_richardson_check{
 constexpr int richardson_bound_refinements = 4;  // the refinements the Richardson bounds are stated at
 
 void declare_channel_parameters(ParameterSet& p, ChannelKind kind) {
-  if (kind == ChannelKind::straight) {  // the parachute channel of physics.md section 3
+  if (kind == ChannelKind::straight) {  // the parachute channel of docs/physics.md section 3
     p.declare_real("channel_width", "10e-6", "m", "distance between the walls", 0.0, false);
     p.declare_real("channel_length", "40e-6", "m", "period of the channel in x", 0.0, false);
     p.declare_real("body_force", "80", "m/s^2", "driving body force along x (80: U_max = 1 mm/s)", 0.0, true);
     p.declare_real_unbounded("upper_wall_velocity", "0", "m/s", "velocity of the upper wall along x (Couette)");
-  } else {  // physics.md section 3, thesis section 4.2.2
+  } else {  // docs/physics.md section 3, thesis section 4.2.2
     declare_contraction_lengths(p);
     p.declare_real("body_force", "100", "m/s^2", "driving body force along x", 0.0, true);
   }
@@ -169,7 +169,7 @@ double reference_velocity(const reference_fem::ChannelFlow& flow, const referenc
 // Profiles across the channel at a few stations, for results.h5 and the plots.
 std::vector<double> profile_stations(const reference_fem::ChannelShape& channel, ChannelKind kind) {
   if (kind == ChannelKind::straight) return {0.0, 0.5 * channel.period};
-  return {0.0, 10e-6 / 50e-6 * channel.period, 0.5 * channel.period};  // x = 0, 10, 25 um (physics.md)
+  return {0.0, 10e-6 / 50e-6 * channel.period, 0.5 * channel.period};  // x = 0, 10, 25 um (docs/physics.md)
 }
 
 std::vector<std::array<double, 2>> section_points(const reference_fem::ChannelShape& channel, double x, int n) {

@@ -1,4 +1,4 @@
-// Checkpoints and restart (issue 7). A study whose runs can be continued (Study::restartable)
+// Checkpoints and restart. A study whose runs can be continued (Study::restartable)
 // keeps, for each of its runs, a checkpoint file OUTPUT/checkpoints/TAG.h5: the simulation's state
 // (sph::SimulationState) and what the run has recorded so far (RunRecord). It is written every
 // `interval` seconds of wall time, when the process is asked to stop (SIGINT, SIGTERM; the run

@@ -1,4 +1,4 @@
-// Study `contraction` (issue 4; thesis section 4.2.2, figs. 4-17 to 4-20; physics.md section 3):
+// Study `contraction` (thesis section 4.2.2, figs. 4-17 to 4-20; docs/physics.md section 3):
 // the red blood cell carried from the wide end of the 15 -> 5 um contraction through its throat.
 // For each parameter set, each membrane modulus and each variant (the reference, and the thesis's
 // viscosity and density ratios of 0.67), one run until the cell has left the throat: the shape

@@ -1,4 +1,4 @@
-// Study `contraction-flow` (issue 5; physics.md sections 3-5): steady flow without a cell through
+// Study `contraction-flow` (docs/physics.md sections 3-5): steady flow without a cell through
 // the 15 -> 5 um contraction, SPH at a ladder of resolutions against the deal.II Navier-Stokes
 // reference on the same channel description. For each resolution:
 //   - the field error: every fluid particle's velocity against the FE velocity at its position
@@ -100,7 +100,7 @@ class ContractionFlowStudy : public Study {
                    0.0, false);
     p.declare_real("flux_interval", "1e-5", "s", "interval of the mean-flux history (steadiness)", 0.0, false);
     p.declare_real_list("profile_x", "0,10e-6,25e-6", "m",
-                        "sections where velocity profiles are compared (physics.md: the wide end, the taper, the "
+                        "sections where velocity profiles are compared (docs/physics.md: the wide end, the taper, the "
                         "throat)",
                         0.0, true);
     p.declare_integer("profile_points", "32", "Gauss-Legendre points across each section", 2, 10000);

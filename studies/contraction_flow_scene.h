@@ -1,4 +1,4 @@
-// The scene `contraction-flow` (physics.md section 3 geometry, issue 5): the 15 -> 5 um
+// The scene `contraction-flow` (docs/physics.md section 3 geometry): the 15 -> 5 um
 // contraction without a cell, one Newtonian fluid driven from rest by a body force to its steady
 // state; what SPH is compared with the deal.II reference on (the same channel description, the
 // same fluid and force). Its numerics are the SPH core's choices, each a parameter.
@@ -42,7 +42,7 @@ reference_fem::ChannelFlowParameters contraction_flow_reference(const coupling::
 // The reference velocity of the comparisons: the FE centreline velocity in the middle of the throat.
 double throat_centre_velocity(const reference_fem::ChannelFlow& flow, const coupling::ChannelGeometry& channel);
 
-// Every fluid particle's velocity against the FE velocity at its position (physics.md section 5):
+// Every fluid particle's velocity against the FE velocity at its position (docs/physics.md section 5):
 // L2 = sqrt(sum_i V_i |u_i - u_FE(x_i)|^2 / sum_i V_i) / U_ref and the maximum.
 struct FieldComparison {
   std::vector<std::size_t> particle;  // the compared particles' indices

@@ -1,5 +1,5 @@
 // A small writer for results.h5 over the HDF5 C library (the OpenMPI build that deal.II links;
-// architecture.md, Debian pitfalls). Groups are paths like "poiseuille/n040/t0"; the file is
+// docs/architecture.md, Debian pitfalls). Groups are paths like "poiseuille/n040/t0"; the file is
 // written under a temporary name and renamed into place by close().
 #pragma once
 

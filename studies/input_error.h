@@ -1,4 +1,4 @@
-// Bad input (architecture.md: exit code 2, nothing written). The message names the parameter, the
+// Bad input (docs/architecture.md: exit code 2, nothing written). The message names the parameter, the
 // value given, and what is allowed.
 #pragma once
 

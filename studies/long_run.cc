@@ -1,4 +1,4 @@
-// Study `long-run` (issue 7, item 5): a million steps of the Poiseuille start-up (physics.md
+// Study `long-run`: a million steps of the Poiseuille start-up (docs/physics.md
 // section 2), far past its steady state, watching what must not drift: the total mass sum m (the
 // particles carry it), the fluid's volume sum m / rho (the weakly compressible fluid must not
 // creep), the total momentum once steady (body force and wall drag in balance) against the
@@ -272,7 +272,7 @@ class LongRunStudy : public Study {
     j["study"] = name();
     j["quick"] = context.quick;
     j["threads"] = omp_get_max_threads();
-    j["reference"] = "the Poiseuille start-up series (physics.md section 2) and its steady state";
+    j["reference"] = "the Poiseuille start-up series (docs/physics.md section 2) and its steady state";
     for (const auto& parameter : p.all()) j["parameters"][parameter.name] = parameter.value;
     j["particles"] = particles;
     j["steps"] = last.steps;

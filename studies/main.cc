@@ -1,4 +1,4 @@
-// rbc-study: the command line of the verification harness (architecture.md, "What users do").
+// rbc-study: the command line of the verification harness (docs/architecture.md, "What users do").
 //   rbc-study list
 //   rbc-study params STUDY [--quick] [--prm]
 //   rbc-study run STUDY [--set name=value ...] [--prm FILE] [--output DIR] [--threads N] [--quick]
@@ -203,7 +203,7 @@ int run(const Command& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  reference_fem::MpiSession mpi(argc, argv);  // deal.II is linked: MPI for every run (architecture.md)
+  reference_fem::MpiSession mpi(argc, argv);  // deal.II is linked: MPI for every run (docs/architecture.md)
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
       print_usage(std::cout);

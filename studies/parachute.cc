@@ -1,4 +1,4 @@
-// Study `parachute` (issue 4; thesis section 4.2.1, figs. 4-8 and 4-9; physics.md section 3): the
+// Study `parachute` (thesis section 4.2.1, figs. 4-8 and 4-9; docs/physics.md section 3): the
 // red blood cell, its long axis across a 10 um channel, carried by pressure-driven flow until it
 // takes its steady parachute shape; for each parameter set the shape at the thesis's times
 // 0.001 ... 0.025 s, the steady shape, its deformation indices, the cell velocity against the

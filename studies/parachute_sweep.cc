@@ -1,8 +1,8 @@
 // Studies `parachute-stiffness`, `parachute-density-ratio` and `parachute-viscosity-ratio`
-// (issue 4; thesis section 4.2.1, figs. 4-10 to 4-15): the parachute scene run once per value of
+// (thesis section 4.2.1, figs. 4-10 to 4-15): the parachute scene run once per value of
 // one parameter, for each parameter set; the steady shapes side by side, the cell velocity
 // against that of the set's reference value (the thesis's "velocity ratio") and against the mean
-// flow of the same run (which the blockage changes too: physics.md section 3).
+// flow of the same run (which the blockage changes too: docs/physics.md section 3).
 #include <omp.h>
 
 #include <algorithm>

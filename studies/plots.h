@@ -1,4 +1,4 @@
-// The plots of a study (issue 5): after a run, its script in postprocess/ (Study::plot_script,
+// The plots of a study: after a run, its script in postprocess/ (Study::plot_script,
 // plot_STUDY.py by default) is run on the results folder when Debian's python3 has matplotlib and
 // h5py; otherwise the command to make them is printed. A failing plot never fails the study: its
 // results are written.

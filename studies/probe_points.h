@@ -1,4 +1,4 @@
-// Probe points for the finite-element references (issue 3): a CSV file with the header `x,y`
+// Probe points for the finite-element references: a CSV file with the header `x,y`
 // and one point per line, SI metres; every point must lie in the channel's fluid.
 #pragma once
 

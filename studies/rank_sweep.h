@@ -1,4 +1,4 @@
-// A study's independent runs spread over MPI ranks (issue 6, item 6; architecture.md, "Scale
+// A study's independent runs spread over MPI ranks (docs/architecture.md, "Scale
 // beyond one machine"). `mpirun -np N rbc-study run STUDY`: every rank makes the same plan (the
 // scenes are set up on every rank, which is cheap), deals the runs out the same way, runs its own
 // share, and then the ranks exchange what their runs found, so that rank 0 writes the very summary

@@ -9,7 +9,7 @@ void declare_sph_numerics_parameters(ParameterSet& p, const std::string& sound_s
                                      const std::string& sound_speed_meaning) {
   p.declare_choice("kernel", "quintic_spline", "smoothing kernel", sph::kernel_type_names());
   p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true, 4.0, true);
-  p.declare_choice("wall_model", "adami", "wall boundary model (physics.md section 1)", sph::wall_model_names());
+  p.declare_choice("wall_model", "adami", "wall boundary model (docs/physics.md section 1)", sph::wall_model_names());
   p.declare_choice("density_form", "summation",
                    "continuity / density form (number_density_continuity: the number density by its rate, m_i sum_j "
                    "v_ij . grad W_ij)",
@@ -45,7 +45,7 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                    "the low-dissipation Riemann solver's dissipation (Zhang, Hu & Adams 2017; SPHinXsys): density, "
                    "an acoustic diffusion in the continuity density (density_form = continuity or "
                    "number_density_continuity, or dual time stepping's sub-steps) that damps the sound waves the "
-                   "sub-steps leave undamped and the pressure noise of disordered particles (README, issue 4); full, "
+                   "sub-steps leave undamped and the pressure noise of disordered particles (README); full, "
                    "also a pair pressure rho0 w min(3w, c) between approaching particles (sph/physics.h)",
                    sph::riemann_dissipation_names());
   p.declare_real("shifting_coefficient", "0", "",

@@ -1,4 +1,4 @@
-// The numerical choices every SPH scene reads from its parameters the same way (physics.md
+// The numerical choices every SPH scene reads from its parameters the same way (docs/physics.md
 // section 1): kernel and smoothing length, density form, viscosity form, wall model, equation of
 // state with its sound speed and background pressure, time-step factor. Each scene declares them
 // with its own defaults and reads the rest of its physics itself.

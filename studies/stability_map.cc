@@ -1,6 +1,6 @@
-// Study `stability-map` (issue 7, item 1): where the solver breaks. On the Poiseuille start-up
-// (physics.md section 2) and on the quick parachute (thesis set, linear springs; physics.md
-// section 3), the time-step factor (the step over the smallest stability bound of physics.md
+// Study `stability-map`: where the solver breaks. On the Poiseuille start-up
+// (docs/physics.md section 2) and on the quick parachute (thesis set, linear springs; docs/physics.md
+// section 3), the time-step factor (the step over the smallest stability bound of docs/physics.md
 // section 1) is swept against one more quantity at a time, every other parameter at the scene's
 // defaults:
 //   poiseuille  Mach number U_ref / c, Reynolds number U_ref l / nu (the body force changed at
@@ -104,7 +104,7 @@ struct Sweep {
 
 const CheckDefinition stable_at_bound_check{
     "stable_at_bound", "largest stable time-step factor of each swept value (the cell model's regime: Re < 1)", "",
-    BoundKind::at_least, "1", "1", "the stability bounds of physics.md section 1 (Morris, Fox & Zhu 1997)",
+    BoundKind::at_least, "1", "1", "the stability bounds of docs/physics.md section 1 (Morris, Fox & Zhu 1997)",
     "the bounds are sufficient: every run at the bound (factor 1) must be stable; the parachute at Re >= 1, a "
     "hundred times the thesis's flow, breaks at any step (the membrane no longer keeps the plasma out) and is "
     "mapped, not checked"};
@@ -125,7 +125,7 @@ class StabilityMapStudy : public Study {
   void declare_parameters(ParameterSet& p, bool quick) const override {
     p.declare_text("flows", "poiseuille,parachute", "flows to map, comma-separated: poiseuille, parachute");
     p.declare_real_list("time_step_factors", quick ? "1,3,4" : "0.5,1,1.5,2,2.5,3,3.5,4", "",
-                        "time step over the smallest stability bound (physics.md section 1), <= 10", 0.0, false);
+                        "time step over the smallest stability bound (docs/physics.md section 1), <= 10", 0.0, false);
     p.declare_integer("steps", quick ? "1000" : "5000",
                       "each point runs for the time of this many steps at the bound (factor 1)", 10, 100000000);
     p.declare_real_list("mach_numbers", quick ? "0.01,0.3" : "0.01,0.03,0.1,0.3", "",

@@ -1,4 +1,4 @@
-// Study `startup-comparison` (issue 5; physics.md section 2): SPH against the SUNDIALS-integrated
+// Study `startup-comparison` (docs/physics.md section 2): SPH against the SUNDIALS-integrated
 // start-up flows between the plates, including the cases that have no series:
 //   couette, poiseuille   the thesis's start-ups (their series is also compared with SUNDIALS);
 //   pulsatile             Poiseuille driven by F(t) = F0 (1 + a sin(omega t));
@@ -7,7 +7,7 @@
 //                         interface parallel to the plates (SPH: the multiphase equation of Hu &
 //                         Adams 2006, the number-density or continuity form).
 // At each comparison time, every fluid particle's u against the SUNDIALS solution at its height:
-// L2 and Linf relative to U_ref (physics.md, error protocol), observed orders, cost.
+// L2 and Linf relative to U_ref (docs/physics.md, error protocol), observed orders, cost.
 #include <omp.h>
 
 #include <algorithm>

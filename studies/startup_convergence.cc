@@ -1,5 +1,5 @@
-// Studies `couette-convergence` and `poiseuille-convergence` (issue 2; thesis section 4.1;
-// physics.md section 2, error protocol): the startup flows at a ladder of resolutions, every fluid
+// Studies `couette-convergence` and `poiseuille-convergence` (thesis section 4.1;
+// docs/physics.md section 2, error protocol): the startup flows at a ladder of resolutions, every fluid
 // particle's velocity compared with the series solution at the comparison times; L2 and Linf
 // errors relative to U_ref, observed orders, and the cost of every run.
 #include <omp.h>

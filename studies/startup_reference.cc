@@ -1,5 +1,5 @@
-// `startup-reference` (issue 3): the SUNDIALS-integrated startup flows against the series at the
-// comparison times of physics.md, then the cases without a series (pulsatile body force,
+// `startup-reference`: the SUNDIALS-integrated startup flows against the series at the
+// comparison times of docs/physics.md, then the cases without a series (pulsatile body force,
 // oscillating plate, two fluid layers) against their exact long-time solutions and against a
 // twice-as-tight integration, each with its cost.
 #include <algorithm>
@@ -57,7 +57,7 @@ class StartupReferenceStudy : public Study {
   bool distributed() const override { return true; }  // the deal.II cases; the 1D ones run on every rank
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
-    p.declare_real("gap", "1e-3", "m", "distance l between the plates (physics.md section 2)", 0.0, false);
+    p.declare_real("gap", "1e-3", "m", "distance l between the plates (docs/physics.md section 2)", 0.0, false);
     p.declare_real("kinematic_viscosity", "1e-6", "m^2/s", "nu of the fluid", 0.0, false);
     p.declare_real("density", "1e3", "kg/m^3", "rho of the fluid", 0.0, false);
     p.declare_real("wall_velocity", "2.5e-5", "m/s", "Couette: upper plate velocity v0", 0.0, false);

@@ -32,7 +32,7 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
                    false);
   // Morris 1997's walls and the equation of state without a background pressure (README: what the
   // verification found).
-  declare_sph_numerics_parameters(p, "2.5e-4", "Mach number U_ref / c <= 0.1 (physics.md section 1)");
+  declare_sph_numerics_parameters(p, "2.5e-4", "Mach number U_ref / c <= 0.1 (docs/physics.md section 1)");
   p.set_default("wall_model", "morris");
   p.set_default("equation_of_state", "absolute");
   if (couette) {

@@ -1,4 +1,4 @@
-// The scenes `couette` and `poiseuille` (thesis section 4.1, physics.md section 2): fluid between
+// The scenes `couette` and `poiseuille` (thesis section 4.1, docs/physics.md section 2): fluid between
 // plates at y = 0 and y = l, periodic in x, started from rest at t = 0 by the upper plate (Couette)
 // or a body force (Poiseuille); with the series solution that is their exact reference.
 #pragma once

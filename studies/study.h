@@ -1,5 +1,5 @@
 // A study: a named, parameterised computation that writes its results to a folder
-// (architecture.md, data flow). Each study lives in one source file; the registry lists them.
+// (docs/architecture.md, data flow). Each study lives in one source file; the registry lists them.
 #pragma once
 
 #include <memory>

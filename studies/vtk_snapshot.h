@@ -1,4 +1,4 @@
-// Particle snapshots for ParaView (architecture.md, contracts): VTK XML PolyData (.vtp, binary,
+// Particle snapshots for ParaView (docs/architecture.md, contracts): VTK XML PolyData (.vtp, binary,
 // compressed) with point arrays `velocity` (3 components), `density`, `pressure`, `kind`, `id`
 // and field data `TIME`; a .pvd collection per run lists the snapshots in time.
 #pragma once

@@ -1,4 +1,4 @@
-// Study `work-precision` (issue 5; physics.md section 5): what each digit of accuracy costs. Every
+// Study `work-precision` (docs/physics.md section 5): what each digit of accuracy costs. Every
 // scheme choice of the SPH core (kernel, smoothing ratio, density form, viscosity form, wall model)
 // at several resolutions on two flows with a trusted reference:
 //   - poiseuille: the start-up Poiseuille flow against its series solution at one time (L2 of every
@@ -332,7 +332,7 @@ class WorkPrecisionStudy : public Study {
     summary["threads"] = omp_get_max_threads();
     for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
     summary["references"] = {
-        {"poiseuille", "the start-up series (physics.md section 2) at poiseuille_time; U_ref = U_max = F l^2 / (8 nu)"},
+        {"poiseuille", "the start-up series (docs/physics.md section 2) at poiseuille_time; U_ref = U_max = F l^2 / (8 nu)"},
         {"contraction", "deal.II Q2/Q1 steady Navier-Stokes on the same channel; U_ref = its centreline velocity in "
                         "the middle of the throat"}};
     if (fem) summary["contraction_reference_unknowns"] = fem->statistics().unknowns;

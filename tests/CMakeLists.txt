@@ -99,7 +99,7 @@ endif()
 find_package(benchmark REQUIRED)
 add_executable(sph-benchmarks benchmarks/bench_sph.cc)
 target_link_libraries(sph-benchmarks PRIVATE rbc_studies benchmark::benchmark)
-# The general core against one with only the Poiseuille scene's policies (issue 6, item 4):
+# The general core against one with only the Poiseuille scene's policies:
 # one source, two links; tests/benchmarks/compare_policy_builds.sh compares them.
 add_executable(sph-policy-cost-general benchmarks/policy_cost.cc)
 target_link_libraries(sph-policy-cost-general PRIVATE rbc_sph)

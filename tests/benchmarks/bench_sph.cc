@@ -1,4 +1,4 @@
-// Micro-benchmarks of the SPH step's passes (Google Benchmark; issue 6): the neighbour search, the
+// Micro-benchmarks of the SPH step's passes (Google Benchmark): the neighbour search, the
 // density passes, the force passes and whole steps, on the fluid-only channel at 1e3 ... 1e6
 // particles (the Poiseuille scene at its defaults) and, for the force passes and steps, with
 // implicit viscosity. Each counter

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# "Skip what a scene doesn't need", measured (issue 6, item 4): the fluid-only Poiseuille scene
+# "Skip what a scene doesn't need", measured: the fluid-only Poiseuille scene
 # through the general SPH core and through a core with only its policies compiled in, run
 # alternately ROUNDS times in this one invocation (the machine is shared: ratios, not absolute
 # figures), the median particle-steps/s of each and the general core's cost over the other.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Study sweeps over MPI ranks (issue 6, item 6), measured: each study run on one rank with two
+# Study sweeps over MPI ranks, measured: each study run on one rank with two
 # OpenMP threads and on two ranks with one thread each (the two ways to use this machine's two
 # cores), alternately, in this one invocation (the machine is shared: ratios, not absolute
 # figures); the whole command's wall time of each, and whether the two summaries agree (but for

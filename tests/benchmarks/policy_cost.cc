@@ -1,4 +1,4 @@
-// "Skip what a scene doesn't need", measured (issue 6, item 4): the fluid-only Poiseuille scene
+// "Skip what a scene doesn't need", measured: the fluid-only Poiseuille scene
 // stepped by this program built twice from this one source, against the general SPH core
 // (build/bin/sph-policy-cost-general: every kernel, viscosity form, wall model and phase count in
 // its table) and against a core with only this scene's policies compiled in

@@ -28,7 +28,7 @@ TEST(ChannelGeometry, RefusesNonPositiveLengthsNamingThem) {
 }
 
 TEST(ChannelGeometry, ContractionIsTheThesisChannel) {
-  // physics.md section 3: period 50 um, W = 15 on [0, 5] and [45, 50], taper to 5 over [5, 15],
+  // docs/physics.md section 3: period 50 um, W = 15 on [0, 5] and [45, 50], taper to 5 over [5, 15],
   // throat 5 over [15, 35], taper back over [35, 45]; walls at y = +-W(x)/2.
   const auto g = coupling::ChannelGeometry::contraction({});
   EXPECT_FALSE(g.is_straight());

@@ -1,4 +1,4 @@
-// The Evans-Fung rest shape (physics.md section 3): the derived values of the smooth curve, and
+// The Evans-Fung rest shape (docs/physics.md section 3): the derived values of the smooth curve, and
 // the rest shape's area 13.61 um^2, perimeter 19.26 um and reduced area 0.461 to 0.5% from the
 // discrete membrane at the scenes' spacings; equal arc length, counterclockwise, turned and placed.
 #include <gtest/gtest.h>
@@ -31,7 +31,7 @@ TEST(EvansFungShape, DiscreteMembraneMatchesTheRestShapeToHalfAPercent) {
     EXPECT_NEAR(perimeter / (19.26 * um), 1.0, 0.005) << spacing;
     EXPECT_NEAR(4.0 * M_PI * area / (perimeter * perimeter) / 0.461, 1.0, 0.005) << spacing;
   }
-  EXPECT_EQ(s.particles_for_spacing(0.5 * um), 39);  // physics.md: about 39 at 0.5 um
+  EXPECT_EQ(s.particles_for_spacing(0.5 * um), 39);  // docs/physics.md: about 39 at 0.5 um
 }
 
 TEST(EvansFungShape, ContourIsAtEqualArcLengthCounterclockwiseTurnedAndPlaced) {

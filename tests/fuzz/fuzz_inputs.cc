@@ -1,4 +1,4 @@
-// The fuzz target of the input readers (issue 7, item 4; libFuzzer, clang from Debian): the
+// The fuzz target of the input readers (libFuzzer, clang from Debian): the
 // parameter reader (a .prm file or --set assignments, then the SPH numerics every SPH study reads
 // from them) and the probe-file reader (against a straight channel and the contraction). Whatever
 // the bytes, a reader either takes them or throws InputError naming what is wrong; any other

@@ -17,12 +17,12 @@ namespace {
 
 using namespace reference_fem;
 
-// The parachute channel of physics.md section 3: W = 10 um, period 40 um.
+// The parachute channel of docs/physics.md section 3: W = 10 um, period 40 um.
 ChannelShape straight_channel(double width = 10e-6, double period = 40e-6) {
   return {period, 0.0, {0.0, period}, {width, width}};
 }
 
-// The contraction of physics.md section 3: period 50 um, 15 um ends, 5 um throat, linear tapers.
+// The contraction of docs/physics.md section 3: period 50 um, 15 um ends, 5 um throat, linear tapers.
 ChannelShape contraction() {
   const double um = 1e-6;
   return {50 * um, 0.0, {0, 5 * um, 15 * um, 35 * um, 45 * um, 50 * um},

@@ -1,5 +1,5 @@
-// The SUNDIALS-integrated startup flows against the series (the acceptance bound of issue 3 is
-// 1e-8 of U_ref at every comparison time), and the cases without a series against their exact
+// The SUNDIALS-integrated startup flows against the series (within 1e-8 of U_ref at every
+// comparison time: three orders below the SPH errors it judges), and the cases without a series against their exact
 // long-time solution and against the exact steady flow of two layers.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace {
 
 using namespace reference_fem;
 
-const double gap = 1e-3, density = 1e3, nu = 1e-6;  // the thesis's plates (physics.md section 2)
+const double gap = 1e-3, density = 1e3, nu = 1e-6;  // the thesis's plates (docs/physics.md section 2)
 const std::vector<double> comparison_times = {0.0225, 0.045, 0.1125, 0.225, 1.0};  // x l^2/nu = 1 s
 
 std::vector<double> heights(int n) {

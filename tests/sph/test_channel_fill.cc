@@ -19,7 +19,7 @@ sph::ProfiledChannel straight_profile(double lower, double upper, double period)
   return {period, {0.0, period}, {lower, lower}, {upper, upper}};
 }
 
-// The contraction of physics.md section 3 (um): 15 wide, tapers over [5, 15] and [35, 45] to 5.
+// The contraction of docs/physics.md section 3 (um): 15 wide, tapers over [5, 15] and [35, 45] to 5.
 sph::ProfiledChannel contraction() {
   const double u = 1e-6;
   sph::ProfiledChannel c;

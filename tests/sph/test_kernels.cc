@@ -1,4 +1,4 @@
-// Kernel normalisation, gradient and symmetry on lattices (physics.md section 1, "Tests must
+// Kernel normalisation, gradient and symmetry on lattices (docs/physics.md section 1, "Tests must
 // check"), for every kernel at the smoothing ratios the studies use.
 #include <gtest/gtest.h>
 

@@ -48,7 +48,7 @@ TEST(PhysicsChoices, EveryNameIsReadBackAndUnknownNamesListTheAllowedOnes) {
 }
 
 TEST(PhysicsChoices, OfferEveryDensityFormWallModelAndKernel) {
-  // physics.md section 1's density forms and wall models, and the kernels of the thesis and after.
+  // docs/physics.md section 1's density forms and wall models, and the kernels of the thesis and after.
   EXPECT_EQ(sph::density_form_names(), (std::vector<std::string>{"summation", "number_density", "normalised_summation",
                                                                   "continuity", "number_density_continuity"}));
   EXPECT_EQ(sph::wall_model_names(), (std::vector<std::string>{"dummy", "morris", "adami"}));

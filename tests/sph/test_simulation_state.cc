@@ -1,4 +1,4 @@
-// Checkpoint and restart at the core (issue 7): a simulation restored from another's state
+// Checkpoint and restart at the core: a simulation restored from another's state
 // (Simulation::state/restore) continues bit for bit as the one it was taken from, through
 // neighbour rebuilds and reorders, for every density form, both viscosity forms, implicit
 // viscosity, dual time stepping with the kernel correction and shifting (saved inside an

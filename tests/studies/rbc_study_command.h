@@ -1,7 +1,6 @@
 // Running the rbc-study binary from a test (on one or two MPI ranks) and the parameterised
 // check that a bad input exits with code 2, says why and writes nothing; shared by the
-// end-to-end suites of issue 2 (test_rbc_study.cc, which defines the check) and issue 3
-// (test_fem_studies.cc).
+// end-to-end suites (test_rbc_study.cc defines the check).
 #pragma once
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-// The study `bench` end to end (issue 6): `rbc-study bench` measures every case it is asked for and
+// The study `bench` end to end: `rbc-study bench` measures every case it is asked for and
 // writes its figures (throughput is reported, never asserted: timings come from benchmarks, not
-// tests); and the bad inputs of issue 6 get exit code 2, a message that names them, nothing written.
+// tests); and its bad inputs get exit code 2, a message that names them, nothing written.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -77,7 +77,7 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
 const std::string parachute = "run parachute --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue6, RefusedInput,
+    Bench, RefusedInput,
     ::testing::Values(
         BadInput{"implicit viscosity with the strain-rate form",
                  "run poiseuille-convergence --quick --set viscous_integration=crank_nicolson --set viscosity_form=strain_rate",

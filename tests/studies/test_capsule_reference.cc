@@ -1,4 +1,4 @@
-// Study `capsule-reference` end to end (issue 5, item 2): a short run of the immersed-boundary
+// Study `capsule-reference` end to end: a short run of the immersed-boundary
 // capsule on two meshes writes its summary, results.h5, contours for ParaView and its table; the
 // coarse mesh's shape is within a fraction of a micrometre of the finer one's and the capsule keeps
 // its area to the leak measured; bad inputs are refused with exit code 2 and nothing written.

@@ -1,4 +1,4 @@
-// Study `cell-shape` end to end (issue 5, item 3): a short run, SPH at two spacings against the
+// Study `cell-shape` end to end: a short run, SPH at two spacings against the
 // immersed-boundary capsule, writes its summary, tables, results.h5 and contours; the SPH contours
 // lie within one spacing of the capsule's and the finer one closer; bad inputs are refused with
 // exit code 2 and nothing written.

@@ -1,8 +1,8 @@
-// The cell studies end to end (issue 4): the quick parachute run, both parameter sets, leaks no
+// The cell studies end to end: the quick parachute run, both parameter sets, leaks no
 // particle and keeps its area within 0.5% and its perimeter within 1%, writes its summary,
 // results.h5 series and VTK snapshots with the membrane; the quick contraction run (thesis set)
-// crosses the throat, with a transit time, no leak and its area and perimeter kept; every bad input of issue 4
-// gets exit code 2, a message that names it, and nothing written.
+// crosses the throat, with a transit time, no leak and its area and perimeter kept; every bad input of the cell
+// scenes gets exit code 2, a message that names it, and nothing written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -68,7 +68,7 @@ TEST(ContractionStudy, QuickThesisRunCrossesTheThroatWithoutLeaksAndKeepsItsArea
 const std::string parachute = "run parachute --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue4, RefusedInput,
+    CellStudies, RefusedInput,
     ::testing::Values(
         BadInput{"cell wider than the channel", parachute + "--set channel_width=8e-6",
                  {"'cell_y_offset'", "does not fit the channel", "overlaps a wall"}},

@@ -1,4 +1,4 @@
-// Checkpoint and restart end to end (issue 7, item 3): a checkpoint file reads back to the bit;
+// Checkpoint and restart end to end: a checkpoint file reads back to the bit;
 // a run stopped by SIGTERM writes its checkpoint and exits with 143, and `--restart` ends it with
 // results bitwise equal to an uninterrupted run's; a run killed with SIGKILL twenty times at random
 // moments never leaves a half-written file behind, and restarted after each kill still ends

@@ -1,4 +1,4 @@
-// The study `contraction-flow` end to end (issue 5): its quick variant (1 and 0.5 um, SPH against
+// The study `contraction-flow` end to end: its quick variant (1 and 0.5 um, SPH against
 // the deal.II reference on the same contraction) reaches the issue's flow-rate bound at 0.5 um,
 // its errors fall with resolution, and it writes the fields ParaView and h5py read; its bad inputs
 // get exit code 2, a message that names them, nothing written.
@@ -34,7 +34,7 @@ TEST(ContractionFlowStudy, QuickVariantMeetsTheFlowRateBoundAndConverges) {
   const auto& coarse = s["runs"][0];
   const auto& fine = s["runs"][1];
   EXPECT_DOUBLE_EQ(fine["spacing_m"].get<double>(), 0.5e-6);
-  // Issue 5: SPH and deal.II flow rates within 2% at 0.5 um (the mean flux and every section's).
+  // SPH and deal.II flow rates within 2% at 0.5 um (the mean flux and every section's).
   EXPECT_LT(std::abs(fine["flow_rate_difference"].get<double>()), 0.02);
   for (const auto& profile : fine["profiles"]) EXPECT_LT(std::abs(profile["flow_rate_difference"].get<double>()), 0.02);
   // The flow is steady and the errors fall with resolution, the field's at about second order.
@@ -75,7 +75,7 @@ TEST(ContractionFlowStudy, QuickVariantMeetsTheFlowRateBoundAndConverges) {
 const std::string contraction_flow = "run contraction-flow --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue5, RefusedInput,
+    ContractionFlow, RefusedInput,
     ::testing::Values(
         BadInput{"throat particles that do not divide the wide width",
                  contraction_flow + "--set throat_particles=3,6 --set wide_width=14e-6",

@@ -1,4 +1,4 @@
-// Determinism (issue 7, item 6): the same inputs and thread count give bitwise the same results,
+// Determinism: the same inputs and thread count give bitwise the same results,
 // and one and two threads agree to 1e-12 relative; on the start-up flow, on a cell run (the
 // membrane forces, the multiphase momentum equation) and with implicit viscosity. Every sum of
 // the step is over one particle's neighbours in the list's order, and the conjugate gradients'

@@ -1,4 +1,4 @@
-// The finite-element and SUNDIALS studies end to end (issue 3): bad input refused with exit code
+// The finite-element and SUNDIALS studies end to end: bad input refused with exit code
 // 2 and nothing written; probes written as probes.csv; one and two MPI ranks give the same
 // probes; the quick studies reach their accuracy.
 #include <gtest/gtest.h>
@@ -57,7 +57,7 @@ const std::string probes_in_contraction =
 const std::string contraction = "run contraction-reference --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue3, RefusedInput,
+    FiniteElementStudies, RefusedInput,
     ::testing::Values(
         BadInput{"zero width", contraction + "--set wide_width=0", {"'wide_width'", "> 0"}},
         BadInput{"negative period", contraction + "--set period=-5e-5", {"'period'", "> 0"}},

@@ -1,4 +1,4 @@
-// Study sweeps over MPI ranks (issue 6, item 6; studies/rank_sweep.h): how the runs are dealt out,
+// Study sweeps over MPI ranks (studies/rank_sweep.h): how the runs are dealt out,
 // and end to end that `mpirun -np 2 rbc-study run STUDY` writes what one rank writes: the same
 // summary but for the wall times and the rank count, results.h5 dataset for dataset to the bit,
 // the same files and every VTK file byte for byte; and that a run going unstable on one rank

@@ -1,4 +1,5 @@
-// The rbc-study command end to end: every bad input of issue 2 gets exit code 2, a message that
+// The rbc-study command end to end: every bad input of the start-up studies gets exit
+// code 2, a message that
 // names the parameter, the value and what is allowed, and nothing written; a quick study writes
 // its results.
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ TEST_P(RefusedInput, ExitsWithCodeTwoSaysWhyAndWritesNothing) {
 const std::string run = "run poiseuille-convergence --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue2, RefusedInput,
+    StartupStudies, RefusedInput,
     ::testing::Values(
         BadInput{"negative viscosity", run + "--set kinematic_viscosity=-1e-6",
                  {"'kinematic_viscosity'", "-1e-6", "> 0"}},

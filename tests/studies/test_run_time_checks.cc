@@ -1,4 +1,4 @@
-// The run-time checks (issue 7, item 2), each triggered: a non-finite value, a speed above the
+// The run-time checks, each triggered: a non-finite value, a speed above the
 // limit, a density off its rest density by more than the limit, a particle out of the domain
 // (through the walls), a membrane crossing itself, a particle leaked through the membrane. Each
 // stops the run with sph::InstabilityError saying which check, when and where; through rbc-study

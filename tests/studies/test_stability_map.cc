@@ -1,4 +1,4 @@
-// The study `stability-map` (issue 7, item 1): its quick variant maps every sweep, finds both
+// The study `stability-map`: its quick variant maps every sweep, finds both
 // stable and unstable points, names the check of every unstable one, and states each value's
 // largest stable time-step factor as defined (every smaller factor of the list stable); it
 // writes its tables, results.h5 and plot; its bad inputs are refused.

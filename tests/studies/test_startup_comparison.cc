@@ -1,4 +1,4 @@
-// The study `startup-comparison` end to end (issue 5): SPH against the SUNDIALS-integrated start-up
+// The study `startup-comparison` end to end: SPH against the SUNDIALS-integrated start-up
 // flows, including the pulsatile force and the two fluid layers, converging with resolution; the
 // series and SUNDIALS agree where there is a series; bad inputs are refused naming the parameter.
 #include <gtest/gtest.h>
@@ -42,7 +42,7 @@ TEST(StartupComparisonStudy, SphConvergesToEverySundialsReference) {
 const std::string comparison = "run startup-comparison --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue5StartupComparison, RefusedInput,
+    StartupComparison, RefusedInput,
     ::testing::Values(BadInput{"an unknown case", comparison + "--set cases=poiseuille,womersley",
                                {"'cases'", "'womersley'", "couette, poiseuille, pulsatile, two_layer"}},
                       BadInput{"a lower layer filling the gap", comparison + "--set lower_layer_fraction=1",

@@ -69,7 +69,7 @@ TEST(StartupScene, CoarsePoiseuilleRunIsUnderItsErrorBoundAndConvergesAtSecondOr
 TEST(StartupScene, CrankNicolsonViscosityReachesTheExplicitErrorInAQuarterOfTheSteps) {
   // At 20 across the explicit step is the viscous bound, 1/40 of the acoustic one; implicit
   // viscosity at a tenth of the acoustic bound takes 4x longer steps. Measured at 40 across
-  // (README, issue 6): 3.9e-4 against the explicit 4.4e-4 at 32x longer steps.
+  // (README): 3.9e-4 against the explicit 4.4e-4 at 32x longer steps.
   const PoiseuilleRun explicit_run = poiseuille_run(20);
   for (const char* integration : {"crank_nicolson", "backward_euler"}) {
     const PoiseuilleRun implicit_run =

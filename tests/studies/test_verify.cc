@@ -84,7 +84,7 @@ TEST(VerifyStudy, AFailedCheckOfOneStudyFailsVerifyAfterTheReport) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue5Verify, RefusedInput,
+    Verify, RefusedInput,
     ::testing::Values(BadInput{"verify inside verify", "run verify --set studies=verify", {"'studies'", "itself"}},
                       BadInput{"an unknown study in verify", "run verify --set studies=contraction-flw",
                                {"unknown study 'contraction-flw'", "contraction-flow"}},

@@ -1,4 +1,4 @@
-// The study `work-precision` end to end (issue 5): every flow x scheme x resolution runs once (a
+// The study `work-precision` end to end: every flow x scheme x resolution runs once (a
 // scheme equal to a flow's defaults only as its reference), the Pareto front is the set of runs
 // no other run beats in both time and error, each error level names the fastest run reaching it,
 // an unstable scheme is recorded with its check instead of ending the study; bad inputs get exit
@@ -91,7 +91,7 @@ TEST(WorkPrecisionStudy, RecordsAnUnstableSchemeWithItsCheckAndGoesOn) {
 const std::string work_precision = "run work-precision --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue5WorkPrecision, RefusedInput,
+    WorkPrecision, RefusedInput,
     ::testing::Values(
         BadInput{"a scheme without a value", work_precision + "--set schemes=reference,kernel",
                  {"'schemes'", "'kernel' is not NAME=VALUE"}},
