@@ -21,6 +21,7 @@
 #include "output_directory.h"
 #include "progress.h"
 #include "startup_scene.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -226,7 +227,7 @@ class BenchStudy : public Study {
     progress.finish();
     omp_set_num_threads(context.threads > 0 ? context.threads : omp_get_num_procs());
 
-    const nlohmann::json summary = summary_json(p, context, measurements);
+    const nlohmann::json summary = summary_json(*this, p, context, measurements);
     out.write_text("summary.json", summary.dump(2) + "\n");
     const Table table = throughput_table(measurements);
     out.write_table("throughput", table, "bench: throughput of the SPH step (medians of repeated measurements)");
@@ -288,13 +289,10 @@ class BenchStudy : public Study {
     return best;
   }
 
-  static nlohmann::json summary_json(const ParameterSet& p, const RunContext& context,
+  static nlohmann::json summary_json(const Study& study, const ParameterSet& p, const RunContext& context,
                                      const std::vector<Measurement>& measurements) {
-    nlohmann::json j;
-    j["study"] = "bench";
-    j["quick"] = context.quick;
+    nlohmann::json j = summary_head(study, p, context);
     j["cores"] = omp_get_num_procs();
-    for (const auto& parameter : p.all()) j["parameters"][parameter.name] = parameter.value;
     for (const Measurement& m : measurements) {
       const Measurement* base = baseline(measurements, m);
       j["measurements"].push_back({{"scene", m.scene},

@@ -24,6 +24,7 @@
 #include "input_error.h"
 #include "output_directory.h"
 #include "progress.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -159,11 +160,7 @@ class CapsuleReferenceStudy : public Study {
  private:
   void write_summary(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
                      const std::vector<LadderRun>& runs, const std::vector<Check>& checks) const {
-    nlohmann::json summary;
-    summary["study"] = name();
-    summary["quick"] = context.quick;
-    summary["threads"] = omp_get_max_threads();
-    for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
+    nlohmann::json summary = summary_head(*this, p, context);
     summary["reference"] = "the finest mesh of each parameter set (the others are compared with it)";
     summary["differs_from_the_sph_scene"] = capsule_differences;
     Table table({"set", "cells across", "markers", "unknowns", "steps", "dt [s]", "U_cell [mm/s]", "U_cell/U_mean", "DI (extents)",

@@ -21,6 +21,7 @@
 #include "input_error.h"
 #include "output_directory.h"
 #include "progress.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -244,11 +245,7 @@ class CellShapeStudy : public Study {
                      const std::vector<CapsuleRun>& capsules,
                      const std::vector<std::vector<ShapeComparison>>& comparisons,
                      const std::vector<Check>& checks) const {
-    nlohmann::json summary;
-    summary["study"] = name();
-    summary["quick"] = context.quick;
-    summary["threads"] = omp_get_max_threads();
-    for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
+    nlohmann::json summary = summary_head(*this, p, context);
     summary["reference"] =
         "the finite-element immersed-boundary capsule of the same cell (deal.II, Stokes, studies/capsule_run.h) at "
         "the same times from the same start, and the finest SPH run; contours compared centred on the reference's "

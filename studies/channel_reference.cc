@@ -15,6 +15,7 @@
 #include "input_error.h"
 #include "output_directory.h"
 #include "probe_points.h"
+#include "provenance.h"
 #include "reference_fem/channel_flow.h"
 #include "reference_fem/convergence_table.h"
 #include "study.h"
@@ -195,11 +196,6 @@ nlohmann::json statistics_json(const reference_fem::ChannelFlowStatistics& s) {
           {"final_newton_residual", s.final_residual}};
 }
 
-nlohmann::json parameters_json(const ParameterSet& p) {
-  nlohmann::json j;
-  for (const auto& parameter : p.all()) j[parameter.name] = parameter.value;
-  return j;
-}
 
 // ---------------------------------------------------------------------------------------------
 class ChannelReferenceStudy : public Study {
@@ -250,11 +246,10 @@ class ChannelReferenceStudy : public Study {
     const auto statistics = flow.statistics();
     const double U_ref = reference_velocity(flow, f, kind_);
     const double Q = flow.mean_flow_rate();
-    nlohmann::json summary = {{"study", name()},
-                              {"channel", make_geometry(p, kind_).name},
-                              {"parameters", parameters_json(p)},
-                              {"mean_flow_rate_m2_per_s", Q},
-                              {"solver", statistics_json(statistics)}};
+    nlohmann::json summary = summary_head(*this, p, context);
+    summary.update({{"channel", make_geometry(p, kind_).name},
+                    {"mean_flow_rate_m2_per_s", Q},
+                    {"solver", statistics_json(statistics)}});
     if (kind_ == ChannelKind::straight) {
       const auto error = flow.velocity_error([&](double, double y) { return straight_exact(f, y); });
       summary["U_max_m_per_s"] = U_ref;
@@ -356,7 +351,7 @@ class FemConvergenceStudy : public Study {
   std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     const bool writer = context.rank == 0;
     const OutputDirectory out(context.output_directory);
-    nlohmann::json summary = {{"study", name()}, {"parameters", parameters_json(p)}};
+    nlohmann::json summary = summary_head(*this, p, context);
     Verdict verdict(p, name());
     std::optional<Hdf5File> h5;
     if (writer) h5.emplace(out.file("results.h5"));

@@ -14,6 +14,7 @@
 #include "cell_run.h"
 #include "cell_scene.h"
 #include "input_error.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -155,14 +156,9 @@ class ContractionStudy : public Study {
     };
     Table table({"set", "variant", "E_s [N/m]", "x_c(0.001 s) [um]", "x_c(0.002 s) [um]", "t_entry [ms]",
                  "t_exit [ms]", "transit [ms]", "transit / reference", "max |area drift|", "leaked"});
-    nlohmann::json summary;
-    summary["study"] = name();
-    summary["quick"] = context.quick;
-    summary["threads"] = omp_get_max_threads();
-    summary["ranks"] = context.ranks;
+    nlohmann::json summary = summary_head(*this, p, context);
     summary["throat"] = {{"entry_x_m", entry}, {"exit_x_m", exit}};
     summary["transit_definition"] = "time between the centroid crossing the throat's entry and its exit";
-    for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const CellRunResult& r = runs[k];
       const double t_in = crossing_time(r.history, entry), t_out = crossing_time(r.history, exit);

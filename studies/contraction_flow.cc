@@ -31,6 +31,7 @@
 #include "progress.h"
 #include "reference_fem/channel_flow.h"
 #include "sph/simulation.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 #include "vtk_snapshot.h"
@@ -422,11 +423,7 @@ class ContractionFlowStudy : public Study {
   nlohmann::json summary(const ParameterSet& p, const RunContext& context, const std::vector<ResolutionRun>& runs,
                          const reference_fem::ChannelFlow& flow, double U_ref, double fem_flow_rate,
                          const std::vector<double>& profile_x, const std::vector<double>& fem_section_rates) const {
-    nlohmann::json j;
-    j["study"] = name();
-    j["quick"] = context.quick;
-    j["threads"] = omp_get_max_threads();
-    for (const auto& parameter : p.all()) j["parameters"][parameter.name] = parameter.value;
+    nlohmann::json j = summary_head(*this, p, context);
     const reference_fem::ChannelFlowStatistics s = flow.statistics();
     j["reference"] = {{"solver", "deal.II Taylor-Hood, steady Navier-Stokes"},
                       {"unknowns", s.unknowns},

@@ -24,6 +24,7 @@
 #include "progress.h"
 #include "sph/simulation.h"
 #include "startup_scene.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -268,12 +269,8 @@ class LongRunStudy : public Study {
     box_h5.write("box", "momentum_drift", box.momentum_drift);
     box_h5.close();
 
-    nlohmann::json j;
-    j["study"] = name();
-    j["quick"] = context.quick;
-    j["threads"] = omp_get_max_threads();
+    nlohmann::json j = summary_head(*this, p, context);
     j["reference"] = "the Poiseuille start-up series (docs/physics.md section 2) and its steady state";
-    for (const auto& parameter : p.all()) j["parameters"][parameter.name] = parameter.value;
     j["particles"] = particles;
     j["steps"] = last.steps;
     j["time_step_s"] = dt;

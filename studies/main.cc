@@ -18,6 +18,7 @@
 #include "input_error.h"
 #include "output_directory.h"
 #include "plots.h"
+#include "provenance.h"
 #include "reference_fem/channel_flow.h"
 #include "sph/simulation.h"
 #include "study.h"
@@ -36,6 +37,7 @@ void print_usage(std::ostream& out) {
          "                                       (--prm: as a parameter file to edit and pass back)\n"
          "  rbc-study run STUDY [options]        run a study\n"
          "  rbc-study bench [options]            throughput of the SPH step (the study 'bench')\n"
+         "  rbc-study --version                  the code's version (git describe of its source)\n"
          "options of run:\n"
          "  --set name=value    override a parameter (repeatable; also --set \"a=1\" --set \"b=2\")\n"
          "  --prm FILE          read parameters from a file of 'set name = value' lines\n"
@@ -55,6 +57,7 @@ void print_usage(std::ostream& out) {
 }
 
 struct Command {
+  std::string line;  // as typed, for the results' provenance
   std::string verb, study, output, prm, restart;
   std::vector<std::string> assignments;
   int threads = 0;
@@ -65,6 +68,9 @@ struct Command {
 Command parse(int argc, char** argv) {
   Command c;
   std::vector<std::string> args(argv + 1, argv + argc);
+  c.line = "rbc-study";
+  for (const std::string& a : args)
+    c.line += " " + (a.find_first_of(" \t'\"\\$;&|<>*?") == std::string::npos ? a : "'" + a + "'");
   if (args.empty()) throw studies::InputError("no command given; allowed: list, params, run, bench (see --help)");
   c.verb = args[0];
   std::size_t k = 1;
@@ -158,6 +164,7 @@ int run(const Command& c) {
   studies::RunContext context;
   context.rank = reference_fem::MpiSession::rank();
   context.ranks = reference_fem::MpiSession::size();
+  context.command = c.line;
   context.output_directory = !c.restart.empty() ? c.restart : c.output.empty() ? "results/" + study.name() : c.output;
   context.threads = c.threads;
   context.quick = quick;
@@ -204,11 +211,16 @@ int run(const Command& c) {
 
 int main(int argc, char** argv) {
   reference_fem::MpiSession mpi(argc, argv);  // deal.II is linked: MPI for every run (docs/architecture.md)
-  for (int k = 1; k < argc; ++k)
+  for (int k = 1; k < argc; ++k) {
+    if (std::strcmp(argv[k], "--version") == 0) {
+      std::cout << "rbc-study " << studies::code_version() << "\n";
+      return 0;
+    }
     if (std::strcmp(argv[k], "--help") == 0 || std::strcmp(argv[k], "-h") == 0) {
       print_usage(std::cout);
       return 0;
     }
+  }
   try {
     return run(parse(argc, argv));
   } catch (const studies::InputError& e) {

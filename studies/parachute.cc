@@ -11,6 +11,7 @@
 #include "cell_run.h"
 #include "cell_scene.h"
 #include "input_error.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -76,12 +77,7 @@ class ParachuteStudy : public Study {
     write_checks(h5, checks);
     h5.close();
 
-    nlohmann::json summary;
-    summary["study"] = name();
-    summary["quick"] = context.quick;
-    summary["threads"] = omp_get_max_threads();
-    summary["ranks"] = context.ranks;
-    for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
+    nlohmann::json summary = summary_head(*this, p, context);
     for (const CellRunResult& r : runs) summary["runs"].push_back(cell_run_json(r));
     summary["checks"] = checks_json(checks);
     summary["units"] = {{"time_s", "s"}, {"u_cell_m_per_s", "m/s"}, {"drift", "1 (relative)"}};

@@ -13,6 +13,7 @@
 #include "cell_run.h"
 #include "cell_scene.h"
 #include "input_error.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -109,14 +110,9 @@ class ParachuteSweepStudy : public Study {
     Table sweep({"set", d_.parameter + (d_.unit.empty() ? "" : " [" + d_.unit + "]"), "U_cell [mm/s]",
                  "U_cell/U_cell(ref)", "U_mean [mm/s]", "U_cell/U_mean", "DI (extents)", "DI (axes)", "parachute",
                  "steady change"});
-    nlohmann::json summary;
-    summary["study"] = name();
-    summary["quick"] = context.quick;
-    summary["threads"] = omp_get_max_threads();
-    summary["ranks"] = context.ranks;
+    nlohmann::json summary = summary_head(*this, p, context);
     summary["swept_parameter"] = d_.parameter;
     summary["thesis_figures"] = d_.figures;
-    for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const CellDiagnostics& end = runs[k].history.back();
       const double ratio = end.u_cell / reference_velocity(plan[k].set);

@@ -29,6 +29,7 @@
 #include "rank_sweep.h"
 #include "sph/simulation.h"
 #include "startup_scene.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -344,12 +345,7 @@ class StabilityMapStudy : public Study {
   void write_results(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
                      const std::vector<Sweep>& sweeps, const std::vector<Check>& checks) const {
     Hdf5File h5(out.file("results.h5"));
-    nlohmann::json summary;
-    summary["study"] = name();
-    summary["quick"] = context.quick;
-    summary["threads"] = omp_get_max_threads();
-    summary["ranks"] = context.ranks;
-    for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
+    nlohmann::json summary = summary_head(*this, p, context);
     summary["reference"] = "none: stability only, by the run-time checks of the SPH core";
     summary["stability"] = "a point is stable when it runs its whole time without a run-time check failing "
                            "(non-finite value, speed above the limit, density off rho0 by the limit, a particle out "

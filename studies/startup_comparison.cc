@@ -25,6 +25,7 @@
 #include "reference_fem/startup_problem.h"
 #include "sph/simulation.h"
 #include "startup_scene.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -172,11 +173,7 @@ class StartupComparisonStudy : public Study {
     const Table errors = error_table(runs, times), cost = cost_table(runs);
     out.write_table("errors", errors, name() + ": SPH against the SUNDIALS-integrated start-up flows, relative to U_ref");
     out.write_table("cost", cost, name() + ": cost of each SPH run");
-    nlohmann::json j;
-    j["study"] = name();
-    j["quick"] = context.quick;
-    j["threads"] = omp_get_max_threads();
-    for (const auto& parameter : p.all()) j["parameters"][parameter.name] = parameter.value;
+    nlohmann::json j = summary_head(*this, p, context);
     j["references"] = references;
     j["error_definition"] = "L2 = sqrt(mean over fluid particles of (u - u_ref)^2) / U_ref, Linf = max |u - u_ref| / "
                             "U_ref, u_ref the SUNDIALS solution at the particle's height";

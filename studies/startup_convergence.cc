@@ -21,6 +21,7 @@
 #include "rank_sweep.h"
 #include "sph/simulation.h"
 #include "startup_scene.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 #include "vtk_snapshot.h"
@@ -240,16 +241,11 @@ class StartupConvergenceStudy : public Study {
 
   nlohmann::json make_summary(const ParameterSet& p, const RunContext& context, const std::vector<RunResult>& runs,
                               double reference_velocity, const std::string& reference) const {
-    nlohmann::json j;
-    j["study"] = name();
-    j["quick"] = context.quick;
-    j["threads"] = omp_get_max_threads();
-    j["ranks"] = context.ranks;
+    nlohmann::json j = summary_head(*this, p, context);
     j["reference"] = reference;
     j["reference_velocity_m_per_s"] = reference_velocity;
     j["error_definition"] = "L2 = sqrt(mean over fluid particles of (u - u_exact)^2) / U_ref; "
                             "Linf = max |u - u_exact| / U_ref";
-    for (const auto& parameter : p.all()) j["parameters"][parameter.name] = parameter.value;
     for (const auto& run : runs) {
       nlohmann::json r;
       r["scene"] = to_string(kind_);

@@ -18,6 +18,7 @@
 #include "reference_fem/startup_flow.h"
 #include "reference_fem/startup_integration.h"
 #include "reference_fem/startup_problem.h"
+#include "provenance.h"
 #include "startup_scene.h"
 #include "study.h"
 #include "table.h"
@@ -235,14 +236,14 @@ class StartupReferenceStudy : public Study {
     const std::vector<Check> checks = verdict.checks();
     write_checks(*h5, checks);
     h5->close();
-    nlohmann::json summary = {{"study", name()},
-                              {"cases", results},
+    nlohmann::json summary = summary_head(*this, p, context);
+    summary.update({{"cases", results},
                               {"finite_element_cases", fem_results},
                               {"max_difference_to_series_over_U_ref", worst_series},
                               {"slowest_case_seconds", slowest},
                               {"gap_m", l},
                               {"kinematic_viscosity_m2_per_s", nu},
-                              {"checks", checks_json(checks)}};
+                    {"checks", checks_json(checks)}});
     write_checks(out, checks);
     out.write_table("startup_reference", table, "startup-reference: CVODE and deal.II against their references");
     out.write_text("summary.json", summary.dump(2) + "\n");

@@ -13,6 +13,7 @@
 namespace studies {
 
 struct RunContext {
+  std::string command;  // the command line that ran the study (its results' provenance)
   std::string output_directory;
   int threads = 0;  // 0: OpenMP's default
   bool quick = false;

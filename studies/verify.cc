@@ -19,6 +19,7 @@
 #include "plots.h"
 #include "reference_fem/channel_flow.h"
 #include "sph/simulation.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -204,6 +205,7 @@ class VerifyStudy : public Study {
       RunContext c = context;
       c.quick = true;
       c.output_directory = o.folder;
+      c.command = quick_command(*study, p);
       const auto start = std::chrono::steady_clock::now();
       try {
         o.checks = study->run(sp, c);
@@ -223,7 +225,8 @@ class VerifyStudy : public Study {
     write_reports(out, outcomes, checks, total);
     write_junit(out, outcomes, total);
     write_checks(out, checks);
-    nlohmann::json summary = {{"study", name()}, {"wall_time_s", total}, {"checks", checks_json(checks)}};
+    nlohmann::json summary = summary_head(*this, p, context);
+    summary.update({{"wall_time_s", total}, {"checks", checks_json(checks)}});
     for (const StudyOutcome& o : outcomes)
       summary["studies"].push_back({{"study", o.name},
                                     {"completed", o.completed},
@@ -267,6 +270,16 @@ class VerifyStudy : public Study {
       if (p.given(prefixed)) sp.set(parameter.name, p.text(prefixed));
     }
     return sp;
+  }
+
+  // The command that runs what verify runs of a study: its quick variant with the bounds given.
+  static std::string quick_command(const Study& study, const ParameterSet& p) {
+    std::string command = "rbc-study run " + study.name() + " --quick";
+    for (const auto& parameter : check_parameters(study)) {
+      const std::string prefixed = study.name() + "." + parameter.name;
+      if (p.given(prefixed)) command += " --set " + parameter.name + "=" + p.text(prefixed);
+    }
+    return command;
   }
 
   // The check bounds of a study's quick variant.

@@ -28,6 +28,7 @@
 #include "reference_fem/channel_flow.h"
 #include "sph/simulation.h"
 #include "startup_scene.h"
+#include "provenance.h"
 #include "study.h"
 #include "table.h"
 
@@ -326,11 +327,7 @@ class WorkPrecisionStudy : public Study {
       }
     const std::vector<Check> checks = verdict.checks();
 
-    nlohmann::json summary;
-    summary["study"] = name();
-    summary["quick"] = context.quick;
-    summary["threads"] = omp_get_max_threads();
-    for (const auto& parameter : p.all()) summary["parameters"][parameter.name] = parameter.value;
+    nlohmann::json summary = summary_head(*this, p, context);
     summary["references"] = {
         {"poiseuille", "the start-up series (docs/physics.md section 2) at poiseuille_time; U_ref = U_max = F l^2 / (8 nu)"},
         {"contraction", "deal.II Q2/Q1 steady Navier-Stokes on the same channel; U_ref = its centreline velocity in "

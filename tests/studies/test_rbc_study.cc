@@ -106,6 +106,18 @@ TEST(RbcStudy, QuickPoiseuilleStudyWritesSummaryTablesHdf5AndVtk) {
     for (const auto& e : r["errors"]) EXPECT_LT(e["L2"].get<double>(), 0.02);
   }
   EXPECT_EQ(summary["observed_orders"].size(), 2u);
+  // Every parameter as its type, and where the result came from.
+  EXPECT_EQ(summary["parameters"]["resolutions"], nlohmann::json({10, 20}));
+  EXPECT_DOUBLE_EQ(summary["parameters"]["kinematic_viscosity"].get<double>(), 1e-6);
+  EXPECT_TRUE(summary["parameters"]["snapshots"].get<bool>());
+  EXPECT_EQ(summary["parameters"]["kernel"], "quintic_spline");
+  const auto& provenance = summary["provenance"];
+  EXPECT_EQ(provenance["command"], "rbc-study " + run + "--threads 2 --output " + output);
+  const Outcome version = rbc_study("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.output, "rbc-study " + provenance["code_version"].get<std::string>() + "\n");
+  EXPECT_NE(provenance["code_version"], "unknown");  // built from a git checkout
+  EXPECT_NE(provenance["machine"].get<std::string>().find(" core"), std::string::npos) << provenance;
   for (const char* file : {"results.h5", "tables/convergence.txt", "tables/convergence.md",
                            "tables/convergence.tex", "tables/cost.md", "vtk/poiseuille_n010.pvd",
                            "vtk/poiseuille_n020_initial.vtp", "vtk/poiseuille_n020_t1.vtp"})
