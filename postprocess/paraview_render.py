@@ -11,7 +11,7 @@ one view. `contraction-flow` writes both (vtk/sph_nNNN.pvd, vtk/fem_contraction.
 
 Debian 12 packages: paraview, python3-paraview, xvfb. python3-paraview conflicts with libvtk9-dev
 (apt removes the build's VTK to install it), so this script runs on a machine that views results,
-not on the one that builds rbc-study (README, Known pitfalls).
+not on the one that builds rbc-study (docs/architecture.md, Debian pitfalls).
 """
 import glob
 import os

@@ -6,7 +6,7 @@
 // Ordered by the cells of the neighbour search instead (cells of the support radius, ~10
 // particles each) that pattern changes from particle to particle, and the step slowed: on the
 // 1216-particle channel, 1 thread, 40 000 steps, 383-414 ns per particle-step in rows against 390
-// rising to 650-720 by cell, the pairs per step the same (README, "Benchmarks"; the likely cause,
+// rising to 650-720 by cell, the pairs per step the same (docs/verification/cost-and-performance.md; the likely cause,
 // mispredicted branches in the pair loops, could not be counted: this machine has no hardware
 // counters).
 #pragma once

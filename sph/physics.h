@@ -63,7 +63,7 @@ enum class TimeStepping { single, dual };
 // velocity jump, rho_i / c sum_j V_j (p_i - p_j) W'_ij / rho0_ij over the fluid neighbours, linear
 // in the pressure difference: it damps the sound waves that dual time stepping's held viscous
 // force pumps; full: also the pair pressure of approaching particles raised by rho0 w min(3 w, c)
-// (w = -v_ij . x_ij / r > 0), which a shear flow feels too (README).
+// (w = -v_ij . x_ij / r > 0), which a shear flow feels too (docs/verification/cost-and-performance.md).
 enum class RiemannDissipation { none, density, full };
 
 // The viscosity a pair of particles of two phases shares (Hu & Adams 2006).
@@ -128,7 +128,7 @@ struct Physics {
   double background_pressure = 0.0;  // p_b, relative equation of state only, Pa
   // eta^2 / h^2 in the Morris viscous term's denominator (r^2 + eta^2). Morris 1997 used 0.01;
   // on a lattice that scales the viscous term by a constant 0.99 (quintic), an error that no
-  // resolution removes (README, "What the verification found"). It only guards r -> 0.
+  // resolution removes (docs/verification/startup-flows.md). It only guards r -> 0.
   double viscous_regularisation = 1e-4;
   // Bound on the Morris extrapolation factor beta = min(beta_max, 1 + d_B / d_A). Morris 1997 used
   // 1.5, which cuts the linear extrapolation short for every wall row but the first and lets the
@@ -168,7 +168,7 @@ struct Physics {
   double time_step_factor = 1.0;
   // The membrane's bound 0.5 sqrt(m / k_eff) times this, at most 4 (kick-drift-kick's limit
   // omega dt < 2 on an undamped spring). Above 1 only with implicit viscosity, whose damping of the
-  // membrane's fastest modes in the same kick keeps the step stable (README).
+  // membrane's fastest modes in the same kick keeps the step stable (docs/verification/cost-and-performance.md).
   double membrane_time_step_factor = 1.0;
   double forced_time_step = 0.0;
 

@@ -3,8 +3,8 @@
 //
 // An equal split (schedule(static)) ends a loop when its slowest thread ends. The cores of a
 // shared machine do not always run alike: on this VM the same one-thread work took 382-391 ns per
-// particle-step on one core and 562-584 on the other, for minutes at a time (README,
-// "Benchmarks"), and then two threads split equally give at most 2 x 382 / 580 = 1.32 times one.
+// particle-step on one core and 562-584 on the other, for minutes at a time
+// (docs/verification/cost-and-performance.md), and then two threads split equally give at most 2 x 382 / 580 = 1.32 times one.
 // Here every thread times its own range, and every few loops (`window`) the ranges are moved
 // halfway toward sizes in proportion to the threads' speeds (items per second over the team's, the
 // median over the window, so that one preempted loop does not move them): the threads then end together, and

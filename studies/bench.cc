@@ -73,7 +73,7 @@ sph::Simulation channel_simulation(std::size_t particles, bool measured_split) {
 }
 
 // The thesis's parachute scene at its defaults (0.5 um), explicit or implicit viscosity (Crank-
-// Nicolson, membrane factor 4: the combination measured against the explicit run in README).
+// Nicolson, membrane factor 4: the combination measured against the explicit run in docs/verification/cost-and-performance.md).
 sph::Simulation parachute_simulation(bool implicit, bool measured_split) {
   ParameterSet p;
   declare_cell_scene_parameters(p, CellSceneKind::parachute, false);
@@ -271,8 +271,8 @@ class BenchStudy : public Study {
 
   // The speedup of each case on more threads over the same case on the fewest: the median over the
   // repeats of the ratio of the two measurements of the repeat, which stepped the same steps back
-  // to back. The machine's speed drifts over minutes (README, "Benchmarks": the same case at up to
-  // 1.7x different speeds minutes apart); a ratio of pairs taken seconds apart is what that drift
+  // to back. The machine's speed drifts over minutes (docs/verification/cost-and-performance.md:
+  // the two cores at times unequal, for minutes); a ratio of pairs taken seconds apart is what that drift
   // leaves alone, where the ratio of the two medians mixes the repeats' states.
   static double speedup(const Measurement& base, const Measurement& m) {
     std::vector<double> ratios;

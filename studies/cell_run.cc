@@ -393,6 +393,8 @@ nlohmann::json cell_run_json(const CellRunResult& run) {
                               {"velocity_ratio", d.velocity_ratio()},
                               {"di_extents", d.di_extents},
                               {"di_axes", d.di_axes},
+                              {"rear_dimple_m", d.rear_dimple},
+                              {"front_dimple_m", d.front_dimple},
                               {"parachute", is_parachute(d)}});
   j["max_abs_area_drift"] = run.max_area_drift;
   j["max_abs_perimeter_drift"] = run.max_perimeter_drift;

@@ -49,7 +49,7 @@ const SetDefault set_defaults[] = {
      "its length: 600 E_s holds the drift below 1% in the parachute and the contraction)"},
     {"body_force", "80", "96", "m/s^2",
      "body force along x driving the flow (not given by the thesis; parachute: F W^2 / (8 nu) = 1 mm/s in the "
-     "10 um channel for both sets; contraction: see README)"},
+     "10 um channel for both sets; contraction: docs/physics.md section 3)"},
 };
 
 std::string set_name(const std::string& set, const std::string& name) { return set + "." + name; }
@@ -89,7 +89,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
   p.declare_choice("density_form", "number_density",
                    "continuity / density form (number density: Hu & Adams 2006, for phases of different density; "
                    "number_density_continuity: the number density by its rate, which takes riemann_dissipation = "
-                   "density against the pressure noise of the particles the cell disorders, README)",
+                   "density against the pressure noise of the particles the cell disorders, docs/verification/sph-against-the-mesh.md)",
                    sph::density_form_names());
   p.declare_choice("viscosity_form", "morris", "viscous term", sph::viscosity_form_names());
   p.declare_choice("interface_viscosity", "harmonic",
@@ -113,7 +113,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
   declare_viscous_integration_parameters(p);
   p.declare_real("membrane_time_step_factor", "1", "",
                  "the membrane's time-step bound 0.5 sqrt(m/k_eff) times this: at most 1 with explicit viscosity, "
-                 "at most 4 with implicit viscosity (its damping keeps the membrane stable; README)",
+                 "at most 4 with implicit viscosity (its damping keeps the membrane stable; docs/verification/cost-and-performance.md)",
                  0.0, false, 4.0, true);
   p.declare_integer("membrane_check_interval", "20", "steps between the leak and self-crossing checks (0: off)", 0,
                     1000000);
@@ -144,7 +144,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
     p.set_default("physiological.body_force", "600");
     // At that driving the thesis's springs alone stretch in the throat (1.2% at E_s = 4e-3 N/m, 9%
     // at 4e-4): the bilayer is all but inextensible, and a perimeter penalty of 1e-2 N/m holds its
-    // length within 1% at every modulus of thesis fig. 4-19 (README; 0 gives the springs alone).
+    // length within 1% at every modulus of thesis fig. 4-19 (docs/verification/red-cell.md; 0 gives the springs alone).
     p.set_default("thesis.perimeter_modulus", "1e-2");
     // The throat holds back the flow: the pressure rises by about rho F L / 2 = 60 Pa along the wide
     // end and tapers, which c = 3 m/s keeps within 1% of density (still no shorter a time step

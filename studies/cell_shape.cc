@@ -64,7 +64,7 @@ class CellShapeStudy : public Study {
     declare_cell_scene_parameters(p, CellSceneKind::parachute, quick);
     p.set_default("parameter_sets", "physiological");
     // The physiological cytoplasm's viscous bound is 5.6e-9 s at 0.5 um: implicit viscosity
-    // (README) takes the step to the acoustic bound.
+    // (docs/verification/cost-and-performance.md) takes the step to the acoustic bound.
     p.set_default("viscous_integration", "crank_nicolson");
     p.set_default("membrane_time_step_factor", "4");
     p.declare_real_list("spacings", quick ? "0.625e-6,1e-6" : "0.4e-6,0.5e-6,1e-6", "m",

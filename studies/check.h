@@ -1,5 +1,5 @@
 // The checks of a study: a measured value against a stated bound, with the reference it is
-// compared with and the reason for the bound (README, "Using it": the verdict). Each
+// compared with and the reason for the bound (docs/verification/README.md, how to read a verdict). Each
 // bound is a parameter `check.NAME`, listed by `rbc-study params` with its default and reason and
 // set with --set like any other; a study declares its checks once (CheckDefinition), adds the
 // values it measured (Verdict::add), and returns the verdict. A run whose verdict has a failed

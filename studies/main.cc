@@ -56,6 +56,15 @@ void print_usage(std::ostream& out) {
          "            after writing a checkpoint\n";
 }
 
+// The names of the studies that answer yes, comma-separated.
+template <class Predicate>
+std::string studies_that(Predicate predicate) {
+  std::string names;
+  for (const auto& study : studies::all_studies())
+    if (predicate(*study)) names += (names.empty() ? "" : ", ") + study->name();
+  return names;
+}
+
 struct Command {
   std::string line;  // as typed, for the results' provenance
   std::string verb, study, output, prm, restart;
@@ -132,7 +141,8 @@ int run(const Command& c) {
   if (!c.restart.empty()) {
     if (!study.restartable())
       throw studies::InputError("--restart: study '" + study.name() +
-                                "' keeps no checkpoints; allowed: the studies that can restart (see README, Reliability)");
+                                "' keeps no checkpoints; allowed: the studies that can restart (" +
+                                studies_that([](const studies::Study& s) { return s.restartable(); }) + ")");
     if (!c.output.empty() && c.output != c.restart)
       throw studies::InputError("--restart '" + c.restart + "' with --output '" + c.output +
                                 "': a restart writes into the stopped run's folder; leave out --output");
@@ -160,7 +170,8 @@ int run(const Command& c) {
   if (!study.distributed() && reference_fem::MpiSession::size() > 1)
     throw studies::InputError("study '" + study.name() + "' runs on one MPI rank; started on " +
                               std::to_string(reference_fem::MpiSession::size()) +
-                              " (the studies that run on several ranks: README, 'Study sweeps over MPI ranks')");
+                              " (the studies that run on several ranks: " +
+                              studies_that([](const studies::Study& s) { return s.distributed(); }) + ")");
   studies::RunContext context;
   context.rank = reference_fem::MpiSession::rank();
   context.ranks = reference_fem::MpiSession::size();

@@ -57,7 +57,10 @@ nlohmann::json summary_head(const Study& study, const ParameterSet& p, const Run
           {"ranks", context.ranks},
           {"parameters", parameters_json(p)},
           {"provenance",
-           {{"command", context.command}, {"code_version", code_version()}, {"machine", machine_description()}}}};
+           {{"command", context.command},
+            {"code_version", code_version()},
+            {"machine", machine_description()},
+            {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count()}}}};
 }
 
 }  // namespace studies

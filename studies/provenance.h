@@ -1,7 +1,8 @@
 // Where a result came from, and the head every summary.json starts with: the study, its variant,
 // the threads and ranks it ran on, every parameter as its type (numbers as numbers, lists as
 // arrays, flags as booleans), and the provenance: the command that made it, the code's version
-// (`git describe` at the build) and the machine. The tables of docs/verification/ are generated
+// (`git describe` at the build), the machine, and the wall time from the start of the run to the
+// summary. The tables of docs/verification/ are generated
 // from these (postprocess/verification_tables.py), each saying the command, commit and machine
 // it came from.
 #pragma once

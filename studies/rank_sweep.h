@@ -2,8 +2,8 @@
 // beyond one machine"). `mpirun -np N rbc-study run STUDY`: every rank makes the same plan (the
 // scenes are set up on every rank, which is cheap), deals the runs out the same way, runs its own
 // share, and then the ranks exchange what their runs found, so that rank 0 writes the very summary
-// one rank would have written (the SPH core gives the same bits on any thread count: README,
-// Determinism). Each run writes its own files (snapshots, checkpoints) from the rank that runs it;
+// one rank would have written (the SPH core gives the same bits on any thread count:
+// docs/verification/reliability.md, determinism). Each run writes its own files (snapshots, checkpoints) from the rank that runs it;
 // what collects the runs (results.h5, summary.json, tables) is written by rank 0.
 #pragma once
 

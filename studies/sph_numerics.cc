@@ -45,7 +45,7 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                    "the low-dissipation Riemann solver's dissipation (Zhang, Hu & Adams 2017; SPHinXsys): density, "
                    "an acoustic diffusion in the continuity density (density_form = continuity or "
                    "number_density_continuity, or dual time stepping's sub-steps) that damps the sound waves the "
-                   "sub-steps leave undamped and the pressure noise of disordered particles (README); full, "
+                   "sub-steps leave undamped and the pressure noise of disordered particles (docs/verification/cost-and-performance.md); full, "
                    "also a pair pressure rho0 w min(3w, c) between approaching particles (sph/physics.h)",
                    sph::riemann_dissipation_names());
   p.declare_real("shifting_coefficient", "0", "",

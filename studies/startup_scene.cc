@@ -30,8 +30,8 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
   else
     p.declare_real("wall_velocity", "2.5e-5", "m/s", "velocity v0 of the upper plate from t = 0", 0.0,
                    false);
-  // Morris 1997's walls and the equation of state without a background pressure (README: what the
-  // verification found).
+  // Morris 1997's walls and the equation of state without a background pressure (docs/verification/
+  // startup-flows.md, why two defaults differ from Morris 1997).
   declare_sph_numerics_parameters(p, "2.5e-4", "Mach number U_ref / c <= 0.1 (docs/physics.md section 1)");
   p.set_default("wall_model", "morris");
   p.set_default("equation_of_state", "absolute");
@@ -39,18 +39,18 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
     // Sliding plates: the summation density of the wall layer changes as the wall lattice slides
     // past the fluid's (a first-order error), the background pressure c^2 rho0 acts through the
     // lattice error of the pressure gradient, and at h = dx the lattice error of the viscous sum is
-    // a resolution-independent 0.6% of the decay rate (README: Couette).
+    // a resolution-independent 0.6% of the decay rate (docs/verification/startup-flows.md, Couette).
     p.set_default("density_form", "continuity");
     p.set_default("equation_of_state", "relative");
     p.set_default("smoothing_ratio", "1.5");
   }
   p.declare_real("viscous_regularisation", "1e-4", "",
                  "eta^2 / h^2 in the Morris viscous term's r^2 + eta^2 (Morris 1997: 0.01, which biases the "
-                 "viscous term by about 0.7% at any resolution; see README)",
+                 "viscous term by about 0.7% at any resolution; docs/verification/startup-flows.md)",
                  0.0, false);
   p.declare_real("morris_beta_max", "10", "",
                  "bound on the Morris wall extrapolation factor beta = 1 + d_B/d_A (Morris 1997: 1.5, which "
-                 "makes the wall slip by O(dx); see README)",
+                 "makes the wall slip by O(dx); docs/verification/startup-flows.md)",
                  1.0, true);
   p.declare_real("xsph_epsilon", "0", "", "XSPH factor eps (0: off)", 0.0, true, 1.0, true);
   p.declare_real("time_step", "0", "s", "forced time step (0: from the stability bounds)", 0.0, true);

@@ -2,6 +2,7 @@
 // (docs/architecture.md, data flow). Each study lives in one source file; the registry lists them.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ namespace studies {
 
 struct RunContext {
   std::string command;  // the command line that ran the study (its results' provenance)
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();  // when it began
   std::string output_directory;
   int threads = 0;  // 0: OpenMP's default
   bool quick = false;

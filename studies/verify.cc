@@ -206,6 +206,7 @@ class VerifyStudy : public Study {
       c.quick = true;
       c.output_directory = o.folder;
       c.command = quick_command(*study, p);
+      c.started = std::chrono::steady_clock::now();
       const auto start = std::chrono::steady_clock::now();
       try {
         o.checks = study->run(sp, c);

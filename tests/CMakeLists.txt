@@ -30,7 +30,7 @@ rbc_test(test_studies
           studies/test_determinism.cc studies/test_checkpoint.cc studies/test_run_time_checks.cc
           studies/test_stability_map.cc studies/test_long_run.cc
           studies/test_rank_sweep.cc studies/test_capsule_reference.cc studies/test_cell_shape.cc
-          studies/test_check.cc studies/test_verdicts.cc
+          studies/test_check.cc studies/test_verdicts.cc studies/test_repository_text.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

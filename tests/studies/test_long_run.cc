@@ -1,4 +1,4 @@
-// The study `long-run` (the million steps are a benchmark run, README): its quick
+// The study `long-run` (the million steps are a benchmark run, docs/verification/reliability.md): its quick
 // variant takes exactly its steps, keeps the fluid's mass exactly and its cross-channel momentum at
 // round-off, ends at the series' steady momentum to within the discretisation error, conserves the
 // periodic box's momentum to round-off, and reports its memory; bad inputs are refused.

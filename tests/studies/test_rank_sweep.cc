@@ -83,8 +83,10 @@ TEST(RankSweep, ARecordSurvivesJsonAndCborToTheBit) {
 nlohmann::json comparable_summary(const std::string& folder) {
   std::ifstream in(folder + "/summary.json");
   nlohmann::json j = nlohmann::json::parse(in);
+  // What depends on the run's time or place: its speed, its thread and rank counts, and its
+  // provenance (the command names the output folder and the ranks).
   const std::set<std::string> varying = {"wall_time_s", "pair_interactions_per_s", "particle_steps_per_s",
-                                         "particle_steps_per_second", "threads", "ranks"};
+                                         "particle_steps_per_second", "threads", "ranks", "provenance"};
   std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& x) {
     if (x.is_object()) {
       for (auto it = x.begin(); it != x.end();) {

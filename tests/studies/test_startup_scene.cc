@@ -59,7 +59,7 @@ PoiseuilleRun poiseuille_run(int across, const std::vector<std::pair<std::string
 double poiseuille_error(int across) { return poiseuille_run(across).l2; }
 
 TEST(StartupScene, CoarsePoiseuilleRunIsUnderItsErrorBoundAndConvergesAtSecondOrder) {
-  // Measured: 1.04e-2 at 10 across and 2.44e-3 at 20 across (README, poiseuille-convergence).
+  // Measured: 1.04e-2 at 10 across and 2.44e-3 at 20 across (docs/verification/startup-flows.md).
   const double coarse = poiseuille_error(10), fine = poiseuille_error(20);
   EXPECT_LT(coarse, 1.2e-2);
   EXPECT_LT(fine, 3.0e-3);
@@ -69,7 +69,7 @@ TEST(StartupScene, CoarsePoiseuilleRunIsUnderItsErrorBoundAndConvergesAtSecondOr
 TEST(StartupScene, CrankNicolsonViscosityReachesTheExplicitErrorInAQuarterOfTheSteps) {
   // At 20 across the explicit step is the viscous bound, 1/40 of the acoustic one; implicit
   // viscosity at a tenth of the acoustic bound takes 4x longer steps. Measured at 40 across
-  // (README): 3.9e-4 against the explicit 4.4e-4 at 32x longer steps.
+  // (docs/verification/cost-and-performance.md): 3.9e-4 against the explicit 4.4e-4 at 32x longer steps.
   const PoiseuilleRun explicit_run = poiseuille_run(20);
   for (const char* integration : {"crank_nicolson", "backward_euler"}) {
     const PoiseuilleRun implicit_run =
@@ -94,7 +94,7 @@ double couette_error_at_one_second(int across, const std::vector<std::pair<std::
 }
 
 TEST(StartupScene, CouetteAtTheViscousTimeConvergesAtSecondOrder) {
-  // Measured (README, couette-convergence): 3.26e-6 at 10 and 7.89e-7 at 20 across, order 2.05.
+  // Measured (docs/verification/startup-flows.md): 3.26e-6 at 10 and 7.89e-7 at 20 across, order 2.05.
   const double coarse = couette_error_at_one_second(10), fine = couette_error_at_one_second(20);
   EXPECT_LT(coarse, 4e-6);
   EXPECT_LT(fine, 1e-6);
