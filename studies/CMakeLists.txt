@@ -49,7 +49,7 @@ target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR}
 add_dependencies(rbc_studies rbc_code_version)
 target_compile_definitions(rbc_studies PRIVATE RBC_POSTPROCESS_DIR="${PROJECT_SOURCE_DIR}/postprocess")
 target_link_libraries(rbc_studies
-  PUBLIC rbc_sph rbc_coupling rbc_reference_series rbc_reference_fem
+  PUBLIC rbc_sph rbc_coupling rbc_coupling_fem rbc_reference_series rbc_reference_fem
   PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_C ${VTK_LIBRARIES} nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 
 add_executable(rbc-study main.cc)

@@ -1,5 +1,5 @@
 // Study `capsule-reference`: the parachute scene's cell as a finite-element
-// immersed-boundary capsule (reference_fem/immersed_capsule.h), the mesh-based reference for cell
+// immersed-boundary capsule (coupling/immersed_capsule.h), the mesh-based reference for cell
 // shapes. The channel, the cell's rest shape and place, the membrane laws and the driving are the
 // parachute scene's (studies/cell_scene.h, docs/physics.md section 3), read from the same parameters;
 // what the capsule takes differently is said in the summary (studies/capsule_run.h: no area
@@ -121,7 +121,7 @@ class CapsuleReferenceStudy : public Study {
       const double width = scene.channel.width(0.0);
       const std::size_t first = runs.size();
       for (long n : meshes) {
-        const reference_fem::CapsuleParameters parameters =
+        const coupling::CapsuleParameters parameters =
             capsule_parameters(p, scene, int(n), p.real("marker_spacing_ratio"), p.real("viscosity_band"));
         runs.push_back({run_capsule(parameters, scene, p.real("end_time"), p.real("diagnostics_interval"),
                                     p.real_list("snapshot_times"), out, progress, double(n) * double(n) * double(n)),

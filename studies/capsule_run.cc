@@ -16,9 +16,9 @@ const char* const capsule_differences =
     "viscosity jump smoothed over a band of the mesh cells around the membrane; the body force rho_plasma F on "
     "all the fluid; Stokes flow (no inertia)";
 
-reference_fem::CapsuleParameters capsule_parameters(const ParameterSet& p, const CellScene& scene, int cells_across,
+coupling::CapsuleParameters capsule_parameters(const ParameterSet& p, const CellScene& scene, int cells_across,
                                                     double marker_spacing_ratio, double viscosity_band) {
-  reference_fem::CapsuleParameters c;
+  coupling::CapsuleParameters c;
   const coupling::ChannelGeometry& channel = scene.channel;
   c.period = channel.period;
   c.width = channel.narrowest_width();
@@ -42,7 +42,7 @@ reference_fem::CapsuleParameters capsule_parameters(const ParameterSet& p, const
   return c;
 }
 
-CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const CellScene& scene, double end_time,
+CapsuleRun run_capsule(const coupling::CapsuleParameters& parameters, const CellScene& scene, double end_time,
                        double diagnostics_interval, const std::vector<double>& snapshot_times,
                        const OutputDirectory& out, Progress& progress, double work) {
   CapsuleRun run;
@@ -51,7 +51,7 @@ CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const
   run.markers = parameters.rest.size();
   run.viscosity_ratio = parameters.viscosity_ratio;
   const auto start = std::chrono::steady_clock::now();
-  reference_fem::ImmersedCapsule capsule(parameters);
+  coupling::ImmersedCapsule capsule(parameters);
   run.unknowns = capsule.unknowns();
   run.time_step = capsule.time_step();
   const double rest_area = parameters.rest.area(), rest_perimeter = parameters.rest.perimeter();

@@ -1,4 +1,4 @@
-// One run of the finite-element immersed-boundary capsule (reference_fem/immersed_capsule.h) of a
+// One run of the finite-element immersed-boundary capsule (coupling/immersed_capsule.h) of a
 // cell scene, shared by the studies that use it as the mesh-based reference for cell shapes
 // (`capsule-reference`, `cell-shape`): the capsule's parameters from the scene's (its channel, rest
 // shape and place, membrane laws, viscosities and driving), its diagnostics at the cell runs' stop
@@ -13,7 +13,7 @@
 #include "output_directory.h"
 #include "parameters.h"
 #include "progress.h"
-#include "reference_fem/immersed_capsule.h"
+#include "coupling/immersed_capsule.h"
 
 namespace studies {
 
@@ -25,7 +25,7 @@ extern const char* const capsule_differences;
 // angle (`cell_angle`), membrane laws (no area penalty or repulsion: the flow is incompressible),
 // k = E_s / l0 at the markers' own spacing, mu_out the plasma's and lambda the scene's, the body
 // force rho_plasma F.
-reference_fem::CapsuleParameters capsule_parameters(const ParameterSet& p, const CellScene& scene, int cells_across,
+coupling::CapsuleParameters capsule_parameters(const ParameterSet& p, const CellScene& scene, int cells_across,
                                                     double marker_spacing_ratio, double viscosity_band);
 
 struct CapsuleRun {
@@ -46,7 +46,7 @@ struct CapsuleRun {
 // Runs the capsule to `end_time`, with diagnostics every interval and contours at the snapshot
 // times (vtk/TAG_tK.vtp and vtk/TAG.pvd, TAG = SET_cN); U_mean is the flow rate over the width
 // of the same run, through the section half a period from the cell. `work` is this run's share of `progress`.
-CapsuleRun run_capsule(const reference_fem::CapsuleParameters& parameters, const CellScene& scene, double end_time,
+CapsuleRun run_capsule(const coupling::CapsuleParameters& parameters, const CellScene& scene, double end_time,
                        double diagnostics_interval, const std::vector<double>& snapshot_times,
                        const OutputDirectory& out, Progress& progress, double work);
 

@@ -189,7 +189,7 @@ class CellShapeStudy : public Study {
     return set + "_dx" + std::to_string(std::lround(dx * 1e9)) + "nm";
   }
 
-  static reference_fem::CapsuleParameters capsule(const ParameterSet& p, const CellScene& scene) {
+  static coupling::CapsuleParameters capsule(const ParameterSet& p, const CellScene& scene) {
     return capsule_parameters(p, scene, int(p.integer("capsule_cells_across")), p.real("marker_spacing_ratio"),
                               p.real("viscosity_band"));
   }

@@ -122,13 +122,23 @@ nlohmann::json checks_json(const std::vector<Check>& checks) {
   return list;
 }
 
-Table checks_table(const std::vector<Check>& checks) {
-  Table t({"study", "check", "where", "value", "bound", "reference", "verdict"});
+namespace {
+// The checks in the order every verdict table lists them: the failures first, each group in the
+// order the checks were made.
+std::vector<const Check*> failures_first(const std::vector<Check>& checks) {
+  std::vector<const Check*> ordered;
   for (bool failed : {true, false})
     for (const Check& c : checks)
-      if (c.passed() != failed)
-        t.add_row({c.study, c.name, c.where, with_unit(value_text(c.value), c.unit), with_unit(c.bound.text(), c.unit),
-                   c.reference, c.passed() ? "PASS" : "FAIL"});
+      if (c.passed() != failed) ordered.push_back(&c);
+  return ordered;
+}
+}  // namespace
+
+Table checks_table(const std::vector<Check>& checks) {
+  Table t({"study", "check", "where", "value", "bound", "reference", "verdict"});
+  for (const Check* c : failures_first(checks))
+    t.add_row({c->study, c->name, c->where, with_unit(value_text(c->value), c->unit),
+               with_unit(c->bound.text(), c->unit), c->reference, c->passed() ? "PASS" : "FAIL"});
   return t;
 }
 
@@ -164,11 +174,9 @@ void print_verdict(std::ostream& out, const std::vector<Check>& checks) {
   // (verify's) are in its report; the terminal gets the failures.
   if (one_study) {
     Table t({"check", "where", "value", "bound", "verdict"});
-    for (bool failed : {true, false})
-      for (const Check& c : checks)
-        if (c.passed() != failed)
-          t.add_row({c.name, c.where, with_unit(value_text(c.value), c.unit), with_unit(c.bound.text(), c.unit),
-                     c.passed() ? "PASS" : "FAIL"});
+    for (const Check* c : failures_first(checks))
+      t.add_row({c->name, c->where, with_unit(value_text(c->value), c->unit), with_unit(c->bound.text(), c->unit),
+                 c->passed() ? "PASS" : "FAIL"});
     out << "\n" << checks.front().study << ": the checks\n" << t.text();
   }
   const std::size_t failed = failures(checks);

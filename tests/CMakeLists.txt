@@ -46,15 +46,15 @@ add_test(NAME verify_every_check_passes
          COMMAND rbc-study run verify --output ${PROJECT_BINARY_DIR}/verify-results)
 set_tests_properties(verify_every_check_passes PROPERTIES COST 100000 TIMEOUT 1800)
 
-# The deal.II reference: its own executable with an MPI-initialising main.
-add_executable(test_channel_flow reference_fem/test_channel_flow.cc)
+# The deal.II references and their sparse LU: their own executable with an MPI-initialising main.
+add_executable(test_channel_flow reference_fem/test_channel_flow.cc reference_fem/test_sparse_lu.cc)
 target_link_libraries(test_channel_flow PRIVATE rbc_reference_fem GTest::gtest)
 rbc_use_deal_ii(test_channel_flow)
 gtest_discover_tests(test_channel_flow DISCOVERY_TIMEOUT 60)
-# The immersed-boundary capsule and its sparse LU (serial deal.II): their own executable with an
-# MPI-initialising main.
-add_executable(test_immersed_capsule reference_fem/test_immersed_capsule.cc reference_fem/test_sparse_lu.cc)
-target_link_libraries(test_immersed_capsule PRIVATE rbc_reference_fem GTest::gtest)
+# The immersed-boundary capsule (the SPH membrane laws in deal.II's Stokes flow; serial): its own
+# executable with an MPI-initialising main.
+add_executable(test_immersed_capsule coupling/test_immersed_capsule.cc)
+target_link_libraries(test_immersed_capsule PRIVATE rbc_coupling_fem GTest::gtest)
 rbc_use_deal_ii(test_immersed_capsule)
 gtest_discover_tests(test_immersed_capsule DISCOVERY_TIMEOUT 60)
 # The same suite on two MPI ranks: every check must hold with the mesh distributed.

@@ -94,6 +94,31 @@ TEST(RepositoryText, EverySectionOfThePhysicsCitedExists) {
   for (const std::string& n : cited) EXPECT_NE(physics.find("\n## " + n + ". "), std::string::npos) << "section " << n;
 }
 
+// The two engines know nothing of each other (docs/architecture.md): sph/ includes nothing of
+// deal.II, reference_fem/ or coupling/; reference_fem/ nothing of sph/ or coupling/.
+TEST(RepositoryText, TheTwoEnginesIncludeNothingOfEachOther) {
+  const std::regex include(R"(#include\s*[<"]([^>"]+)[>"])");
+  auto includes_of = [&](const std::string& folder) {
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(source / folder)) {
+      const std::string text = contents(entry.path());
+      for (auto it = std::sregex_iterator(text.begin(), text.end(), include); it != std::sregex_iterator(); ++it)
+        found.push_back(folder + "/" + entry.path().filename().string() + ": " + (*it)[1].str());
+    }
+    return found;
+  };
+  std::size_t seen = 0;
+  for (const auto& [folder, forbidden] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"sph", {"deal.II/", "reference_fem/", "coupling/", "studies/"}},
+           {"reference_fem", {"sph/", "coupling/", "studies/"}}})
+    for (const std::string& line : includes_of(folder)) {
+      ++seen;
+      for (const std::string& prefix : forbidden)
+        EXPECT_EQ(line.find(": " + prefix), std::string::npos) << line;
+    }
+  EXPECT_GT(seen, 20u);  // the includes were found
+}
+
 TEST(RepositoryText, TheReadmeIsAnEntryOfAtMost250Lines) {
   const std::string readme = contents(source / "README.md");
   const auto lines = std::count(readme.begin(), readme.end(), '\n');

@@ -1,4 +1,4 @@
-// The finite-element immersed-boundary capsule (reference_fem/immersed_capsule.h): without markers'
+// The finite-element immersed-boundary capsule (coupling/immersed_capsule.h): without markers'
 // forces the channel flow is the exact Poiseuille profile; a capsule stretched at rest relaxes back
 // towards its rest shape in place, keeping its area; an inflated one holds its area, leaking less on
 // finer meshes; a small stiff capsule on the centreline of Poiseuille flow moves at nearly the
@@ -14,7 +14,7 @@
 #include <string>
 
 #include "reference_fem/channel_flow.h"
-#include "reference_fem/immersed_capsule.h"
+#include "coupling/immersed_capsule.h"
 
 namespace {
 
@@ -54,8 +54,8 @@ sph::Contour ellipse_equal_arcs(double cx, double cy, double a, double b, int n)
 }
 
 // A 20 x 10 um channel, plasma viscosity; linear springs and bending of the physiological order.
-reference_fem::CapsuleParameters channel(double body_force_density) {
-  reference_fem::CapsuleParameters p;
+coupling::CapsuleParameters channel(double body_force_density) {
+  coupling::CapsuleParameters p;
   p.period = 20e-6;
   p.width = 10e-6;
   p.viscosity = 1.2e-3;
@@ -69,11 +69,11 @@ reference_fem::CapsuleParameters channel(double body_force_density) {
 
 TEST(ImmersedCapsule, WithoutMembraneForcesTheFlowIsThePoiseuilleProfile) {
   // Markers with no law carry no force: the flow is rho F y (W - y) / (2 mu), which Q2 holds exactly.
-  reference_fem::CapsuleParameters p = channel(1e4);
+  coupling::CapsuleParameters p = channel(1e4);
   p.laws = sph::MembraneLaws{};
   p.laws.spring = sph::SpringLaw::none;
   p.rest = ellipse(10e-6, 5e-6, 2e-6, 2e-6, 24);
-  const reference_fem::ImmersedCapsule capsule(p);
+  const coupling::ImmersedCapsule capsule(p);
   const double u_max = p.body_force_density * p.width * p.width / (8.0 * p.viscosity);
   const auto u = capsule.velocity_at({{3e-6, 5e-6}, {17.3e-6, 1.1e-6}, {0.0, 9e-6}});
   for (const auto& [point, value] : std::vector<std::pair<double, double>>{{5e-6, u[0][0]}, {1.1e-6, u[1][0]},
@@ -88,12 +88,12 @@ TEST(ImmersedCapsule, AStretchedCapsuleAtRestRelaxesInPlace) {
   // A 2D ring of springs at (nearly) its rest perimeter and area has a whole family of shapes
   // to choose from: bending restores the circle, over mu R^3 / kb (0.5 ms at 100x the
   // physiological modulus).
-  reference_fem::CapsuleParameters p = channel(0.0);
+  coupling::CapsuleParameters p = channel(0.0);
   p.laws.bending_modulus *= 100.0;
   p.cells_across = 12;
   p.rest = ellipse(10e-6, 5e-6, 2e-6, 2e-6, 16);     // a circle, perimeter 12.6 um: l0 = 0.79 um
   p.initial = ellipse_equal_arcs(10e-6, 5e-6, 2.4e-6, 1.667e-6, 16);  // the same area, stretched along x
-  reference_fem::ImmersedCapsule capsule(p);
+  coupling::ImmersedCapsule capsule(p);
   const double stretch = p.initial.extent_x() / p.initial.extent_y();
   capsule.advance_to(2e-3);
   const sph::Contour& c = capsule.contour();
@@ -111,11 +111,11 @@ TEST(ImmersedCapsule, AStretchedCapsuleAtRestRelaxesInPlace) {
 // The relative area an inflated capsule has lost at t = 1 ms: the ring stretched 5% all round
 // (radius 2 um at rest, 2.1 um at t = 0), markers at half the mesh spacing.
 double inflated_capsule_leak(int cells_across, int markers) {
-  reference_fem::CapsuleParameters p = channel(0.0);
+  coupling::CapsuleParameters p = channel(0.0);
   p.cells_across = cells_across;
   p.rest = ellipse(10e-6, 5e-6, 2e-6, 2e-6, markers);
   p.initial = ellipse(10e-6, 5e-6, 2.1e-6, 2.1e-6, markers);
-  reference_fem::ImmersedCapsule capsule(p);
+  coupling::ImmersedCapsule capsule(p);
   capsule.advance_to(1e-3);
   return 1.0 - capsule.contour().area() / p.initial.area();
 }
@@ -135,11 +135,11 @@ TEST(ImmersedCapsule, AnInflatedCapsuleHoldsItsAreaAgainstItsTensionAndLeaksLess
 TEST(ImmersedCapsule, ASmallStiffCapsuleOnTheCentrelineMovesAtNearlyTheCentrelineVelocity) {
   // Radius 0.1 W: the Poiseuille profile's curvature over the capsule slows it by about
   // (a / W)^2 x 4 / 3 of U_max (Faxen, 2D), a few per cent with the walls.
-  reference_fem::CapsuleParameters p = channel(1e4);
+  coupling::CapsuleParameters p = channel(1e4);
   p.laws.spring_constant *= 100.0;
   p.laws.bending_modulus *= 100.0;
   p.rest = ellipse(10e-6, 5e-6, 1e-6, 1e-6, 16);
-  reference_fem::ImmersedCapsule capsule(p);
+  coupling::ImmersedCapsule capsule(p);
   const double u_max = p.body_force_density * p.width * p.width / (8.0 * p.viscosity);
   capsule.advance_to(20.0 * capsule.time_step());
   const auto u = capsule.mean_velocity();
@@ -149,7 +149,7 @@ TEST(ImmersedCapsule, ASmallStiffCapsuleOnTheCentrelineMovesAtNearlyTheCentrelin
 }
 
 // The strain rate (e_xx, e_xy) at (x, y) from central differences of the FE velocity.
-std::array<double, 2> strain_rate(const reference_fem::ImmersedCapsule& capsule, double x, double y, double d) {
+std::array<double, 2> strain_rate(const coupling::ImmersedCapsule& capsule, double x, double y, double d) {
   const auto u = capsule.velocity_at({{x + d, y}, {x - d, y}, {x, y + d}, {x, y - d}});
   const double dudx = (u[0][0] - u[1][0]) / (2 * d), dudy = (u[2][0] - u[3][0]) / (2 * d);
   const double dvdx = (u[0][1] - u[1][1]) / (2 * d);
@@ -164,17 +164,17 @@ TEST(ImmersedCapsule, AVeryViscousDropInPoiseuilleFlowMovesAlmostRigidly) {
   // it is 3.9% and the drop nearly moves as a rigid body. Measured at the centre, 16 cells across:
   // lambda = 1 gives 6.25 1/s (exact), lambda = 50 gives 0.2455 (3.93%; the Poiseuille flow's
   // curvature and the walls hardly enter at the centre).
-  reference_fem::CapsuleParameters p = channel(1e4);
+  coupling::CapsuleParameters p = channel(1e4);
   p.laws = sph::MembraneLaws{};
   p.laws.spring = sph::SpringLaw::none;
   p.rest = ellipse(10e-6, 3.5e-6, 1.5e-6, 1.5e-6, 24);
   const double undisturbed = p.body_force_density * (p.width - 2 * 3.5e-6) / (4.0 * p.viscosity);
-  const reference_fem::ImmersedCapsule plain(p);
+  const coupling::ImmersedCapsule plain(p);
   const auto e1 = strain_rate(plain, 10e-6, 3.5e-6, 0.2e-6);
   EXPECT_NEAR(e1[1], undisturbed, 1e-6 * undisturbed);
   EXPECT_NEAR(e1[0], 0.0, 1e-6 * undisturbed);
   p.viscosity_ratio = 50.0;
-  const reference_fem::ImmersedCapsule viscous(p);
+  const coupling::ImmersedCapsule viscous(p);
   const auto e50 = strain_rate(viscous, 10e-6, 3.5e-6, 0.2e-6);
   EXPECT_NEAR(e50[1], 2.0 / (1.0 + 50.0) * undisturbed, 0.1 * 2.0 / (1.0 + 50.0) * undisturbed) << e50[1];
   EXPECT_LT(std::abs(e50[0]), 0.02 * undisturbed) << e50[0];
@@ -186,19 +186,19 @@ TEST(ImmersedCapsule, WithAContrastTheKrylovSolvesFromAnEarlierFactorisationGive
   // contour, whose first solve is preconditioned by the factorisation of its own operator: they
   // differ by 5.1e-9 of the largest velocity (GMRES stops at a residual of 1e-8 of the
   // right-hand side's).
-  reference_fem::CapsuleParameters p = channel(1e4);
+  coupling::CapsuleParameters p = channel(1e4);
   p.viscosity_ratio = 5.0;
   p.cells_across = 12;
   p.rest = ellipse(10e-6, 4e-6, 2e-6, 1.5e-6, 24);
-  reference_fem::ImmersedCapsule moving(p);
+  coupling::ImmersedCapsule moving(p);
   moving.advance_to(1e-3);
   EXPECT_GT(moving.krylov_iterations(), moving.steps());
   EXPECT_GE(moving.factorisations(), 1);
-  reference_fem::CapsuleParameters q = p;
+  coupling::CapsuleParameters q = p;
   q.initial = moving.contour();
   const double period = q.period;
   for (double& x : q.initial.x) x -= period * std::floor(x / period);  // markers inside the period
-  reference_fem::ImmersedCapsule fresh(q);
+  coupling::ImmersedCapsule fresh(q);
   const auto a = moving.marker_velocities(), b = fresh.marker_velocities();
   double largest = 0.0, difference = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k) {
@@ -214,13 +214,13 @@ TEST(ImmersedCapsule, AMoreViscousCapsuleRelaxesMoreSlowly) {
   // drop's shape mode goes with 1 / (mu_out + mu_in) (about), so after the same 0.5 ms the viscous
   // capsule is further from the circle, and both keep their area and place. Measured: aspect
   // ratio - 1 from 0.440 to 0.175 (lambda = 1) and to 0.292 (lambda = 5).
-  reference_fem::CapsuleParameters p = channel(0.0);
+  coupling::CapsuleParameters p = channel(0.0);
   p.laws.bending_modulus *= 100.0;
   p.cells_across = 12;
   p.rest = ellipse(10e-6, 5e-6, 2e-6, 2e-6, 16);
   p.initial = ellipse_equal_arcs(10e-6, 5e-6, 2.4e-6, 1.667e-6, 16);
-  auto relaxed = [](const reference_fem::CapsuleParameters& parameters, double t) {
-    reference_fem::ImmersedCapsule capsule(parameters);
+  auto relaxed = [](const coupling::CapsuleParameters& parameters, double t) {
+    coupling::ImmersedCapsule capsule(parameters);
     capsule.advance_to(t);
     const sph::Contour& c = capsule.contour();
     EXPECT_LT(std::abs(c.area() / parameters.initial.area() - 1.0), 5e-3);
@@ -239,15 +239,15 @@ TEST(ImmersedCapsule, AMoreViscousCapsuleRelaxesMoreSlowly) {
 }
 
 TEST(ImmersedCapsule, RefusesBadParametersNamingThem) {
-  auto refused = [](reference_fem::CapsuleParameters p, const std::string& name) {
+  auto refused = [](coupling::CapsuleParameters p, const std::string& name) {
     try {
-      reference_fem::ImmersedCapsule capsule(p);
+      coupling::ImmersedCapsule capsule(p);
       ADD_FAILURE() << name << " not refused";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
     }
   };
-  reference_fem::CapsuleParameters good = channel(1e4);
+  coupling::CapsuleParameters good = channel(1e4);
   good.rest = ellipse(10e-6, 5e-6, 2e-6, 2e-6, 24);
   auto p = good;
   p.viscosity = 0.0;

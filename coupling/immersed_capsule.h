@@ -17,7 +17,7 @@
 // finite-element functions themselves spread the forces and interpolate the velocity back, so the
 // FE immersed boundary method needs no discrete delta. Q2 velocity and discontinuous P1 pressure:
 // each cell conserves mass, which keeps the capsule from leaking (2.6x less than Taylor-Hood
-// Q2/Q1 on the same mesh; tests/reference_fem/test_immersed_capsule.cc); with one viscosity the
+// Q2/Q1 on the same mesh; tests/coupling/test_immersed_capsule.cc); with one viscosity the
 // Stokes operator is factorised once (UMFPACK, reference_fem/sparse_lu.h). (2) is Heun's method
 // (second order) with a time step below the explicit bound of the membrane's stiffest mode, found
 // from the FE mobility of a marker (the velocity one unit point force gives at its own point on
@@ -46,7 +46,7 @@
 #include "sph/contour.h"
 #include "sph/membrane.h"
 
-namespace reference_fem {
+namespace coupling {
 
 struct CapsuleParameters {
   // The straight channel: y_min <= y <= y_min + width, periodic in 0 <= x < period.
@@ -101,4 +101,4 @@ class ImmersedCapsule {
   std::unique_ptr<Implementation> implementation_;
 };
 
-}  // namespace reference_fem
+}  // namespace coupling

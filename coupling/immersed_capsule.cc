@@ -1,6 +1,6 @@
 #include "immersed_capsule.h"
 
-#include "sparse_lu.h"
+#include "reference_fem/sparse_lu.h"
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature.h>
@@ -32,7 +32,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace reference_fem {
+namespace coupling {
 
 using namespace dealii;
 constexpr int dim = 2;
@@ -102,7 +102,7 @@ struct ImmersedCapsule::Implementation {
   SparsityPattern sparsity;
   SparseMatrix<double> stokes;        // the operator of (1) at the membrane's current place
   SparseMatrix<double> outer_stokes;  // with a contrast: the operator with mu_out everywhere
-  SparseLu factorisation;             // of stokes, or with a contrast of an earlier one
+  reference_fem::SparseLu factorisation;             // of stokes, or with a contrast of an earlier one
   Vector<double> body_force_rhs;  // (rho F e_x, v), constant
   // With a viscosity contrast: the last solution (GMRES's first guess) and the iterations taken.
   Vector<double> last_solution;
@@ -503,4 +503,4 @@ std::vector<std::array<double, 2>> ImmersedCapsule::velocity_at(const std::vecto
   return c.velocities(c.solve(c.contour, c.membrane_forces(c.contour)), at);
 }
 
-}  // namespace reference_fem
+}  // namespace coupling
