@@ -1,6 +1,6 @@
 # The study driver: parameters, scenes, outputs (summary.json, results.h5, tables, VTK) and the
 # rbc-study command. The library is what the tests link.
-# The code's version for every result's provenance (studies/provenance.h), taken at every build.
+# The code's version for every result's provenance (studies/harness/provenance.h), taken at every build.
 set(rbc_version_header ${PROJECT_BINARY_DIR}/generated/rbc_code_version.h)
 add_custom_target(rbc_code_version
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUTPUT=${rbc_version_header}
@@ -8,42 +8,21 @@ add_custom_target(rbc_code_version
   BYPRODUCTS ${rbc_version_header}
   COMMENT "The code's version for the results' provenance")
 
+# The harness (the command line, parameters, checks, outputs, checkpoints, progress, rank sweeps,
+# the registry, verify), the scenes and their runs, and the studies by subject, one file each.
 add_library(rbc_studies
-  parameters.cc
-  provenance.cc
-  check.cc
-  output_directory.cc
-  hdf5_file.cc
-  checkpoint.cc
-  rank_sweep.cc
-  vtk_snapshot.cc
-  table.cc
-  progress.cc
-  plots.cc
-  sph_numerics.cc
-  startup_scene.cc
-  startup_convergence.cc
-  startup_reference.cc
-  startup_comparison.cc
-  probe_points.cc
-  channel_reference.cc
-  channel_parameters.cc
-  cell_scene.cc
-  cell_run.cc
-  parachute.cc
-  parachute_sweep.cc
-  contraction.cc
-  contraction_flow_scene.cc
-  contraction_flow.cc
-  capsule_run.cc
-  capsule_reference.cc
-  cell_shape.cc
-  work_precision.cc
-  stability_map.cc
-  long_run.cc
-  bench.cc
-  verify.cc
-  study_registry.cc)
+  harness/parameters.cc harness/provenance.cc harness/check.cc harness/output_directory.cc
+  harness/hdf5_file.cc harness/checkpoint.cc harness/rank_sweep.cc harness/vtk_snapshot.cc harness/table.cc
+  harness/progress.cc harness/plots.cc harness/probe_points.cc harness/verify.cc harness/study_registry.cc
+  scenes/sph_numerics.cc scenes/startup_scene.cc scenes/channel_parameters.cc scenes/cell_scene.cc
+  scenes/cell_run.cc scenes/contraction_flow_scene.cc scenes/capsule_run.cc
+  startup_flows/startup_convergence.cc startup_flows/startup_reference.cc startup_flows/startup_comparison.cc
+  channels/channel_reference.cc
+  red_cell/parachute.cc red_cell/parachute_sweep.cc red_cell/contraction.cc
+  comparisons/contraction_flow.cc comparisons/capsule_reference.cc comparisons/cell_shape.cc
+  comparisons/work_precision.cc
+  cost/bench.cc
+  reliability/stability_map.cc reliability/long_run.cc)
 target_include_directories(rbc_studies PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${HDF5_C_INCLUDE_DIRS} ${PROJECT_BINARY_DIR}/generated)
 add_dependencies(rbc_studies rbc_code_version)
@@ -52,6 +31,6 @@ target_link_libraries(rbc_studies
   PUBLIC rbc_sph rbc_coupling rbc_coupling_fem rbc_reference_series rbc_reference_fem
   PRIVATE ${HDF5_C_LIBRARIES} MPI::MPI_C ${VTK_LIBRARIES} nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 
-add_executable(rbc-study main.cc)
+add_executable(rbc-study harness/main.cc)
 target_link_libraries(rbc-study PRIVATE rbc_studies OpenMP::OpenMP_CXX)
 rbc_use_deal_ii(rbc-study)

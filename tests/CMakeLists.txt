@@ -22,15 +22,19 @@ rbc_test(test_coupling
           coupling/test_particle_interpolation.cc coupling/test_velocity_profile.cc coupling/test_shape_distance.cc
   LIBRARIES rbc_coupling)
 rbc_test(test_studies
-  SOURCES studies/test_parameters.cc studies/test_table.cc studies/test_startup_scene.cc
-          studies/test_rbc_study.cc studies/test_outputs.cc studies/test_fem_studies.cc
-          studies/test_cell_scene.cc studies/test_cell_studies.cc studies/test_bench.cc
-          studies/test_contraction_flow.cc studies/test_work_precision.cc
-          studies/test_startup_comparison.cc studies/test_verify.cc
-          studies/test_determinism.cc studies/test_checkpoint.cc studies/test_run_time_checks.cc
-          studies/test_stability_map.cc studies/test_long_run.cc
-          studies/test_rank_sweep.cc studies/test_capsule_reference.cc studies/test_cell_shape.cc
-          studies/test_check.cc studies/test_verdicts.cc studies/test_repository_text.cc
+  SOURCES studies/harness/test_parameters.cc studies/harness/test_table.cc studies/harness/test_check.cc
+          studies/harness/test_checkpoint.cc studies/harness/test_outputs.cc studies/harness/test_rbc_study.cc
+          studies/harness/test_verify.cc studies/harness/test_verdicts.cc studies/harness/test_repository_text.cc
+          studies/harness/test_rank_sweep.cc studies/harness/test_determinism.cc
+          studies/harness/test_run_time_checks.cc
+          studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc
+          studies/startup_flows/test_startup_comparison.cc
+          studies/channels/test_fem_studies.cc
+          studies/red_cell/test_cell_studies.cc
+          studies/comparisons/test_contraction_flow.cc studies/comparisons/test_capsule_reference.cc
+          studies/comparisons/test_cell_shape.cc studies/comparisons/test_work_precision.cc
+          studies/cost/test_bench.cc
+          studies/reliability/test_stability_map.cc studies/reliability/test_long_run.cc
   LIBRARIES rbc_studies)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -71,10 +75,10 @@ find_program(RBC_CLANGXX NAMES clang++ clang++-14)
 if(RBC_CLANGXX)
   set(fuzz_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.cc
-    ${PROJECT_SOURCE_DIR}/studies/parameters.cc ${PROJECT_SOURCE_DIR}/studies/probe_points.cc
-    ${PROJECT_SOURCE_DIR}/studies/sph_numerics.cc ${PROJECT_SOURCE_DIR}/sph/physics.cc
+    ${PROJECT_SOURCE_DIR}/studies/harness/parameters.cc ${PROJECT_SOURCE_DIR}/studies/harness/probe_points.cc
+    ${PROJECT_SOURCE_DIR}/studies/scenes/sph_numerics.cc ${PROJECT_SOURCE_DIR}/sph/physics.cc
     ${PROJECT_SOURCE_DIR}/sph/kernels.cc ${PROJECT_SOURCE_DIR}/reference_fem/channel_shape.cc)
-  file(GLOB fuzz_headers ${PROJECT_SOURCE_DIR}/studies/*.h ${PROJECT_SOURCE_DIR}/sph/*.h
+  file(GLOB fuzz_headers ${PROJECT_SOURCE_DIR}/studies/*/*.h ${PROJECT_SOURCE_DIR}/sph/*.h
        ${PROJECT_SOURCE_DIR}/reference_fem/*.h)
   set(fuzz_binary ${PROJECT_BINARY_DIR}/bin/fuzz-inputs)
   add_custom_command(OUTPUT ${fuzz_binary}

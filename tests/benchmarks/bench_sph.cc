@@ -9,11 +9,11 @@
 
 
 #include "sph/simulation.h"
-#include "studies/startup_scene.h"
+#include "studies/scenes/startup_scene.h"
 
 namespace {
 
-// The Poiseuille scene of the studies (studies/startup_scene.h, its defaults: 1 mm gap, water,
+// The Poiseuille scene of the studies (studies/scenes/startup_scene.h, its defaults: 1 mm gap, water,
 // c = 2.5e-4 m/s, F = 2e-4 m/s^2, quintic kernel, h = dx, Morris walls) on a square period, n x n
 // fluid particles, n = sqrt(particles); the same scene as `rbc-study bench`'s channel.
 sph::Simulation channel(std::int64_t particles, sph::ViscousIntegration integration) {

@@ -1,8 +1,8 @@
-// The Poiseuille scene of the studies on a square period (studies/startup_scene.h,
+// The Poiseuille scene of the studies on a square period (studies/scenes/startup_scene.h,
 // make_square_startup_scene at its defaults: 1 mm gap, water, c = 2.5e-4 m/s, F = 2e-4 m/s^2,
 // quintic kernel, h = dx, Morris walls, summation density, p = c^2 rho), built from the SPH core
 // alone, for the benchmark that links a core with only these policies compiled in (policy_cost.cc:
-// it cannot link the studies, which link the general core). tests/studies/test_bench.cc checks that
+// it cannot link the studies, which link the general core). tests/studies/cost/test_bench.cc checks that
 // it is the studies' scene, particle for particle and field for field of the physics.
 #pragma once
 

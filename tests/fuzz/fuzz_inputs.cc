@@ -10,10 +10,10 @@
 #include <string>
 
 #include "reference_fem/channel_shape.h"
-#include "studies/input_error.h"
-#include "studies/parameters.h"
-#include "studies/probe_points.h"
-#include "studies/sph_numerics.h"
+#include "studies/harness/input_error.h"
+#include "studies/harness/parameters.h"
+#include "studies/harness/probe_points.h"
+#include "studies/scenes/sph_numerics.h"
 
 namespace {
 

@@ -1,0 +1,47 @@
+#include "studies/harness/plots.h"
+
+#include "studies/harness/study.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace studies {
+
+namespace {
+const char* const python = "/usr/bin/python3";  // Debian's, with python3-matplotlib and python3-h5py
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+std::string plot_script_path(const Study& study) {
+  const char* from_environment = std::getenv("RBC_POSTPROCESS_DIR");
+  const std::filesystem::path folder = from_environment ? from_environment : RBC_POSTPROCESS_DIR;
+  const std::filesystem::path script = folder / study.plot_script();
+  return std::filesystem::exists(script) ? script.string() : std::string();
+}
+
+bool make_plots(const Study& study, const std::string& output_directory) {
+  const std::string script = plot_script_path(study);
+  if (script.empty()) return false;
+  const std::string command = std::string(python) + " " + quoted(script) + " " + quoted(output_directory);
+  const std::string check = std::string(python) + " -c 'import matplotlib, h5py' > /dev/null 2>&1";
+  if (std::system(check.c_str()) != 0) {
+    std::cout << "plots: not made (Debian's python3 with python3-matplotlib and python3-h5py is needed: bash "
+                 "scripts/install-dependencies.sh); to make them: "
+              << command << "\n";
+    return false;
+  }
+  std::cout.flush();
+  if (std::system(command.c_str()) != 0) {
+    std::cout << "plots: the plot script failed (the results are complete); to retry: " << command << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace studies

@@ -1,0 +1,66 @@
+#include "studies/harness/provenance.h"
+
+#include <omp.h>
+#include <sys/utsname.h>
+
+#include <fstream>
+#include <thread>
+
+#include "rbc_code_version.h"
+#include "studies/harness/study.h"
+
+namespace studies {
+
+std::string code_version() { return RBC_CODE_VERSION; }
+
+std::string machine_description() {
+  std::string cpu = "unknown processor";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) cpu = line.substr(line.find_first_not_of(" \t", colon + 1));
+      break;
+    }
+  utsname system{};
+  const std::string os = uname(&system) == 0 ? std::string(system.sysname) + " " + system.release : "";
+  const unsigned cores = std::thread::hardware_concurrency();
+  return std::to_string(cores) + (cores == 1 ? " core, " : " cores, ") + cpu + (os.empty() ? "" : ", " + os);
+}
+
+nlohmann::json parameters_json(const ParameterSet& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& parameter : p.all()) {
+    const std::string& n = parameter.name;
+    switch (parameter.type) {
+      case ParameterSet::Type::real: j[n] = p.real(n); break;
+      case ParameterSet::Type::integer: j[n] = p.integer(n); break;
+      case ParameterSet::Type::real_list: j[n] = p.real_list(n); break;
+      case ParameterSet::Type::integer_list: j[n] = p.integer_list(n); break;
+      case ParameterSet::Type::flag: j[n] = p.flag(n); break;
+      case ParameterSet::Type::interval: {
+        const auto [lower, upper] = p.interval(n);
+        j[n] = {lower, upper};
+        break;
+      }
+      case ParameterSet::Type::choice:
+      case ParameterSet::Type::text: j[n] = p.text(n); break;
+    }
+  }
+  return j;
+}
+
+nlohmann::json summary_head(const Study& study, const ParameterSet& p, const RunContext& context) {
+  return {{"study", study.name()},
+          {"quick", context.quick},
+          {"threads", omp_get_max_threads()},
+          {"ranks", context.ranks},
+          {"parameters", parameters_json(p)},
+          {"provenance",
+           {{"command", context.command},
+            {"code_version", code_version()},
+            {"machine", machine_description()},
+            {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count()}}}};
+}
+
+}  // namespace studies

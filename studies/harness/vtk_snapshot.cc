@@ -1,0 +1,124 @@
+#include "studies/harness/vtk_snapshot.h"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <fstream>
+#include <iomanip>
+#include <stdexcept>
+
+#include "studies/harness/output_directory.h"
+
+namespace studies {
+
+namespace {
+void write_poly_data(const std::string& path, vtkPolyData* data, double time) {
+  vtkNew<vtkDoubleArray> time_array;
+  time_array->SetName("TIME");
+  time_array->SetNumberOfTuples(1);
+  time_array->SetValue(0, time);
+  data->GetFieldData()->AddArray(time_array);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  const std::string temporary = OutputDirectory::temporary(path);
+  writer->SetFileName(temporary.c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToBinary();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error("VTK: cannot write '" + path + "'");
+  OutputDirectory::publish(path);
+}
+}  // namespace
+
+void write_particle_snapshot(const std::string& path, const sph::Particles& particles, double time,
+                             const std::vector<PointArray>& extra) {
+  const vtkIdType n = static_cast<vtkIdType>(particles.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> vertices;
+  vtkNew<vtkDoubleArray> velocity, density, pressure;
+  velocity->SetName("velocity");
+  velocity->SetNumberOfComponents(3);
+  velocity->SetNumberOfTuples(n);
+  density->SetName("density");
+  density->SetNumberOfTuples(n);
+  pressure->SetName("pressure");
+  pressure->SetNumberOfTuples(n);
+  vtkNew<vtkUnsignedCharArray> kind;
+  kind->SetName("kind");
+  kind->SetNumberOfTuples(n);
+  vtkNew<vtkIdTypeArray> id;
+  id->SetName("id");
+  id->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    points->SetPoint(i, particles.x[i], particles.y[i], 0.0);
+    vertices->InsertNextCell(1, &i);
+    velocity->SetTuple3(i, particles.vx[i], particles.vy[i], 0.0);
+    density->SetValue(i, particles.rho[i]);
+    pressure->SetValue(i, particles.p[i]);
+    kind->SetValue(i, static_cast<unsigned char>(particles.kind[i]));
+    id->SetValue(i, particles.id[i]);
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetVerts(vertices);
+  data->GetPointData()->AddArray(velocity);
+  data->GetPointData()->AddArray(density);
+  data->GetPointData()->AddArray(pressure);
+  data->GetPointData()->AddArray(kind);
+  data->GetPointData()->AddArray(id);
+  for (const PointArray& a : extra) {
+    if (a.components < 1 || a.values.size() != std::size_t(a.components) * particles.size())
+      throw std::invalid_argument("VTK: point array '" + a.name + "' does not have " + std::to_string(a.components) +
+                                  " values per particle");
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(a.name.c_str());
+    array->SetNumberOfComponents(a.components);
+    array->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+      for (int c = 0; c < a.components; ++c) array->SetComponent(i, c, a.values[std::size_t(i) * a.components + c]);
+    data->GetPointData()->AddArray(array);
+  }
+  write_poly_data(path, data, time);
+}
+
+
+void write_contour_snapshot(const std::string& path, const sph::Contour& contour, double time) {
+  const vtkIdType n = static_cast<vtkIdType>(contour.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i) points->SetPoint(i, contour.x[i], contour.y[i], 0.0);
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(n + 1);
+  for (vtkIdType i = 0; i <= n; ++i) lines->InsertCellPoint(i % n);  // closed: back to the first point
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  write_poly_data(path, data, time);
+}
+
+void PvdCollection::write(const std::string& path) const {
+  {
+    std::ofstream out(OutputDirectory::temporary(path));
+    out << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "  <Collection>\n";
+    out << std::setprecision(17);
+    for (const auto& [time, file] : entries_)
+      out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+    out << "  </Collection>\n</VTKFile>\n";
+    if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  }
+  OutputDirectory::publish(path);
+}
+
+}  // namespace studies
