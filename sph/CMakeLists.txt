@@ -8,6 +8,13 @@ set(rbc_sph_sources
   work_partition.cc
   physics.cc
   simulation.cc
+  time_integration.cc
+  density.cc
+  particle_regularity.cc
+  wall_models.cc
+  momentum.cc
+  membrane_coupling.cc
+  run_time_checks.cc
   implicit_viscosity.cc
   channel_fill.cc
   contour.cc
@@ -17,7 +24,7 @@ target_include_directories(rbc_sph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rbc_sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 # The same core with only the Poiseuille scene's policies compiled in (RBC_SPH_POLICIES_ONLY in
-# simulation.cc): what the general core's cost for a fluid-only scene is measured against
+# step_policies.h): what the general core's cost for a fluid-only scene is measured against
 # (tests/benchmarks/policy_cost.cc). Not linked by anything but that benchmark.
 add_library(rbc_sph_poiseuille_policies ${rbc_sph_sources})
 target_compile_definitions(rbc_sph_poiseuille_policies PRIVATE RBC_SPH_POLICIES_ONLY)

@@ -37,7 +37,7 @@ namespace studies {
 
 namespace {
 
-// The run-time check that stopped a run, short, from its message (sph/simulation.cc).
+// The run-time check that stopped a run, short, from its message (sph/run_time_checks.cc).
 std::string check_label(const std::string& message) {
   const std::vector<std::pair<std::string, std::string>> labels = {
       {"non-finite", "non-finite"},         {"above the limit", "speed"},

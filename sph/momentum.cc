@@ -1,0 +1,230 @@
+// The forces (docs/physics.md section 1): the momentum pass, one fused loop over the pairs for the
+// pressure force, the viscous force (viscous_force.h, with the wall models' velocities of
+// wall_models.h), the membrane's repulsion, XSPH and the Riemann solver's dissipation; and the
+// strain-rate form's first pass.
+#include "simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "step_policies.h"
+#include "viscous_force.h"
+#include "wall_models.h"
+
+namespace sph {
+
+// Deviatoric strain rate (thesis eq. 3.49-3.50, Liu & Liu 2003 eq. 4.46 in 2D):
+// eps^{ab}_i = L^{ab} + L^{ba} - delta^{ab} (L^{xx} + L^{yy}), L^{ab} = sum_j (m_j / rho_j) v_ji^a
+// d W_ij / d x_i^b, with the wall model's velocities for wall neighbours.
+template <class Kernel, WallModel wall>
+void Simulation::strain_rate_pass() {
+  Particles& p = particles_;
+  const Kernel kernel(physics_.smoothing_length);
+  const double beta_max = physics_.morris_beta_max;
+  const std::size_t n = p.size();
+#pragma omp parallel
+  partitions_.strain_rate.for_each(n, [&](std::size_t i) {
+    double lxx = 0.0, lxy = 0.0, lyx = 0.0, lyy = 0.0;
+    neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double dx, double dy, double r2) {
+      const double r = std::sqrt(r2);
+      const double f = p.m[j] / p.rho[j] * kernel.derivative(r) / r;
+      double vx, vy;
+      viscous_velocity_difference<wall>(p, i, j, dx, dy, beta_max, vx, vy);
+      // v_ji = -v_ij
+      lxx -= vx * dx * f;
+      lxy -= vx * dy * f;
+      lyx -= vy * dx * f;
+      lyy -= vy * dy * f;
+    });
+    p.strain_xx[i] = lxx - lyy;
+    p.strain_yy[i] = lyy - lxx;
+    p.strain_xy[i] = lxy + lyx;
+  });
+}
+
+// Momentum (thesis eq. 3.47; Morris 1997) for every particle but the walls:
+// dv_i/dt = - sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_i W_ij + viscous_i + F(t);
+// with XSPH (thesis eq. 3.52, with v_ij: the thesis' x_ij is a typo) alongside.
+// With several phases, the multiphase form of Hu & Adams 2006 (eq. 8 there), V_i = m_i / rho_i:
+// dv_i/dt = 1/m_i sum_j (V_i^2 + V_j^2) [-p~_ij grad_i W_ij + mu~_ij (x_ij . grad_i W_ij)
+//           / (r^2 + eta^2) v_ij], p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j),
+// mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
+// pressure exerts no force across a density jump. Membrane particles also repel every particle
+// within r0 that is not their ring neighbour (membrane.h). riemann_dissipation = full adds the
+// Riemann solver's dissipative pressure to each pair's (physics.h). With dual time stepping the viscous
+// part goes to prior_ax, held over the advection step; ViscousTerm::none leaves it out.
+template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
+void Simulation::momentum_pass() {
+  Particles& p = particles_;
+  const Kernel kernel(physics_.smoothing_length);
+  const double eta2 = physics_.viscous_regularisation * physics_.smoothing_length * physics_.smoothing_length;
+  const double beta_max = physics_.morris_beta_max;
+  const double xsph = physics_.xsph_epsilon;
+  const double force_factor = physics_.body_force.factor(rates_time_);
+  const double fx = physics_.body_force.x * force_factor, fy = physics_.body_force.y * force_factor;
+  const bool per_unit_volume = physics_.body_force.per_unit_volume;
+  const double rho0 = physics_.reference_density;
+  const bool harmonic = physics_.interface_viscosity == InterfaceViscosity::harmonic;
+  const double repulsion = membrane_.laws.repulsion_strength, r0 = membrane_.laws.repulsion_range;
+  const std::int32_t ring_size = static_cast<std::int32_t>(membrane_.size());
+  const std::size_t n = p.size();
+  constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
+  constexpr bool viscous_in_sum = viscous == ViscousTerm::morris || viscous == ViscousTerm::strain_rate;
+  const bool dual = dual_, correct = physics_.kernel_correction;
+  const bool riemann = physics_.riemann_dissipation == RiemannDissipation::full;
+  const double sound_speed = physics_.sound_speed;
+  ViscousOperator& op = viscous_operator_;
+  if constexpr (implicit) op.resize(n, neighbours_.entries());
+  const double radius2 = neighbours_.radius_squared();
+  std::uint64_t pairs = 0;
+  double max_a2 = 0.0;
+#pragma omp parallel reduction(+ : pairs) reduction(max : max_a2)
+  partitions_.momentum.for_each(n, [&](std::size_t i) {
+    if (is_wall(p.kind[i])) return;
+    const double pi_over_rho2 = p.p[i] / (p.rho[i] * p.rho[i]);
+    const double v_i = p.m[i] / p.rho[i], inv_m_i = 1.0 / p.m[i];
+    const bool membrane_i = multiphase && p.kind[i] == Kind::membrane;
+    double ax = 0.0, ay = 0.0, xsph_x = 0.0, xsph_y = 0.0;
+    double viscous_x = 0.0, viscous_y = 0.0;
+    double wall_diagonal = 0.0, wall_source_x = 0.0, wall_source_y = 0.0;  // implicit viscosity
+    std::uint64_t my_pairs = 0;
+    auto pair = [&](std::uint32_t k, std::uint32_t j, double dx, double dy, double r2) {
+      ++my_pairs;
+      const double r = std::sqrt(r2);
+      const double dw = kernel.derivative(r);
+      const double f = dw / r;  // grad_i W_ij = (dx, dy) f
+      double volumes = 0.0;     // (V_i^2 + V_j^2) / m_i, the multiphase weight
+      // The Riemann solver's dissipative pressure between approaching particles (Zhang, Hu & Adams
+      // 2017, with their low-dissipation limiter): rho0_ij w min(3 w, c), w = -v_ij . x_ij / r.
+      double dissipation = 0.0;
+      if (riemann) {
+        const double w = -((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) / r;
+        if (w > 0.0) dissipation = 0.5 * (p.rho0[i] + p.rho0[j]) * w * std::min(3.0 * w, sound_speed);
+      }
+      if constexpr (multiphase) {
+        const double v_j = p.m[j] / p.rho[j];
+        volumes = (v_i * v_i + v_j * v_j) * inv_m_i;
+        const double p_ij = (p.rho[j] * p.p[i] + p.rho[i] * p.p[j]) / (p.rho[i] + p.rho[j]) + dissipation;
+        ax -= volumes * p_ij * f * dx;
+        ay -= volumes * p_ij * f * dy;
+        // Membrane repulsion, F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 (thesis eq. 3.53).
+        if ((membrane_i || p.kind[j] == Kind::membrane) && r < r0) {
+          bool neighbours_on_ring = false;
+          if (membrane_i && p.kind[j] == Kind::membrane) {
+            const std::int32_t d = std::abs(p.ring[i] - p.ring[j]);
+            neighbours_on_ring = d == 1 || d == ring_size - 1;
+          }
+          if (!neighbours_on_ring) {
+            const double s2 = r0 * r0 / r2, s4 = s2 * s2;
+            const double push = repulsion * (s4 * s4 * s4 - s4) / r2 * inv_m_i;
+            ax += push * dx;
+            ay += push * dy;
+          }
+        }
+      } else {
+        double pressure = -p.m[j] * (pi_over_rho2 + p.p[j] / (p.rho[j] * p.rho[j])) * f;
+        if (riemann) pressure -= p.m[j] * 2.0 * dissipation / (p.rho[i] * p.rho[j]) * f;
+        ax += pressure * dx;
+        ay += pressure * dy;
+      }
+      if constexpr (viscous == ViscousTerm::morris) {
+        // Morris 1997: m_j (mu_i + mu_j) x_ij . grad_i W_ij / (rho_i rho_j (r^2 + eta^2)) v_ij
+        double vx, vy;
+        viscous_velocity_difference<wall>(p, i, j, dx, dy, beta_max, vx, vy);
+        double coefficient = viscous_pair_coefficient<multiphase>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
+        if (correct) coefficient *= correction_factor(p, i, j, dx, dy, r2);
+        viscous_x += coefficient * vx;
+        viscous_y += coefficient * vy;
+      } else if constexpr (viscous == ViscousTerm::strain_rate) {
+        // Thesis eq. 3.47-3.48: sum_j m_j (mu_i eps_i / rho_i^2 + mu_j eps_j / rho_j^2) . grad_i W_ij
+        const double si = p.mu[i] / (p.rho[i] * p.rho[i]), sj = p.mu[j] / (p.rho[j] * p.rho[j]);
+        const double sxx = si * p.strain_xx[i] + sj * p.strain_xx[j];
+        const double sxy = si * p.strain_xy[i] + sj * p.strain_xy[j];
+        const double syy = si * p.strain_yy[i] + sj * p.strain_yy[j];
+        viscous_x += p.m[j] * (sxx * dx + sxy * dy) * f;
+        viscous_y += p.m[j] * (sxy * dx + syy * dy) * f;
+      } else if constexpr (implicit) {
+        // Implicit: not in the sum, but the pair's part of the viscous operator (implicit_viscosity.h)
+        // at these positions: w_ij = -m_i c_ij for a neighbour that is not a wall; a wall neighbour
+        // adds -m_i c_ij (beta_ij v_i - g_ij) with beta = 1, g = v_j (dummy walls), beta = 1,
+        // g = 2 v_w - v~ (Adami: v~ of this step, so the extrapolation lags the solve by a half
+        // step), or Morris 1997's beta and g = beta v_w (Morris walls).
+        double w = -p.m[i] * viscous_pair_coefficient<multiphase>(p, i, j, r, r2, dw, eta2, harmonic, volumes);
+        if (correct) w *= correction_factor(p, i, j, dx, dy, r2);
+        if (!is_wall(p.kind[j])) {
+          op.weight[k] = w;
+        } else if constexpr (wall == WallModel::morris) {
+          const double beta = morris_wall_factor(p, j, dx, dy, beta_max);
+          wall_diagonal += w * beta;
+          wall_source_x += w * beta * p.vx[j];
+          wall_source_y += w * beta * p.vy[j];
+        } else {
+          const double gx = wall == WallModel::adami ? p.ghost_vx[j] : p.vx[j];
+          const double gy = wall == WallModel::adami ? p.ghost_vy[j] : p.vy[j];
+          wall_diagonal += w;
+          wall_source_x += w * gx;
+          wall_source_y += w * gy;
+        }
+      }
+      if (xsph > 0.0) {
+        const double w = p.m[j] / p.rho[j] * kernel.value(r);
+        xsph_x -= w * (p.vx[i] - p.vx[j]);
+        xsph_y -= w * (p.vy[i] - p.vy[j]);
+      }
+    };
+    if constexpr (implicit) {
+      // Every list entry, so that the operator's weights are indexed like the list.
+      neighbours_.for_each_entry(i, p.x, p.y, [&](std::uint32_t k, std::uint32_t j, double dx, double dy, double r2) {
+        op.weight[k] = 0.0;
+        if (r2 < radius2) pair(k, j, dx, dy, r2);
+      });
+      op.wall_diagonal[i] = wall_diagonal;
+      op.wall_source_x[i] = wall_source_x;
+      op.wall_source_y[i] = wall_source_y;
+    } else {
+      (void)radius2;
+      neighbours_.for_each_neighbour(i, p.x, p.y,
+                                     [&](std::uint32_t j, double dx, double dy, double r2) { pair(0, j, dx, dy, r2); });
+    }
+    // The body force: the same acceleration for every phase, or the same force per unit volume.
+    const double force_scale = multiphase && per_unit_volume ? rho0 / p.rho0[i] : 1.0;
+    ax += fx * force_scale;
+    ay += fy * force_scale;
+    if (viscous_in_sum && dual) {
+      p.prior_ax[i] = viscous_x;
+      p.prior_ay[i] = viscous_y;
+    } else {
+      ax += viscous_x;
+      ay += viscous_y;
+    }
+    p.ax[i] = ax;
+    p.ay[i] = ay;
+    p.xsph_vx[i] = xsph * xsph_x;
+    p.xsph_vy[i] = xsph * xsph_y;
+    pairs += my_pairs;
+    const double total_x = dual ? ax + p.prior_ax[i] : ax, total_y = dual ? ay + p.prior_ay[i] : ay;
+    max_a2 = std::max(max_a2, total_x * total_x + total_y * total_y);
+  });
+  pair_interactions_ += pairs;
+  max_acceleration_ = std::max(std::sqrt(max_a2), physics_.body_force.magnitude_bound());
+}
+
+#define RBC_SPH_STRAIN_RATE(W, K) template void Simulation::strain_rate_pass<K, W>();
+#define RBC_SPH_STRAIN_RATE_KERNEL(K, unused) RBC_SPH_FOR_EACH_WALL(RBC_SPH_STRAIN_RATE, K)
+RBC_SPH_FOR_EACH_KERNEL(RBC_SPH_STRAIN_RATE_KERNEL, 0)
+#undef RBC_SPH_STRAIN_RATE_KERNEL
+#undef RBC_SPH_STRAIN_RATE
+
+#define RBC_SPH_MOMENTUM(M, K, V, W) template void Simulation::momentum_pass<K, V, W, M>();
+#define RBC_SPH_MOMENTUM_WALL(W, K, V) RBC_SPH_FOR_EACH_PHASES(RBC_SPH_MOMENTUM, K, V, W)
+#define RBC_SPH_MOMENTUM_VISCOUS(V, K) RBC_SPH_FOR_EACH_WALL(RBC_SPH_MOMENTUM_WALL, K, V)
+#define RBC_SPH_MOMENTUM_KERNEL(K, unused) RBC_SPH_FOR_EACH_VISCOUS(RBC_SPH_MOMENTUM_VISCOUS, K)
+RBC_SPH_FOR_EACH_KERNEL(RBC_SPH_MOMENTUM_KERNEL, 0)
+#undef RBC_SPH_MOMENTUM_KERNEL
+#undef RBC_SPH_MOMENTUM_VISCOUS
+#undef RBC_SPH_MOMENTUM_WALL
+#undef RBC_SPH_MOMENTUM
+
+}  // namespace sph

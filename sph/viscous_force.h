@@ -1,0 +1,42 @@
+// The viscous force of a pair of particles (docs/physics.md section 1): Morris 1997's coefficient,
+// Hu & Adams 2006's with several phases, and the kernel-gradient correction of the pair. The
+// momentum pass (momentum.cc) sums them with the pressure force in one loop; the implicit
+// viscosity assembles its operator from the same coefficients.
+#pragma once
+
+#include <cstddef>
+
+#include "particles.h"
+
+namespace sph {
+
+// The Morris viscous pair coefficient c_ij of a_i = sum_j c_ij v_ij (c_ij <= 0): Morris 1997,
+// m_j (mu_i + mu_j) r W'(r) / (rho_i rho_j (r^2 + eta^2)); with several phases Hu & Adams 2006,
+// (V_i^2 + V_j^2) / m_i mu~_ij r W'(r) / (r^2 + eta^2), `volumes` = (V_i^2 + V_j^2) / m_i.
+// m_i c_ij is symmetric in i and j in both forms.
+template <bool multiphase>
+inline double viscous_pair_coefficient(const Particles& p, std::size_t i, std::size_t j, double r, double r2,
+                                       double dw, double eta2, bool harmonic, double volumes) {
+  if constexpr (multiphase) {
+    const double mu_ij = harmonic ? 2.0 * p.mu[i] * p.mu[j] / (p.mu[i] + p.mu[j]) : 0.5 * (p.mu[i] + p.mu[j]);
+    return volumes * mu_ij * r * dw / (r2 + eta2);
+  } else {
+    (void)harmonic;
+    (void)volumes;
+    return p.m[j] * (p.mu[i] + p.mu[j]) * r * dw / (p.rho[i] * p.rho[j] * (r2 + eta2));
+  }
+}
+
+// The kernel-gradient correction of a viscous pair (Physics::kernel_correction): x_ij . B grad_i W_ij
+// over x_ij . grad_i W_ij, e^T B e with e = x_ij / r, B the pair's mean (B_i + B_j) / 2, symmetric
+// in i and j; B_i alone for a wall neighbour (walls have none of their own).
+inline double correction_factor(const Particles& p, std::size_t i, std::size_t j, double dx, double dy, double r2) {
+  double bxx = p.correction_xx[i], bxy = p.correction_xy[i], byy = p.correction_yy[i];
+  if (!is_wall(p.kind[j])) {
+    bxx = 0.5 * (bxx + p.correction_xx[j]);
+    bxy = 0.5 * (bxy + p.correction_xy[j]);
+    byy = 0.5 * (byy + p.correction_yy[j]);
+  }
+  return (bxx * dx * dx + 2.0 * bxy * dx * dy + byy * dy * dy) / r2;
+}
+}  // namespace sph
