@@ -41,6 +41,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace reference_fem {
@@ -711,7 +713,7 @@ ChannelFlow::VelocityError ChannelFlow::velocity_error(
   return error;
 }
 
-void ChannelFlow::write_vtu(const std::string& path) const {
+void ChannelFlow::write_vtu(const std::string& path, double time) const {
   const Implementation& flow = *implementation_;
   std::vector<std::string> names = {"velocity", "velocity", "pressure"};
   std::vector<DataComponentInterpretation::DataComponentInterpretation> interpretation = {
@@ -749,9 +751,32 @@ void ChannelFlow::write_vtu(const std::string& path) const {
   subdomain = float(flow.triangulation.locally_owned_subdomain());
   data_out.add_data_vector(subdomain, "subdomain");
   data_out.build_patches(flow.mapping, flow.parameters.degree);
+  DataOutBase::VtkFlags flags;
+  flags.time = time;
+  flags.print_date_and_time = false;
+  data_out.set_flags(flags);
   const std::string part = path + ".part";
   data_out.write_vtu_in_parallel(part, flow.communicator);
   MPI_Barrier(flow.communicator);
+  if (Utilities::MPI::this_mpi_process(flow.communicator) == 0) {
+    // deal.II names the time `TIME`; VTK's readers look for `TimeValue`: the same value is added
+    // beside it, at full precision, in the file's (text) field data.
+    std::string text;
+    {
+      std::ifstream in(part, std::ios::binary);
+      text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::size_t field_data = text.find("<FieldData>");
+    if (field_data == std::string::npos) throw std::runtime_error("no field data in " + part);
+    std::ostringstream time_value;
+    time_value.precision(17);
+    time_value << "\n<DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">" << time
+               << "</DataArray>";
+    text.insert(field_data + std::string("<FieldData>").size(), time_value.str());
+    std::ofstream out(part, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + part);
+  }
   if (Utilities::MPI::this_mpi_process(flow.communicator) == 0 && std::rename(part.c_str(), path.c_str()) != 0)
     throw std::runtime_error("cannot rename " + part + " to " + path);
   MPI_Barrier(flow.communicator);

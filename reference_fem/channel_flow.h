@@ -104,8 +104,10 @@ class ChannelFlow {
   };
   VelocityError velocity_error(const std::function<std::array<double, 2>(double, double)>& exact) const;
 
-  // deal.II DataOut, one .vtu for all ranks (MPI-IO), published by renaming; collective.
-  void write_vtu(const std::string& path) const;
+  // deal.II DataOut, one .vtu for all ranks (MPI-IO), published by renaming; collective. `time`
+  // (s) goes into its field data as `TimeValue` (what VTK's XML readers and ParaView report) and
+  // `TIME` (deal.II's own).
+  void write_vtu(const std::string& path, double time) const;
   ChannelFlowStatistics statistics() const;
 
  private:

@@ -110,8 +110,10 @@ class Simulation {
   // cell): what selects the multiphase momentum equation.
   bool multiphase() const { return multiphase_; }
   const Membrane& membrane() const { return membrane_; }
-  // The membrane as a contour, unwrapped from ring position 0 (empty without a cell).
+  // The membrane as a contour, unwrapped from ring position 0 (empty without a cell), and the
+  // particle index of each ring position.
   Contour membrane_contour() const;
+  const std::vector<std::uint32_t>& membrane_ring() const { return ring_; }
   // The bounds at the current state, and the step the next step takes (before shortening).
   TimeStepBounds time_step_bounds_now() const;
   double next_time_step() const;

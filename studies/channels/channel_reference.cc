@@ -242,7 +242,7 @@ class ChannelReferenceStudy : public Study {
 
     reference_fem::ChannelFlow flow(f);
     flow.run();
-    flow.write_vtu(out.file("vtk/solution.vtu"));
+    flow.write_vtu(out.file("vtk/solution.vtu"), 0.0);
     const auto statistics = flow.statistics();
     const double U_ref = reference_velocity(flow, f, kind_);
     const double Q = flow.mean_flow_rate();
@@ -277,11 +277,9 @@ class ChannelReferenceStudy : public Study {
     if (!writer) return {};
     const std::vector<Check> checks = verdict.checks();
     summary["checks"] = checks_json(checks);
-    PvdCollection pvd;
-    pvd.add(0.0, "solution.vtu");
-    pvd.write(out.file("vtk/solution.pvd"));
+    PvdCollection(out.file("vtk/solution.pvd")).add(0.0, "solution.vtu");
     if (!probes.empty()) out.write_text("probes.csv", probe_csv(probe_values));
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     h5.write("sections", "x", stations);
     h5.write("sections", "flow_rate", rates);
     h5.attribute("sections", "mean_flow_rate", Q);
@@ -354,7 +352,7 @@ class FemConvergenceStudy : public Study {
     nlohmann::json summary = summary_head(*this, p, context);
     Verdict verdict(p, name());
     std::optional<Hdf5File> h5;
-    if (writer) h5.emplace(out.file("results.h5"));
+    if (writer) h5.emplace(results_file(out, *this, p, context));
 
     // 1. The straight channel: the exact solution is in the Taylor-Hood space.
     reference_fem::ConvergenceTable straight;
@@ -416,7 +414,7 @@ class FemConvergenceStudy : public Study {
       std::cout << "fem-convergence: contraction, " << r << " refinements: " << level.statistics.unknowns
                 << " unknowns, Q = " << level.flow_rate << " m^2/s, solve " << level.statistics.solve_seconds
                 << " s\n";
-      if (r == ladder.back()) flow.write_vtu(out.file("vtk/contraction_finest.vtu"));
+      if (r == ladder.back()) flow.write_vtu(out.file("vtk/contraction_finest.vtu"), 0.0);
       levels.push_back(std::move(level));
     }
     const Level& finest = levels.back();
@@ -494,9 +492,7 @@ class FemConvergenceStudy : public Study {
     summary["checks"] = checks_json(checks);
     write_checks(*h5, checks);
     write_checks(out, checks);
-    PvdCollection pvd;
-    pvd.add(0.0, "contraction_finest.vtu");
-    pvd.write(out.file("vtk/contraction_finest.pvd"));
+    PvdCollection(out.file("vtk/contraction_finest.pvd")).add(0.0, "contraction_finest.vtu");
     for (const Level& l : levels) {
       const std::string group = "contraction/r" + std::to_string(l.refinements);
       std::vector<double> u, v, pressure;

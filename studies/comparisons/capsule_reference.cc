@@ -115,7 +115,7 @@ class CapsuleReferenceStudy : public Study {
     Progress progress(work, name());
     std::vector<LadderRun> runs;
     Verdict verdict(p, name());
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     for (const std::string& set : sets) {
       const CellScene scene = make_cell_scene(CellSceneKind::parachute, set, p);
       const double width = scene.channel.width(0.0);

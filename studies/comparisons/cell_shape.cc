@@ -164,7 +164,7 @@ class CellShapeStudy : public Study {
       }
     }
     const std::vector<Check> checks = verdict.checks();
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
     for (const CapsuleRun& c : capsules) write_capsule_run(h5, "capsule/" + c.set + "_c" + std::to_string(n), c);
     for (std::size_t r = 0; r < runs.size(); ++r)

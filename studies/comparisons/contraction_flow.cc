@@ -161,10 +161,9 @@ class ContractionFlowStudy : public Study {
     reference_fem::ChannelFlow flow(fem);
     flow.run();
     if (snapshots) {
-      flow.write_vtu(out.file("vtk/fem_contraction.vtu"));
-      PvdCollection pvd;  // the steady flow, at the time the SPH runs are compared with it
-      pvd.add(end_time, "fem_contraction.vtu");
-      pvd.write(out.file("vtk/fem_contraction.pvd"));
+      flow.write_vtu(out.file("vtk/fem_contraction.vtu"), end_time);
+      // The steady flow, at the time the SPH runs are compared with it.
+      PvdCollection(out.file("vtk/fem_contraction.pvd")).add(end_time, "fem_contraction.vtu");
     }
     const double U_ref = throat_centre_velocity(flow, channel);
     const double fem_flow_rate = flow.mean_flow_rate();
@@ -265,9 +264,8 @@ class ContractionFlowStudy : public Study {
         }
         const std::string stem = "sph_" + resolution_tag(run.throat_particles);
         write_particle_snapshot(out.file("vtk/" + stem + ".vtp"), particles, simulation.time(), {reference, error});
-        PvdCollection pvd;  // what ParaView (and postprocess/paraview_render.py) opens
-        pvd.add(simulation.time(), stem + ".vtp");
-        pvd.write(out.file("vtk/" + stem + ".pvd"));
+        // What ParaView (and postprocess/paraview_render.py) opens.
+        PvdCollection(out.file("vtk/" + stem + ".pvd")).add(simulation.time(), stem + ".vtp");
       }
       runs.push_back(std::move(run));
     }
@@ -292,7 +290,7 @@ class ContractionFlowStudy : public Study {
                     order(runs[r - 1], run, runs[r - 1].field.errors.l2, run.field.errors.l2));
     }
     const std::vector<Check> checks = verdict.checks();
-    write_hdf5(out, runs, profile_x, fem_section_rates, checks);
+    write_hdf5(results_file(out, *this, p, context), runs, profile_x, fem_section_rates, checks);
     write_checks(out, checks);
     const Table rates = flow_rate_table(runs, profile_x, fem_flow_rate, fem_section_rates);
     const Table errors = error_table(runs, profile_x);
@@ -388,10 +386,9 @@ class ContractionFlowStudy : public Study {
     return table;
   }
 
-  static void write_hdf5(const OutputDirectory& out, const std::vector<ResolutionRun>& runs,
+  static void write_hdf5(Hdf5File h5, const std::vector<ResolutionRun>& runs,
                          const std::vector<double>& profile_x, const std::vector<double>& fem_section_rates,
                          const std::vector<Check>& checks) {
-    Hdf5File h5(out.file("results.h5"));
     h5.write("fem", "profile_x", profile_x);
     h5.write("fem", "section_flow_rates", fem_section_rates);
     for (const auto& run : runs) {

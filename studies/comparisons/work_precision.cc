@@ -335,7 +335,7 @@ class WorkPrecisionStudy : public Study {
     if (fem) summary["contraction_reference_unknowns"] = fem->statistics().unknowns;
     summary["error_definition"] = "L2 = sqrt(sum_i V_i |u_i - u_ref(x_i)|^2 / sum_i V_i) / U_ref over the fluid "
                                   "particles (Poiseuille: the u component, equal volumes)";
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     std::ostringstream printed;
     for (Flow flow : flows) {
       std::vector<const Run*> flow_runs, stable;

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "studies/harness/output_directory.h"
 
@@ -18,6 +19,10 @@ void require(herr_t status, const std::string& what) {
 Hdf5File::Hdf5File(const std::string& path) : path_(path) {
   file_ = H5Fcreate(OutputDirectory::temporary(path).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) throw std::runtime_error("HDF5: cannot create '" + path + "'");
+}
+
+Hdf5File::Hdf5File(Hdf5File&& other) noexcept : path_(std::move(other.path_)), file_(other.file_) {
+  other.file_ = -1;
 }
 
 Hdf5File::~Hdf5File() {
@@ -70,30 +75,39 @@ void Hdf5File::write(const std::string& group, const std::string& name, const st
   write_array(group, name, H5T_STD_I64LE, H5T_NATIVE_LONG, values.data(), values.size());
 }
 
-void Hdf5File::attribute(const std::string& group, const std::string& name, double value) {
+void Hdf5File::scalar_attribute(const std::string& group, const std::string& name, long long file_type,
+                                long long memory_type, const void* data) {
   const hid_t g = open_group(group);
   const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(g, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+  const hid_t a = H5Acreate2(g, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = H5Awrite(a, memory_type, data);
   H5Aclose(a);
   H5Sclose(space);
   H5Gclose(g);
   require(status, "attribute " + group + "@" + name);
 }
 
+void Hdf5File::attribute(const std::string& group, const std::string& name, double value) {
+  scalar_attribute(group, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+}
+
+void Hdf5File::integer_attribute(const std::string& group, const std::string& name, long value) {
+  scalar_attribute(group, name, H5T_STD_I64LE, H5T_NATIVE_LONG, &value);
+}
+
+// Text as a variable-length UTF-8 string, the form h5py returns as `str` (and NetCDF-4 writes).
 void Hdf5File::attribute(const std::string& group, const std::string& name, const std::string& value) {
-  const hid_t g = open_group(group);
   const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.size() + 1);
-  H5Tset_strpad(type, H5T_STR_NULLTERM);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(g, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = H5Awrite(a, type, value.c_str());
-  H5Aclose(a);
-  H5Sclose(space);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  const char* text = value.c_str();
+  try {
+    scalar_attribute(group, name, type, type, &text);
+  } catch (...) {
+    H5Tclose(type);
+    throw;
+  }
   H5Tclose(type);
-  H5Gclose(g);
-  require(status, "attribute " + group + "@" + name);
 }
 
 void Hdf5File::close() {
@@ -182,7 +196,13 @@ std::string Hdf5Reader::text_attribute(const std::string& group, const std::stri
   const hid_t type = H5Aget_type(a);
   std::string value;
   herr_t status = -1;
-  if (H5Tget_class(type) == H5T_STRING && !H5Tis_variable_str(type)) {
+  if (H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) > 0) {
+    // Read in the file's own string type (its character set), then freed by the library.
+    char* text = nullptr;
+    status = H5Aread(a, type, &text);
+    if (status >= 0 && text) value = text;
+    if (text) H5free_memory(text);
+  } else if (H5Tget_class(type) == H5T_STRING) {  // fixed-length, as files written before
     std::vector<char> buffer(H5Tget_size(type) + 1, '\0');
     status = H5Aread(a, type, buffer.data());
     value = buffer.data();

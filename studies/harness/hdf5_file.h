@@ -14,17 +14,21 @@ class Hdf5File {
   ~Hdf5File();
   Hdf5File(const Hdf5File&) = delete;
   Hdf5File& operator=(const Hdf5File&) = delete;
+  Hdf5File(Hdf5File&& other) noexcept;
 
   // Creates the group and its parents if needed.
   void write(const std::string& group, const std::string& name, const std::vector<double>& values);
   void write(const std::string& group, const std::string& name, const std::vector<long>& values);
   void attribute(const std::string& group, const std::string& name, double value);
-  void attribute(const std::string& group, const std::string& name, const std::string& value);
+  void integer_attribute(const std::string& group, const std::string& name, long value);
+  void attribute(const std::string& group, const std::string& name, const std::string& value);  // UTF-8, variable length
   // Flushes, closes and renames the file into place.
   void close();
 
  private:
   long long open_group(const std::string& group);
+  void scalar_attribute(const std::string& group, const std::string& name, long long file_type,
+                        long long memory_type, const void* data);
   void write_array(const std::string& group, const std::string& name, long long file_type,
                    long long memory_type, const void* data, std::size_t size);
   std::string path_;

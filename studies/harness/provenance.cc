@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "rbc_code_version.h"
+#include "studies/harness/output_directory.h"
 #include "studies/harness/study.h"
 
 namespace studies {
@@ -61,6 +62,19 @@ nlohmann::json summary_head(const Study& study, const ParameterSet& p, const Run
             {"code_version", code_version()},
             {"machine", machine_description()},
             {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count()}}}};
+}
+
+Hdf5File results_file(const OutputDirectory& out, const Study& study, const ParameterSet& p, const RunContext& context) {
+  Hdf5File h5(out.file("results.h5"));
+  const nlohmann::json head = summary_head(study, p, context);
+  h5.attribute("/", "study", head["study"].get<std::string>());
+  h5.integer_attribute("/", "quick", head["quick"].get<bool>() ? 1 : 0);
+  h5.integer_attribute("/", "threads", head["threads"].get<long>());
+  h5.integer_attribute("/", "ranks", head["ranks"].get<long>());
+  h5.attribute("/", "parameters", head["parameters"].dump());
+  for (const char* key : {"command", "code_version", "machine"})
+    h5.attribute("/", key, head["provenance"][key].get<std::string>());
+  return h5;
 }
 
 }  // namespace studies

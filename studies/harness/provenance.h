@@ -10,10 +10,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "studies/harness/hdf5_file.h"
 #include "studies/harness/parameters.h"
 
 namespace studies {
 
+class OutputDirectory;
 class Study;
 struct RunContext;
 
@@ -24,5 +26,10 @@ std::string machine_description();
 // Every parameter's value as its type.
 nlohmann::json parameters_json(const ParameterSet& parameters);
 nlohmann::json summary_head(const Study& study, const ParameterSet& parameters, const RunContext& context);
+// The study's results.h5, opened with the same head as attributes of its root group: `study`,
+// `quick`, `threads`, `ranks`, `parameters` (summary.json's, as JSON text), `command`,
+// `code_version` and `machine`.
+Hdf5File results_file(const OutputDirectory& out, const Study& study, const ParameterSet& parameters,
+                      const RunContext& context);
 
 }  // namespace studies

@@ -11,6 +11,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <stdexcept>
@@ -21,11 +22,13 @@ namespace studies {
 
 namespace {
 void write_poly_data(const std::string& path, vtkPolyData* data, double time) {
-  vtkNew<vtkDoubleArray> time_array;
-  time_array->SetName("TIME");
-  time_array->SetNumberOfTuples(1);
-  time_array->SetValue(0, time);
-  data->GetFieldData()->AddArray(time_array);
+  for (const char* name : {"TimeValue", "TIME"}) {
+    vtkNew<vtkDoubleArray> time_array;
+    time_array->SetName(name);
+    time_array->SetNumberOfTuples(1);
+    time_array->SetValue(0, time);
+    data->GetFieldData()->AddArray(time_array);
+  }
   vtkNew<vtkXMLPolyDataWriter> writer;
   const std::string temporary = OutputDirectory::temporary(path);
   writer->SetFileName(temporary.c_str());
@@ -91,24 +94,58 @@ void write_particle_snapshot(const std::string& path, const sph::Particles& part
 }
 
 
-void write_contour_snapshot(const std::string& path, const sph::Contour& contour, double time) {
-  const vtkIdType n = static_cast<vtkIdType>(contour.size());
+void write_membrane_snapshot(const std::string& path, const MembraneSnapshot& membrane, double time) {
+  const sph::Contour& contour = membrane.contour;
+  const std::size_t size = contour.size();
+  if (membrane.velocity.size() != size || membrane.rest_length.size() != size || membrane.id.size() != size)
+    throw std::invalid_argument("VTK: the membrane snapshot has " + std::to_string(size) + " points but " +
+                                std::to_string(membrane.velocity.size()) + " velocities, " +
+                                std::to_string(membrane.rest_length.size()) + " rest lengths and " +
+                                std::to_string(membrane.id.size()) + " ids");
+  const vtkIdType n = static_cast<vtkIdType>(size);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i) points->SetPoint(i, contour.x[i], contour.y[i], 0.0);
+  vtkNew<vtkDoubleArray> velocity, strain;
+  velocity->SetName("velocity");
+  velocity->SetNumberOfComponents(3);
+  velocity->SetNumberOfTuples(n);
+  strain->SetName("strain");
+  strain->SetNumberOfTuples(n);
+  vtkNew<vtkIdTypeArray> id;
+  id->SetName("id");
+  id->SetNumberOfTuples(n);
+  auto edge_strain = [&](std::size_t k) {  // edge k: point k to k + 1
+    const std::size_t next = (k + 1) % size;
+    return std::hypot(contour.x[next] - contour.x[k], contour.y[next] - contour.y[k]) / membrane.rest_length[k] - 1.0;
+  };
+  for (std::size_t k = 0; k < size; ++k) {
+    const vtkIdType i = static_cast<vtkIdType>(k);
+    points->SetPoint(i, contour.x[k], contour.y[k], 0.0);
+    velocity->SetTuple3(i, membrane.velocity[k][0], membrane.velocity[k][1], 0.0);
+    strain->SetValue(i, 0.5 * (edge_strain((k + size - 1) % size) + edge_strain(k)));
+    id->SetValue(i, membrane.id[k]);
+  }
   vtkNew<vtkCellArray> lines;
   lines->InsertNextCell(n + 1);
   for (vtkIdType i = 0; i <= n; ++i) lines->InsertCellPoint(i % n);  // closed: back to the first point
   vtkNew<vtkPolyData> data;
   data->SetPoints(points);
   data->SetLines(lines);
+  data->GetPointData()->AddArray(velocity);
+  data->GetPointData()->AddArray(strain);
+  data->GetPointData()->AddArray(id);
   write_poly_data(path, data, time);
 }
 
-void PvdCollection::write(const std::string& path) const {
+void PvdCollection::add(double time, const std::string& relative_file) {
+  entries_.emplace_back(time, relative_file);
+  write();
+}
+
+void PvdCollection::write() const {
   {
-    std::ofstream out(OutputDirectory::temporary(path));
+    std::ofstream out(OutputDirectory::temporary(path_));
     out << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << "  <Collection>\n";
@@ -116,9 +153,9 @@ void PvdCollection::write(const std::string& path) const {
     for (const auto& [time, file] : entries_)
       out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
+    if (!out) throw std::runtime_error("cannot write '" + path_ + "'");
   }
-  OutputDirectory::publish(path);
+  OutputDirectory::publish(path_);
 }
 
 }  // namespace studies

@@ -138,7 +138,7 @@ class ContractionStudy : public Study {
                     transit[stiffest] / transit[softest]);
     }
     const std::vector<Check> checks = verdict.checks();
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
     write_checks(h5, checks);
     h5.close();

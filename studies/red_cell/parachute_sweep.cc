@@ -96,7 +96,7 @@ class ParachuteSweepStudy : public Study {
       verdict.add(velocity_ratio_check, r.tag, r.history.back().velocity_ratio());
     }
     const std::vector<Check> checks = verdict.checks();
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     for (const CellRunResult& r : runs) write_cell_run(h5, r);
     write_checks(h5, checks);
     h5.close();

@@ -247,7 +247,7 @@ class LongRunStudy : public Study {
     verdict.add(memory_growth_check, "", growth_kb);
     const std::vector<Check> checks = verdict.checks();
 
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     auto column = [&](auto field) {
       std::vector<double> v;
       for (const Sample& s : series) v.push_back(double(field(s)));

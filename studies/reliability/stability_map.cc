@@ -344,7 +344,7 @@ class StabilityMapStudy : public Study {
 
   void write_results(const OutputDirectory& out, const ParameterSet& p, const RunContext& context,
                      const std::vector<Sweep>& sweeps, const std::vector<Check>& checks) const {
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     nlohmann::json summary = summary_head(*this, p, context);
     summary["reference"] = "none: stability only, by the run-time checks of the SPH core";
     summary["stability"] = "a point is stable when it runs its whole time without a run-time check failing "

@@ -78,10 +78,24 @@ CapsuleRun run_capsule(const coupling::CapsuleParameters& parameters, const Cell
   };
   const std::string tag = run.set + "_c" + std::to_string(run.cells_across);
   const std::string what = run.set + " set, capsule, " + std::to_string(run.cells_across) + " cells across";
-  PvdCollection pvd;
+  // The membrane with its point data: the markers' velocities, their strains against the rest
+  // shape's edges, their indices.
+  MembraneSnapshot membrane;
+  for (std::size_t k = 0; k < parameters.rest.size(); ++k) {
+    const std::size_t next = (k + 1) % parameters.rest.size();
+    membrane.rest_length.push_back(
+        std::hypot(parameters.rest.x[next] - parameters.rest.x[k], parameters.rest.y[next] - parameters.rest.y[k]));
+    membrane.id.push_back(long(k));
+  }
+  PvdCollection pvd(out.file("vtk/" + tag + ".pvd"));
+  auto write_snapshot = [&](const std::string& file) {
+    membrane.contour = capsule.contour();
+    membrane.velocity = capsule.marker_velocities();
+    write_membrane_snapshot(out.file("vtk/" + file), membrane, capsule.time());
+    pvd.add(capsule.time(), file);
+  };
   run.history.push_back(diagnose());
-  write_contour_snapshot(out.file("vtk/" + tag + "_initial.vtp"), capsule.contour(), 0.0);
-  pvd.add(0.0, tag + "_initial.vtp");
+  write_snapshot(tag + "_initial.vtp");
   double done = 0.0;
   for (double stop : cell_run_stops(end_time, diagnostics_interval, snapshot_times)) {
     capsule.advance_to(stop);
@@ -90,15 +104,13 @@ CapsuleRun run_capsule(const coupling::CapsuleParameters& parameters, const Cell
     for (double t : snapshot_times)
       if (std::abs(t - stop) <= 1e-12 * end_time) {
         const std::string file = tag + "_t" + std::to_string(run.contours.size()) + ".vtp";
-        write_contour_snapshot(out.file("vtk/" + file), capsule.contour(), stop);
-        pvd.add(stop, file);
+        write_snapshot(file);
         run.at_snapshots.push_back(d);
         run.contours.push_back(capsule.contour());
       }
     progress.advance(work * stop / end_time - done, what);
     done = work * stop / end_time;
   }
-  pvd.write(out.file("vtk/" + tag + ".pvd"));
   run.steps = capsule.steps();
   run.factorisations = capsule.factorisations();
   run.krylov_iterations = capsule.krylov_iterations();

@@ -34,6 +34,17 @@ double estimated_work(const CellScene& scene, double end_time, const std::string
 
 namespace {
 
+// The membrane's points with their particles' velocities and ids, and the rest lengths of its edges.
+MembraneSnapshot membrane_snapshot(const sph::Simulation& simulation) {
+  MembraneSnapshot m{simulation.membrane_contour(), {}, simulation.membrane().rest_length, {}};
+  const sph::Particles& particles = simulation.particles();
+  for (std::uint32_t i : simulation.membrane_ring()) {
+    m.velocity.push_back({particles.vx[i], particles.vy[i]});
+    m.id.push_back(long(particles.id[i]));
+  }
+  return m;
+}
+
 // The diagnostics' fields by name: one list for a checkpoint's record and back.
 const std::vector<std::pair<const char*, double CellDiagnostics::*>>& diagnostic_fields() {
   static const std::vector<std::pair<const char*, double CellDiagnostics::*>> fields = {
@@ -186,18 +197,15 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
   const std::vector<double> stops = cell_run_stops(options.end_time, options.diagnostics_interval, options.snapshot_times);
   const double interval = options.diagnostics_interval;
 
-  PvdCollection particles_pvd, membrane_pvd;
+  PvdCollection particles_pvd(out.file("vtk/" + options.tag + ".pvd")),
+      membrane_pvd(out.file("vtk/" + options.tag + "_membrane.pvd"));
   std::size_t snapshot = 0;
   auto write_snapshot = [&](const std::string& suffix) {
     const std::string stem = options.tag + "_" + suffix;
     write_particle_snapshot(out.file("vtk/" + stem + ".vtp"), simulation.particles(), simulation.time());
-    write_contour_snapshot(out.file("vtk/" + stem + "_membrane.vtp"), simulation.membrane_contour(),
-                           simulation.time());
+    write_membrane_snapshot(out.file("vtk/" + stem + "_membrane.vtp"), membrane_snapshot(simulation), simulation.time());
     particles_pvd.add(simulation.time(), stem + ".vtp");
     membrane_pvd.add(simulation.time(), stem + "_membrane.vtp");
-    // Rewritten every time, so that a run stopped part-way leaves a valid collection.
-    particles_pvd.write(out.file("vtk/" + options.tag + ".pvd"));
-    membrane_pvd.write(out.file("vtk/" + options.tag + "_membrane.pvd"));
   };
   auto record = [&](const CellDiagnostics& d) {
     run.max_area_drift = std::max(run.max_area_drift, std::abs(d.area_drift));

@@ -162,7 +162,7 @@ class StartupComparisonStudy : public Study {
     progress.finish();
 
     const std::vector<Check> checks = check_runs(p, cases, runs);
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     for (const CaseRun& run : runs) {
       const std::string group = run.name + "/" + resolution_tag(run.resolution);
       write_comparisons(h5, group, run.comparisons, "u_reference");

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -135,13 +136,14 @@ class StartupConvergenceStudy : public Study {
         wall_time = restored_record.number("wall_time");
         progress.advance(double(simulation.particles().size()) * double(simulation.steps()), what);
       }
-      PvdCollection pvd;
-      if (snapshots) {  // the state at rest, so that ParaView shows the start of the run too
+      std::optional<PvdCollection> pvd;
+      if (snapshots) {
+        pvd.emplace(out.file("vtk/" + tag + ".pvd"));  // the state at rest, so that ParaView shows the start of the run too
         if (restored == Checkpoints::Restored::nothing)
           write_particle_snapshot(out.file("vtk/" + tag + "_initial.vtp"), simulation.particles(), 0.0);
-        pvd.add(0.0, tag + "_initial.vtp");
+        pvd->add(0.0, tag + "_initial.vtp");
         for (std::size_t k = 0; k < comparisons.size(); ++k)
-          pvd.add(comparisons[k].time, tag + "_t" + std::to_string(k) + ".vtp");
+          pvd->add(comparisons[k].time, tag + "_t" + std::to_string(k) + ".vtp");
       }
       for (std::size_t k = comparisons.size(); k < times.size(); ++k) {
         const auto start = std::chrono::steady_clock::now();
@@ -152,8 +154,10 @@ class StartupConvergenceStudy : public Study {
             checkpoints.after_step(tag, s, [&] { return record(wall_time + elapsed()); });
           });
         } catch (const sph::InstabilityError&) {  // the failing state, for a look in ParaView
-          if (snapshots)
+          if (snapshots) {
             write_particle_snapshot(out.file("vtk/" + tag + "_unstable.vtp"), simulation.particles(), simulation.time());
+            pvd->add(simulation.time(), tag + "_unstable.vtp");
+          }
           throw;
         }
         wall_time += elapsed();
@@ -161,11 +165,10 @@ class StartupConvergenceStudy : public Study {
         if (snapshots) {
           const std::string file = "vtk/" + tag + "_t" + std::to_string(k) + ".vtp";
           write_particle_snapshot(out.file(file), simulation.particles(), simulation.time());
-          pvd.add(simulation.time(), tag + "_t" + std::to_string(k) + ".vtp");
+          pvd->add(simulation.time(), tag + "_t" + std::to_string(k) + ".vtp");
         }
       }
       if (restored != Checkpoints::Restored::finished) checkpoints.finish(tag, simulation, record(wall_time));
-      if (snapshots) pvd.write(out.file("vtk/" + tag + ".pvd"));
       RunRecord r = record(wall_time);
       r.numbers["steps"] = double(simulation.steps());
       r.numbers["pair_interactions"] = double(simulation.pair_interactions());
@@ -179,7 +182,7 @@ class StartupConvergenceStudy : public Study {
     if (context.rank != 0) return {};  // rank 0 writes what collects the runs
 
     std::vector<RunResult> runs;
-    Hdf5File h5(out.file("results.h5"));
+    Hdf5File h5 = results_file(out, *this, p, context);
     for (std::size_t index = 0; index < setups.size(); ++index) {
       const StartupScene& scene = setups[index].scene;
       const RunRecord r = record_from_json(records[index]);

@@ -116,7 +116,7 @@ class StartupReferenceStudy : public Study {
                  "wall [s]"});
     nlohmann::json results = nlohmann::json::array();
     std::optional<Hdf5File> h5;
-    if (writer) h5.emplace(out.file("results.h5"));
+    if (writer) h5.emplace(results_file(out, *this, p, context));
     if (h5) h5->write("", "y", y);
     double worst_series = 0.0, slowest = 0.0;
     for (const Case& c : cases(p)) {
@@ -193,7 +193,8 @@ class StartupReferenceStudy : public Study {
       for (double t : p.real_list("times")) times_s.push_back(t * t_unit);
       reference_fem::ChannelFlow flow(f);
       nlohmann::json rows = nlohmann::json::array();
-      PvdCollection pvd;
+      std::optional<PvdCollection> pvd;  // rank 0 writes it
+      if (writer) pvd.emplace(out.file("vtk/" + case_name + ".pvd"));
       const auto start = std::chrono::steady_clock::now();
       flow.run_transient(p.real("fem_time_step"), times_s, [&](double t) {
         std::vector<double> u;
@@ -209,8 +210,8 @@ class StartupReferenceStudy : public Study {
                        std::to_string(s.unknowns), std::to_string(s.time_steps), "-",
                        Table::fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 3)});
         const std::string snapshot = case_name + "_t" + std::to_string(rows.size() - 1) + ".vtu";
-        flow.write_vtu(out.file("vtk/" + snapshot));
-        pvd.add(t, snapshot);
+        flow.write_vtu(out.file("vtk/" + snapshot), t);
+        if (pvd) pvd->add(t, snapshot);
         if (h5) {
           const std::string group = case_name + "/t" + std::to_string(rows.size() - 1);
           h5->write(group, "u", u), h5->write(group, "u_reference", reference);
@@ -218,7 +219,6 @@ class StartupReferenceStudy : public Study {
           h5->attribute(group, "reference", "series");
         }
       });
-      if (writer) pvd.write(out.file("vtk/" + case_name + ".pvd"));
       const auto s = flow.statistics();
       fem_results.push_back({{"case", case_name},
                              {"description", "deal.II Taylor-Hood Q" + std::to_string(f.degree) + "/Q" +

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "reference_fem/channel_flow.h"
@@ -171,13 +173,18 @@ TEST(ChannelFlow, WritesOneVtuForAllRanks) {
   ChannelFlow flow(poiseuille(LinearSolver::direct, FlowEquations::stokes));
   flow.run();
   const std::string path = ::testing::TempDir() + "channel_flow_test.vtu";
-  flow.write_vtu(path);
-  FILE* file = std::fopen(path.c_str(), "r");
-  ASSERT_NE(file, nullptr);
-  char header[64] = {};
-  EXPECT_GT(std::fread(header, 1, sizeof header - 1, file), 0u);
-  std::fclose(file);
-  EXPECT_NE(std::string(header).find("<?xml"), std::string::npos);
+  flow.write_vtu(path, 0.125);
+  std::ifstream in(path);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  EXPECT_EQ(text.rfind("<?xml", 0), 0u);
+  // The time, under VTK's name and deal.II's, once each.
+  for (const std::string name : {"TimeValue", "TIME"}) {
+    const std::size_t at = text.find("Name=\"" + name + "\"");
+    ASSERT_NE(at, std::string::npos) << name;
+    EXPECT_EQ(text.find("Name=\"" + name + "\"", at + 1), std::string::npos) << name;
+    const std::size_t value = text.find('>', at) + 1;
+    EXPECT_DOUBLE_EQ(std::stod(text.substr(value, text.find('<', value) - value)), 0.125) << name;
+  }
 }
 
 }  // namespace

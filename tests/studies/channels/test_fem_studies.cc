@@ -3,8 +3,10 @@
 // probes; the quick studies reach their accuracy.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <vtkInformation.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
@@ -172,6 +174,18 @@ TEST(FemStudies, StartupReferenceMatchesTheSeries) {
   }
   for (const char* file : {"vtk/fem_couette.pvd", "vtk/fem_couette_t4.vtu", "vtk/fem_poiseuille_t0.vtu"})
     EXPECT_TRUE(fs::exists(output + "/" + file)) << file;
+  // VTK's reader reports each snapshot's time (its TimeValue): the comparison times, in seconds.
+  const auto& couette = summary["finite_element_cases"][0];
+  ASSERT_EQ(couette["case"], "fem_couette");
+  const double gap = summary["parameters"]["gap"].get<double>();
+  const double t_unit = gap * gap / summary["parameters"]["kinematic_viscosity"].get<double>();
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  reader->SetFileName((output + "/vtk/fem_couette_t4.vtu").c_str());
+  reader->UpdateInformation();
+  vtkInformation* information = reader->GetOutputInformation(0);
+  ASSERT_TRUE(information->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  EXPECT_NEAR(information->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS())[0],
+              couette["comparisons"][4]["time_over_viscous_time"].get<double>() * t_unit, 1e-12 * t_unit);
 }
 
 }  // namespace

@@ -10,9 +10,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "studies/harness/hdf5_file.h"
 #include "tests/studies/harness/rbc_study_command.h"
 
 namespace fs = std::filesystem;
@@ -124,6 +126,27 @@ TEST(RbcStudy, QuickPoiseuilleStudyWritesSummaryTablesHdf5AndVtk) {
     EXPECT_TRUE(fs::exists(output + "/" + file)) << file;
   for (const auto& entry : fs::recursive_directory_iterator(output))
     EXPECT_NE(entry.path().extension(), ".part") << entry.path();
+  // results.h5 carries the same head as attributes of its root group.
+  const studies::Hdf5Reader h5(output + "/results.h5");
+  EXPECT_EQ(h5.text_attribute("/", "study"), "poiseuille-convergence");
+  EXPECT_EQ(h5.text_attribute("/", "code_version"), provenance["code_version"]);
+  EXPECT_EQ(h5.text_attribute("/", "command"), provenance["command"]);
+  EXPECT_EQ(h5.text_attribute("/", "machine"), provenance["machine"]);
+  EXPECT_EQ(nlohmann::json::parse(h5.text_attribute("/", "parameters")), summary["parameters"]);
+  EXPECT_EQ(h5.real_attribute("/", "quick"), 1.0);
+  EXPECT_EQ(h5.real_attribute("/", "threads"), 2.0);
+  // Every snapshot is in a collection ParaView opens.
+  std::string collections;
+  for (const auto& entry : fs::directory_iterator(output + "/vtk"))
+    if (entry.path().extension() == ".pvd") {
+      std::ifstream pvd(entry.path());
+      collections += std::string(std::istreambuf_iterator<char>(pvd), {});
+    }
+  for (const auto& entry : fs::directory_iterator(output + "/vtk")) {
+    if (entry.path().extension() != ".vtp") continue;
+    EXPECT_NE(collections.find("file=\"" + entry.path().filename().string() + "\""), std::string::npos)
+        << entry.path();
+  }
 }
 
 }  // namespace
