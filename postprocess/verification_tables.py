@@ -35,8 +35,11 @@ def fixed(value, digits=2):
 
 
 def markdown(headers, rows):
-    lines = ["| " + " | ".join(headers) + " |", "| " + " | ".join("---:" for _ in headers) + " |"]
-    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    """A GitHub pipe table; a bar in a cell is written \\| (as the studies' own tables)."""
+    def cell(c):
+        return str(c).replace("|", "\\|")
+    lines = ["| " + " | ".join(cell(h) for h in headers) + " |", "| " + " | ".join("---:" for _ in headers) + " |"]
+    lines += ["| " + " | ".join(cell(c) for c in row) + " |" for row in rows]
     return "\n".join(lines) + "\n"
 
 

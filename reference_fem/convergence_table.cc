@@ -96,8 +96,13 @@ std::string ConvergenceTable::latex(const std::string& caption) const {
   dealii::ConvergenceTable copy = implementation_->table;
   copy.set_tex_table_caption(latex_escape(caption));
   std::ostringstream out;
-  copy.write_tex(out, true);
-  return out.str();
+  copy.write_tex(out, false);  // the table alone, to \input into a document as the others are
+  // deal.II places it [H], which needs the float package; the others need none.
+  std::string tex = out.str();
+  const std::string here = "\\begin{table}[H]";
+  for (std::size_t at = tex.find(here); at != std::string::npos; at = tex.find(here, at))
+    tex.replace(at, here.size(), "\\begin{table}[htbp]");
+  return tex;
 }
 
 }  // namespace reference_fem

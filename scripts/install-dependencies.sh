@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev       # summary.json
   clang libclang-rt-14-dev # tests/fuzz: libFuzzer with AddressSanitizer (clang's runtime)
   python3-h5py python3-matplotlib python3-numpy   # postprocess/ plots
+  texlive-latex-base       # tests: pdflatex compiles the LaTeX tables
 )
 
 # Optional: PySPH, for the side-by-side comparison of postprocess/pysph_poiseuille.py.

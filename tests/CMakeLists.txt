@@ -48,7 +48,14 @@ target_include_directories(test_studies PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # 4 if a check fails). The longest test: it starts first.
 add_test(NAME verify_every_check_passes
          COMMAND rbc-study run verify --output ${PROJECT_BINARY_DIR}/verify-results)
-set_tests_properties(verify_every_check_passes PROPERTIES COST 100000 TIMEOUT 1800)
+set_tests_properties(verify_every_check_passes PROPERTIES COST 100000 TIMEOUT 1800 FIXTURES_SETUP verify_results)
+# Its files read by the tools they are for: pdflatex compiles every LaTeX table, every Markdown
+# table has its rule's cells, h5py reads results.h5's text as str, every VTK file has its TimeValue
+# and is in a .pvd.
+add_test(NAME verify_outputs_follow_their_formats
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/harness/check_output_formats.py
+                 ${PROJECT_BINARY_DIR}/verify-results)
+set_tests_properties(verify_outputs_follow_their_formats PROPERTIES FIXTURES_REQUIRED verify_results TIMEOUT 600)
 
 # The deal.II references and their sparse LU: their own executable with an MPI-initialising main.
 add_executable(test_channel_flow reference_fem/test_channel_flow.cc reference_fem/test_sparse_lu.cc)

@@ -246,7 +246,7 @@ class ChannelReferenceStudy : public Study {
     const auto statistics = flow.statistics();
     const double U_ref = reference_velocity(flow, f, kind_);
     const double Q = flow.mean_flow_rate();
-    nlohmann::json summary = summary_head(*this, p, context);
+    nlohmann::json summary;  // its head (summary_head) is added when it is written, with the wall time
     summary.update({{"channel", make_geometry(p, kind_).name},
                     {"mean_flow_rate_m2_per_s", Q},
                     {"solver", statistics_json(statistics)}});
@@ -293,6 +293,7 @@ class ChannelReferenceStudy : public Study {
     write_checks(h5, checks);
     h5.close();
     write_checks(out, checks);
+    summary.update(summary_head(*this, p, context));
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << name() << ": " << statistics.unknowns << " unknowns on " << statistics.ranks << " rank(s), "
               << statistics.linear_solver << ", " << statistics.newton_iterations << " Newton step(s); Q = " << Q
@@ -349,7 +350,7 @@ class FemConvergenceStudy : public Study {
   std::vector<Check> run(const ParameterSet& p, const RunContext& context) const override {
     const bool writer = context.rank == 0;
     const OutputDirectory out(context.output_directory);
-    nlohmann::json summary = summary_head(*this, p, context);
+    nlohmann::json summary;  // its head (summary_head) is added when it is written, with the wall time
     Verdict verdict(p, name());
     std::optional<Hdf5File> h5;
     if (writer) h5.emplace(results_file(out, *this, p, context));
@@ -510,6 +511,7 @@ class FemConvergenceStudy : public Study {
     out.write_table("contraction", contraction, "fem-convergence: contraction, every level");
     out.write_table("contraction_against_finest", against_finest,
                 "fem-convergence: contraction against the finest mesh: dQ = abs(Q - Q_fine), probe diff = max over the probes of abs(u - u_fine)");
+    summary.update(summary_head(*this, p, context));
     out.write_text("summary.json", summary.dump(2) + "\n");
     std::cout << "\n" << straight.text() << "\n" << contraction.text() << "\n" << against_finest.text()
               << "\nflow rate: order " << q_order

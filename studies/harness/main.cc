@@ -38,7 +38,7 @@ void print_usage(std::ostream& out) {
          "  rbc-study run STUDY [options]        run a study\n"
          "  rbc-study bench [options]            throughput of the SPH step (the study 'bench')\n"
          "  rbc-study --version                  the code's version (git describe of its source)\n"
-         "options of run:\n"
+         "options of run (a value after its option, or joined to it: --output=DIR):\n"
          "  --set name=value    override a parameter (repeatable; also --set \"a=1\" --set \"b=2\")\n"
          "  --prm FILE          read parameters from a file of 'set name = value' lines\n"
          "  --output DIR        results folder (default: results/STUDY)\n"
@@ -94,16 +94,30 @@ Command parse(int argc, char** argv) {
   } else if (c.verb != "list") {
     throw studies::InputError("unknown command '" + c.verb + "'; allowed: list, params, run, bench");
   }
+  // An option's value follows it (--output DIR) or is joined to it (--output=DIR).
+  std::vector<std::string> words(args.begin(), args.begin() + static_cast<long>(k));
+  std::vector<bool> joined(k, false);  // whether the word is an option whose value was joined to it
+  for (std::size_t j = k; j < args.size(); ++j) {
+    const std::size_t equals = args[j].find('=');
+    const bool split = args[j].rfind("--", 0) == 0 && equals != std::string::npos;
+    words.push_back(split ? args[j].substr(0, equals) : args[j]);
+    joined.push_back(split);
+    if (split) words.push_back(args[j].substr(equals + 1)), joined.push_back(false);
+  }
   auto value = [&](const std::string& option) -> std::string {
-    if (k + 1 >= args.size()) throw studies::InputError("option " + option + " needs a value");
-    return args[++k];
+    if (k + 1 >= words.size()) throw studies::InputError("option " + option + " needs a value");
+    return words[++k];
   };
-  for (; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    if (a == "--quick") c.quick = true;
-    else if (a == "--no-plots" && c.verb == "run") c.plots = false;
+  auto flag = [&](const std::string& option) {
+    if (joined[k]) throw studies::InputError("option " + option + " = '" + words[k + 1] + "': it takes no value");
+    return true;
+  };
+  for (; k < words.size(); ++k) {
+    const std::string& a = words[k];
+    if (a == "--quick") c.quick = flag(a);
+    else if (a == "--no-plots" && c.verb == "run") c.plots = !flag(a);
     else if (a == "--set" && c.verb == "run") c.assignments.push_back(value(a));
-    else if (a == "--prm" && c.verb == "params") c.prm_format = true;
+    else if (a == "--prm" && c.verb == "params") c.prm_format = flag(a);
     else if (a == "--prm" && c.verb == "run") c.prm = value(a);
     else if (a == "--output" && c.verb == "run") c.output = value(a);
     else if (a == "--restart" && c.verb == "run") c.restart = value(a);

@@ -48,7 +48,11 @@ std::string Table::markdown() const {
   std::ostringstream out;
   auto line = [&](const std::vector<std::string>& cells) {
     out << "|";
-    for (const auto& cell : cells) out << " " << cell << " |";
+    for (const auto& cell : cells) {
+      out << " ";
+      for (char ch : cell) out << (ch == '|' ? "\\|" : std::string(1, ch));
+      out << " |";
+    }
     out << "\n";
   };
   line(headers_);
@@ -57,6 +61,32 @@ std::string Table::markdown() const {
   out << "\n";
   for (const auto& row : rows_) line(row);
   return out.str();
+}
+
+std::vector<std::string> Table::markdown_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  const std::size_t first = line.find('|');
+  if (first == std::string::npos) return cells;
+  std::string cell;
+  bool open = false;  // a cell begun after a separator
+  for (std::size_t k = first + 1; k < line.size(); ++k) {
+    if (line[k] == '\\' && k + 1 < line.size() && line[k + 1] == '|') {
+      cell += '|', ++k, open = true;
+    } else if (line[k] == '|') {
+      const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+      cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+      cell.clear();
+      open = false;
+    } else {
+      cell += line[k];
+      open = open || line[k] != ' ';
+    }
+  }
+  if (open) {  // a last cell without its closing bar
+    const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+    cells.push_back(cell.substr(a, b - a + 1));
+  }
+  return cells;
 }
 
 std::string Table::latex(const std::string& caption) const {

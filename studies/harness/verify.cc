@@ -99,13 +99,7 @@ std::string markdown_table_to_html(const std::string& markdown, const std::strin
   while (std::getline(lines, line)) {
     if (line.size() < 2 || line[0] != '|') continue;
     if (line.find("---") != std::string::npos) continue;  // the alignment row
-    std::vector<std::string> cells;
-    std::stringstream parts(line.substr(1));
-    std::string cell;
-    while (std::getline(parts, cell, '|')) {
-      const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
-      cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-    }
+    const std::vector<std::string> cells = Table::markdown_cells(line);
     const bool mark = row > 0 && !marked.empty() && std::find(cells.begin(), cells.end(), marked) != cells.end();
     html += mark ? "<tr class=\"failed\">" : "<tr>";
     for (const std::string& c : cells) html += (row == 0 ? "<th>" : "<td>") + escape_xml(c) + (row == 0 ? "</th>" : "</td>");

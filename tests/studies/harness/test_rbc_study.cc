@@ -57,7 +57,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"decreasing list", run + "--set resolutions=20,10", {"'resolutions'", "increasing"}},
         BadInput{"unknown kernel", run + "--set kernel=gaussian", {"'kernel'", "one of cubic_spline"}},
         BadInput{"bad thread count", run + "--threads 0", {"--threads", "1 to 1024"}},
-        BadInput{"unknown option", run + "--fast", {"unknown option '--fast'"}}),
+        BadInput{"unknown option", run + "--fast", {"unknown option '--fast'"}},
+        BadInput{"a joined value refused as a separate one is", run + "--set=density=0", {"'density'", "> 0"}},
+        BadInput{"a joined thread count", run + "--threads=0", {"--threads", "'0'", "1 to 1024"}},
+        BadInput{"a value joined to a flag", "run poiseuille-convergence --quick=yes",
+                 {"--quick", "'yes'", "takes no value"}}),
     bad_input_name);
 
 TEST(RbcStudy, RefusesAnOutputFolderThatCannotBeWritten) {
@@ -95,7 +99,8 @@ TEST(RbcStudy, ListsStudiesAndPrintsEveryParameterWithDefaultUnitAndMeaning) {
 
 TEST(RbcStudy, QuickPoiseuilleStudyWritesSummaryTablesHdf5AndVtk) {
   const std::string output = fresh_folder("quick");
-  const Outcome o = rbc_study(run + "--threads 2 --output " + output);
+  // Options with their values joined (--name=value) as well as apart.
+  const Outcome o = rbc_study(run + "--threads=2 --output=" + output);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("results in " + output), std::string::npos);
   std::ifstream in(output + "/summary.json");
@@ -114,7 +119,7 @@ TEST(RbcStudy, QuickPoiseuilleStudyWritesSummaryTablesHdf5AndVtk) {
   EXPECT_TRUE(summary["parameters"]["snapshots"].get<bool>());
   EXPECT_EQ(summary["parameters"]["kernel"], "quintic_spline");
   const auto& provenance = summary["provenance"];
-  EXPECT_EQ(provenance["command"], "rbc-study " + run + "--threads 2 --output " + output);
+  EXPECT_EQ(provenance["command"], "rbc-study " + run + "--threads=2 --output=" + output);
   const Outcome version = rbc_study("--version");
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_EQ(version.output, "rbc-study " + provenance["code_version"].get<std::string>() + "\n");

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "studies/harness/table.h"
 
 namespace {
@@ -24,6 +28,23 @@ TEST(Table, WritesTextMarkdownAndLatex) {
             std::string::npos)
       << escaped;
   EXPECT_THROW(t.add_row({"1"}), std::logic_error);
+}
+
+// A bar in a cell (|u|, a check's |Q - Q_FE| / Q_FE) is escaped, so that every row has the rule's
+// cells (GitHub's pipe tables), and read back as it was.
+TEST(Table, EscapesBarsInMarkdownCells) {
+  studies::Table t({"run", "max |area drift|"});
+  t.add_row({"a|b", "|x|"});
+  const std::string md = t.markdown();
+  EXPECT_EQ(md, "| run | max \\|area drift\\| |\n| ---: | ---: |\n| a\\|b | \\|x\\| |\n");
+  std::istringstream lines(md);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(studies::Table::markdown_cells(line));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"run", "max |area drift|"}));
+  EXPECT_EQ(rows[1].size(), 2u);
+  EXPECT_EQ(rows[2], (std::vector<std::string>{"a|b", "|x|"}));
+  EXPECT_EQ(studies::Table::markdown_cells("| a | b"), (std::vector<std::string>{"a", "b"}));  // no closing bar
 }
 
 }  // namespace
