@@ -353,7 +353,7 @@ def overview(results):
             versions.add(p.get("code_version", "?"))
             machines.add(p.get("machine", "?"))
         else:
-            cells += ["not run yet", "-", "-"]
+            cells += ["not in this record", "-", "-"]
         rows.append(cells)
     table = markdown(["study", "quick (verify)", "full run", "full wall time", "command"], rows)
     return table + f"\ncode {', '.join(sorted(versions)) or '?'} · {'; '.join(sorted(machines)) or '?'}\n"

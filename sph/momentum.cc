@@ -97,11 +97,12 @@ void Simulation::momentum_pass() {
       const double f = dw / r;  // grad_i W_ij = (dx, dy) f
       double volumes = 0.0;     // (V_i^2 + V_j^2) / m_i, the multiphase weight
       // The Riemann solver's dissipative pressure between approaching particles (Zhang, Hu & Adams
-      // 2017, with their low-dissipation limiter): rho0_ij w min(3 w, c), w = -v_ij . x_ij / r.
+      // 2017, with their low-dissipation limiter; docs/physics.md section 1, density):
+      // 1/2 rho0_ij w min(3 w, c), w = -v_ij . x_ij / r, added to the pair's pressure.
       double dissipation = 0.0;
       if (riemann) {
         const double w = -((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy) / r;
-        if (w > 0.0) dissipation = 0.5 * (p.rho0[i] + p.rho0[j]) * w * std::min(3.0 * w, sound_speed);
+        if (w > 0.0) dissipation = 0.25 * (p.rho0[i] + p.rho0[j]) * w * std::min(3.0 * w, sound_speed);
       }
       if constexpr (multiphase) {
         const double v_j = p.m[j] / p.rho[j];

@@ -62,8 +62,9 @@ enum class TimeStepping { single, dual };
 // acoustic steps). none; density: the continuity density's acoustic diffusion, the solver's
 // velocity jump, rho_i / c sum_j V_j (p_i - p_j) W'_ij / rho0_ij over the fluid neighbours, linear
 // in the pressure difference: it damps the sound waves that dual time stepping's held viscous
-// force pumps; full: also the pair pressure of approaching particles raised by rho0 w min(3 w, c)
-// (w = -v_ij . x_ij / r > 0), which a shear flow feels too (docs/verification/cost-and-performance.md).
+// force pumps; full: also the pair pressure of approaching particles raised by 1/2 rho0 w min(3 w, c)
+// (w = -v_ij . x_ij / r > 0; their star pressure, as SPHinXsys), which a shear flow feels too
+// (docs/physics.md section 1, density).
 enum class RiemannDissipation { none, density, full };
 
 // The viscosity a pair of particles of two phases shares (Hu & Adams 2006).

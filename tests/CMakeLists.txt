@@ -28,7 +28,7 @@ rbc_test(test_studies
           studies/harness/test_rank_sweep.cc studies/harness/test_determinism.cc
           studies/harness/test_run_time_checks.cc
           studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc
-          studies/startup_flows/test_startup_comparison.cc
+          studies/startup_flows/test_startup_comparison.cc studies/startup_flows/test_scheme_choices.cc
           studies/channels/test_fem_studies.cc
           studies/red_cell/test_cell_studies.cc
           studies/comparisons/test_contraction_flow.cc studies/comparisons/test_capsule_reference.cc
