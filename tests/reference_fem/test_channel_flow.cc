@@ -177,13 +177,15 @@ TEST(ChannelFlow, WritesOneVtuForAllRanks) {
   std::ifstream in(path);
   const std::string text(std::istreambuf_iterator<char>(in), {});
   EXPECT_EQ(text.rfind("<?xml", 0), 0u);
-  // The time, under VTK's name and deal.II's, once each.
+  // The time under VTK's name and deal.II's (deal.II repeats its field data with each rank's piece).
   for (const std::string name : {"TimeValue", "TIME"}) {
-    const std::size_t at = text.find("Name=\"" + name + "\"");
-    ASSERT_NE(at, std::string::npos) << name;
-    EXPECT_EQ(text.find("Name=\"" + name + "\"", at + 1), std::string::npos) << name;
-    const std::size_t value = text.find('>', at) + 1;
-    EXPECT_DOUBLE_EQ(std::stod(text.substr(value, text.find('<', value) - value)), 0.125) << name;
+    int found = 0;
+    for (std::size_t at = text.find("Name=\"" + name + "\""); at != std::string::npos;
+         at = text.find("Name=\"" + name + "\"", at + 1), ++found) {
+      const std::size_t value = text.find('>', at) + 1;
+      EXPECT_DOUBLE_EQ(std::stod(text.substr(value, text.find('<', value) - value)), 0.125) << name;
+    }
+    EXPECT_GE(found, 1) << name;
   }
 }
 
