@@ -68,24 +68,20 @@ std::vector<std::string> Table::markdown_cells(const std::string& line) {
   const std::size_t first = line.find('|');
   if (first == std::string::npos) return cells;
   std::string cell;
-  bool open = false;  // a cell begun after a separator
-  for (std::size_t k = first + 1; k < line.size(); ++k) {
-    if (line[k] == '\\' && k + 1 < line.size() && line[k + 1] == '|') {
-      cell += '|', ++k, open = true;
-    } else if (line[k] == '|') {
-      const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
-      cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-      cell.clear();
-      open = false;
-    } else {
-      cell += line[k];
-      open = open || line[k] != ' ';
-    }
-  }
-  if (open) {  // a last cell without its closing bar
+  auto close_cell = [&] {
     const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
-    cells.push_back(cell.substr(a, b - a + 1));
+    cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+    cell.clear();
+  };
+  for (std::size_t k = first + 1; k < line.size(); ++k) {
+    if (line[k] == '\\' && k + 1 < line.size() && line[k + 1] == '|')
+      cell += '|', ++k;
+    else if (line[k] == '|')
+      close_cell();
+    else
+      cell += line[k];
   }
+  if (cell.find_first_not_of(' ') != std::string::npos) close_cell();  // a last cell without its closing bar
   return cells;
 }
 

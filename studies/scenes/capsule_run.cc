@@ -7,6 +7,7 @@
 
 #include "studies/scenes/cell_run.h"
 #include "coupling/red_cell_shape.h"
+#include "sph/membrane.h"
 #include "studies/harness/vtk_snapshot.h"
 
 namespace studies {
@@ -79,14 +80,10 @@ CapsuleRun run_capsule(const coupling::CapsuleParameters& parameters, const Cell
   const std::string tag = run.set + "_c" + std::to_string(run.cells_across);
   const std::string what = run.set + " set, capsule, " + std::to_string(run.cells_across) + " cells across";
   // The membrane with its point data: the markers' velocities, their strains against the rest
-  // shape's edges, their indices.
+  // shape's edges (the capsule's own membrane, sph::make_membrane), their indices.
   MembraneSnapshot membrane;
-  for (std::size_t k = 0; k < parameters.rest.size(); ++k) {
-    const std::size_t next = (k + 1) % parameters.rest.size();
-    membrane.rest_length.push_back(
-        std::hypot(parameters.rest.x[next] - parameters.rest.x[k], parameters.rest.y[next] - parameters.rest.y[k]));
-    membrane.id.push_back(long(k));
-  }
+  membrane.rest_length = sph::make_membrane(parameters.rest, parameters.laws).rest_length;
+  for (std::size_t k = 0; k < parameters.rest.size(); ++k) membrane.id.push_back(long(k));
   PvdCollection pvd(out.file("vtk/" + tag + ".pvd"));
   auto write_snapshot = [&](const std::string& file) {
     membrane.contour = capsule.contour();
