@@ -63,10 +63,7 @@ class CellShapeStudy : public Study {
   void declare_parameters(ParameterSet& p, bool quick) const override {
     declare_cell_scene_parameters(p, CellSceneKind::parachute, quick);
     p.set_default("parameter_sets", "physiological");
-    // The physiological cytoplasm's viscous bound is 5.6e-9 s at 0.5 um: implicit viscosity
-    // (docs/verification/cost-and-performance.md) takes the step to the acoustic bound.
-    p.set_default("viscous_integration", "crank_nicolson");
-    p.set_default("membrane_time_step_factor", "4");
+    use_implicit_viscosity_by_default(p);
     p.declare_real_list("spacings", quick ? "0.625e-6,1e-6" : "0.4e-6,0.5e-6,1e-6", "m",
                         "the SPH spacings, increasing: one run each (`spacing` is not used); the first is the finest",
                         0.0, false);

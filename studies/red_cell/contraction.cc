@@ -48,6 +48,7 @@ class ContractionStudy : public Study {
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
     declare_cell_scene_parameters(p, CellSceneKind::contraction, quick);
+    use_implicit_viscosity_by_default(p);
     declare_cell_run_parameters(p, quick ? "0.004" : "0.03", quick ? "0.001,0.002,0.004" : "0.001,0.002,0.004,0.006",
                                 quick ? "2e-5" : "1e-5");
     p.set_default("snapshots", quick ? "false" : "true");

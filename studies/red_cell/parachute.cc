@@ -1,7 +1,7 @@
 // Study `parachute` (thesis section 4.2.1, figs. 4-8 and 4-9; docs/physics.md section 3): the
 // red blood cell, its long axis across a 10 um channel, carried by pressure-driven flow until it
 // takes its steady parachute shape; for each parameter set the shape at the thesis's times
-// 0.001 ... 0.025 s, the steady shape, its deformation indices, the cell velocity against the
+// 0.001 ... 0.025 s and on to 0.1 s, the steady shape, its deformation indices, the cell velocity against the
 // mean flow, and the area and perimeter drift, leaks and cost of the run.
 #include <omp.h>
 
@@ -30,7 +30,11 @@ class ParachuteStudy : public Study {
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
     declare_cell_scene_parameters(p, CellSceneKind::parachute, quick);
-    declare_cell_run_parameters(p, quick ? "0.003" : "0.025", quick ? "0.001,0.002,0.003" : "0.001,0.005,0.01,0.015,0.02,0.025",
+    use_implicit_viscosity_by_default(p);
+    // The thesis's figure ends at 0.025 s, when its cell is a steady parachute; the physiological
+    // cell is neither before about 0.1 s (docs/verification/red-cell.md).
+    declare_cell_run_parameters(p, quick ? "0.003" : "0.1",
+                                quick ? "0.001,0.002,0.003" : "0.001,0.005,0.01,0.015,0.02,0.025,0.05,0.075,0.1",
                                 quick ? "1e-4" : "2.5e-4");
     declare_cell_checks(p, quick);
     declare_check(p, velocity_ratio_check, quick);

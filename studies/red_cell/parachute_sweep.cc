@@ -37,6 +37,7 @@ class ParachuteSweepStudy : public Study {
 
   void declare_parameters(ParameterSet& p, bool quick) const override {
     declare_cell_scene_parameters(p, CellSceneKind::parachute, quick);
+    use_implicit_viscosity_by_default(p);
     declare_cell_run_parameters(p, quick ? "0.002" : "0.025", quick ? "0.001,0.002" : "0.005,0.015,0.025",
                                 quick ? "1e-4" : "2.5e-4");
     p.set_default("snapshots", "false");

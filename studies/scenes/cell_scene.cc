@@ -60,6 +60,11 @@ void refuse(const std::string& parameter, const std::string& what) {
 
 }  // namespace
 
+void use_implicit_viscosity_by_default(ParameterSet& p) {
+  p.set_default("viscous_integration", "crank_nicolson");
+  p.set_default("membrane_time_step_factor", "4");
+}
+
 void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool quick) {
   const bool parachute = kind == CellSceneKind::parachute;
   p.declare_text("parameter_sets", "thesis,physiological",

@@ -28,6 +28,13 @@ const std::vector<std::string>& cell_parameter_sets();  // {"thesis", "physiolog
 // gives the quick variant's spacing and times.
 void declare_cell_scene_parameters(ParameterSet& parameters, CellSceneKind kind, bool quick);
 
+// The cell studies' default time integration: Crank-Nicolson viscosity and the membrane's bound
+// times 4 (docs/physics.md section 1). The physiological cytoplasm's explicit viscous bound is
+// 5.6e-9 s at 0.5 um; with the viscous term implicit the step goes to the acoustic and membrane
+// bounds, and the thesis's parachute keeps its shape table to the printed digits in half the wall
+// time (docs/verification/cost-and-performance.md).
+void use_implicit_viscosity_by_default(ParameterSet& parameters);
+
 // The dimensionless groups reported with every run (docs/physics.md section 3).
 struct DimensionlessGroups {
   double capillary_number = 0.0;     // Ca = mu_out U_max / E_s

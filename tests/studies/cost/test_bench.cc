@@ -84,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(
                  {"'viscous_integration'", "crank_nicolson", "viscosity_form = morris", "strain_rate"}},
         BadInput{"unknown viscous integration", parachute + "--set viscous_integration=implicit",
                  {"'viscous_integration'", "explicit, crank_nicolson, backward_euler"}},
-        BadInput{"membrane factor above 1 with explicit viscosity", parachute + "--set membrane_time_step_factor=2",
+        BadInput{"membrane factor above 1 with explicit viscosity", parachute + "--set viscous_integration=explicit --set membrane_time_step_factor=2",
                  {"'membrane_time_step_factor'", "'2'", "implicit viscosity", "<= 1"}},
         BadInput{"membrane factor above 4",
                  parachute + "--set viscous_integration=crank_nicolson --set membrane_time_step_factor=5",

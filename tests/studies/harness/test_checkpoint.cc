@@ -231,9 +231,10 @@ TEST(Checkpoint, SigtermStopsWithACheckpointAndRestartEndsBitwiseAsTheUninterrup
 }
 
 TEST(Checkpoint, CellRunStoppedByInterruptAndRestartedEndsBitwiseAsTheUninterruptedRun) {
-  // The membrane, two phases and the cell's diagnostics, snapshots and contours in the record.
+  // The membrane, two phases and the cell's diagnostics, snapshots and contours in the record;
+  // the implicit viscosity's state (the previous step's wall velocities, the start's half steps).
   const std::vector<std::string> arguments = {
-      "run", "parachute", "--quick", "--set", "end_time=0.0006", "--set", "snapshot_times=0.0003,0.0006",
+      "run", "parachute", "--quick", "--set", "end_time=0.003", "--set", "snapshot_times=0.0015,0.003",
       "--set", "parameter_sets=physiological", "--threads", "1", "--no-plots", "--checkpoint-interval", "0.05"};
   const std::string reference = fresh_folder("checkpoint_cell_reference");
   const Outcome uninterrupted = rbc_study(joined(arguments) + " --output " + reference);
