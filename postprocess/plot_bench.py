@@ -13,18 +13,18 @@ thread each (open markers: what the cores give for work that shares nothing), an
 measured it (thread_splits = measured,equal), that of the threads split into equal ranges instead
 of ranges sized by their measured speeds (crosses, dashed).
 """
-import json
 import os
 import sys
 
 import numpy as np
 
 from plotting import plt, save
+import rbc_results
 
 
 def main(results):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     # the independent copies (bench's ceiling for the speedup) apart from the thread counts
     copies = [m for m in summary["measurements"] if m.get("independent_copies", 0) > 0]
     # and the equal split (a diagnostic beside the solver's measured split)

@@ -11,14 +11,14 @@ against time on every mesh.
 import os
 import sys
 
-import h5py
 import numpy as np
 
 from plotting import centroid, last_snapshot, plt, result_groups, save
+import rbc_results
 
 
 def main(results):
-    with h5py.File(os.path.join(results, "results.h5"), "r") as f:
+    with rbc_results.load(results) as f:
         sets = result_groups(f)
         figure, axes = plt.subplots(len(sets), 2, figsize=(12, 4 * len(sets)), squeeze=False)
         for row, name in enumerate(sets):

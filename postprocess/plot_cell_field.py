@@ -12,7 +12,6 @@ grid of the plasma's particles, and the membrane as its closed polyline. Writes 
 (default RESULTS_DIR/plots/RUN_field.png) and the .pdf beside it. Needs Debian's python3-vtk9
 (libvtk9-dev brings it) besides matplotlib.
 """
-import json
 import os
 import sys
 import xml.etree.ElementTree as ElementTree
@@ -22,6 +21,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 from plotting import plt, save
+import rbc_results
 
 
 def last_file(pvd):
@@ -39,8 +39,8 @@ def read_polydata(path):
 
 
 def main(results, run, output):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     runs = {r["tag"]: r for r in summary["runs"]}
     if run not in runs:
         sys.exit(f"plot_cell_field: no run '{run}' in {results}/summary.json; runs: {', '.join(runs)}")

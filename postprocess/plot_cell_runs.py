@@ -15,14 +15,13 @@ The reference of these studies is the thesis's figures (shapes) and the cell's o
 import os
 import sys
 
-import h5py
-
 from plotting import plt, save
+import rbc_results
 
 
 def main(results):
     plots = os.path.join(results, "plots")
-    with h5py.File(os.path.join(results, "results.h5"), "r") as h5:
+    with rbc_results.load(results) as h5:
         runs = [name for name in h5.keys() if "contours" in h5[name]]
         figure, axes = plt.subplots(1, len(runs), figsize=(3.4 * len(runs) + 0.6, 4.8), squeeze=False)
         for axis, run in zip(axes[0], runs):

@@ -11,10 +11,10 @@ to the capsule against time for every spacing, beside the spacing itself.
 import os
 import sys
 
-import h5py
 import numpy as np
 
 from plotting import centroid, last_snapshot, plt, save
+import rbc_results
 
 
 def closed(x, y):
@@ -22,7 +22,7 @@ def closed(x, y):
 
 
 def main(results):
-    with h5py.File(os.path.join(results, "results.h5"), "r") as f:
+    with rbc_results.load(results) as f:
         capsules = sorted(f["capsule"].keys())
         figure, axes = plt.subplots(len(capsules), 2, figsize=(13, 4.5 * len(capsules)), squeeze=False,
                                    gridspec_kw={"width_ratios": [1, 1.4]})

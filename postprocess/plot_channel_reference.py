@@ -8,20 +8,18 @@ reads RESULTS_DIR/results.h5 and writes RESULTS_DIR/plots/profiles.{png,pdf}: th
 which Taylor-Hood conserves to the discretisation error (straight channel: against the exact
 parabola's flow rate F W^3 / (12 nu), drawn as a line).
 """
-import json
 import os
 import sys
 
-import h5py
-
 from plotting import plt, save
+import rbc_results
 
 
 def main(results):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     plots = os.path.join(results, "plots")
-    with h5py.File(os.path.join(results, "results.h5"), "r") as h5:
+    with data as h5:
         stations = sorted(h5["profiles"].keys(), key=lambda k: int(k[1:]))
         figure, axes = plt.subplots(1, 4, figsize=(15, 4))
         for key in stations:

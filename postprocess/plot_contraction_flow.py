@@ -10,26 +10,25 @@ reads RESULTS_DIR/results.h5 and summary.json and writes to RESULTS_DIR/plots/:
                           spacing, log-log, with a second-order guide
 Each figure's title says what it is compared with.
 """
-import json
 import os
 import sys
 
-import h5py
 import numpy as np
 
 from plotting import plt, save
+import rbc_results
 
 
 def main(results):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     runs = summary["runs"]
     u_ref = summary["reference_velocity_m_per_s"]
     fem_unknowns = summary["reference"]["unknowns"]
     plots = os.path.join(results, "plots")
     reference = f"deal.II Taylor-Hood Q2/Q1 ({fem_unknowns} unknowns)"
 
-    with h5py.File(os.path.join(results, "results.h5"), "r") as h5:
+    with data as h5:
         first = h5["sph"][f"n{runs[0]['throat_particles']:03d}"]["profiles"]
         sections = sorted(first.keys(), key=lambda k: int(k[1:]))
         figure, axes = plt.subplots(2, len(sections), figsize=(4.2 * len(sections), 6.5), squeeze=False)

@@ -7,16 +7,16 @@ reads RESULTS_DIR/summary.json and writes RESULTS_DIR/plots/convergence.{png,pdf
 channel's errors against the exact parabola (at round-off: Q2 holds a parabola exactly) and the
 contraction's flow-rate and probe differences to the finest mesh, against the unknowns, log-log.
 """
-import json
 import os
 import sys
 
 from plotting import plt, save
+import rbc_results
 
 
 def main(results):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     figure, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     straight = summary["straight"]["levels"]
     n = [level["solver"]["unknowns"] for level in straight]

@@ -11,14 +11,14 @@ memory of the process.
 import os
 import sys
 
-import h5py
 import numpy as np
 
 from plotting import plt, save
+import rbc_results
 
 
 def main(results):
-    with h5py.File(os.path.join(results, "results.h5"), "r") as f:
+    with rbc_results.load(results) as f:
         g = f["poiseuille"]
         steps = g["steps"][()]
         momentum = g["momentum_x"][()] / g.attrs["steady_momentum"]
@@ -26,7 +26,7 @@ def main(results):
         volume = g["volume"][()] / g["volume"][0] - 1.0
         l2 = g["L2"][()]
         resident = g["resident_kB"][()] / 1024.0
-    with h5py.File(os.path.join(results, "box.h5"), "r") as f:
+    with rbc_results.read_hdf5(os.path.join(results, "box.h5")) as f:
         box_steps = f["box/steps"][()]
         box_drift = f["box/momentum_drift"][()]
     figure, axes = plt.subplots(1, 4, figsize=(18, 4))

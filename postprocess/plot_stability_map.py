@@ -9,11 +9,11 @@ against the swept value, each point a green dot when the run went through and ot
 whose colour names the run-time check that stopped it; the largest stable factor of each value is
 joined by a line (the stability boundary).
 """
-import json
 import os
 import sys
 
 from plotting import plt, save
+import rbc_results
 
 CHECK_COLOURS = {
     "non-finite": "black", "speed": "tab:red", "density": "tab:orange", "out of domain": "tab:purple",
@@ -23,8 +23,8 @@ LOG_AXES = {"mach", "reynolds", "spring_constant"}
 
 
 def main(results):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     sweeps = summary["sweeps"]
     columns = min(3, len(sweeps))
     rows = (len(sweeps) + columns - 1) // columns

@@ -8,22 +8,21 @@ reads RESULTS_DIR/results.h5 and summary.json and writes to RESULTS_DIR/plots/:
                        against the SUNDIALS-integrated reference at the same heights
   errors.{png,pdf}     per case, the L2 error against time for each resolution
 """
-import json
 import os
 import sys
 
-import h5py
 import numpy as np
 
 from plotting import plt, save
+import rbc_results
 
 
 def main(results):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     cases = list(dict.fromkeys(r["case"] for r in summary["runs"]))
     plots = os.path.join(results, "plots")
-    with h5py.File(os.path.join(results, "results.h5"), "r") as h5:
+    with data as h5:
         figure, axes = plt.subplots(1, len(cases), figsize=(4.2 * len(cases), 4.2), squeeze=False)
         for axis, case in zip(axes[0], cases):
             finest = max(r["resolution"] for r in summary["runs"] if r["case"] == case)

@@ -9,25 +9,24 @@ reads RESULTS_DIR/results.h5 and summary.json and writes to RESULTS_DIR/plots/:
   convergence.{png,pdf}   L2 and Linf against particles across at each comparison time, log-log,
                           with a second-order guide
 """
-import json
 import os
 import sys
 
-import h5py
 import numpy as np
 
 from plotting import plt, save
+import rbc_results
 
 
 def main(results):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     runs = summary["runs"]
     scene = runs[0]["scene"]
     u_ref = summary["reference_velocity_m_per_s"]
     plots = os.path.join(results, "plots")
     finest = max(r["resolution"] for r in runs)
-    with h5py.File(os.path.join(results, "results.h5"), "r") as h5:
+    with data as h5:
         group = h5[scene][f"n{finest:03d}"]
         figure, axis = plt.subplots(figsize=(5.5, 4.5))
         for key in sorted((k for k in group.keys() if k[0] == "t" and k[1:].isdigit()), key=lambda k: int(k[1:])):

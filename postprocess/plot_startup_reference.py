@@ -11,13 +11,12 @@ each panel titled with that reference.
 import os
 import sys
 
-import h5py
-
 from plotting import plt, result_groups, save
+import rbc_results
 
 
 def main(results):
-    with h5py.File(os.path.join(results, "results.h5"), "r") as h5:
+    with rbc_results.load(results) as h5:
         y = h5["y"][:] * 1e3
         cases = [name for name in result_groups(h5) if name != "y"]
         columns = 4

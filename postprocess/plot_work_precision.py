@@ -7,11 +7,11 @@ reads RESULTS_DIR/summary.json and writes RESULTS_DIR/plots/work_precision.{png,
 flow, each scheme a line through its resolutions (log-log), the Pareto front (no run both faster and
 more accurate) drawn over them, and each panel's title naming the reference its errors are against.
 """
-import json
 import os
 import sys
 
 from plotting import plt, save
+import rbc_results
 
 REFERENCES = {
     "poiseuille": "start-up series at t = {time} s (L2 / U_max)",
@@ -20,8 +20,8 @@ REFERENCES = {
 
 
 def main(results):
-    with open(os.path.join(results, "summary.json")) as f:
-        summary = json.load(f)
+    data = rbc_results.load(results)
+    summary = data.summary
     flows = summary["flows"]
     figure, axes = plt.subplots(1, len(flows), figsize=(6.5 * len(flows), 5), squeeze=False)
     for axis, (flow, data) in zip(axes[0], flows.items()):

@@ -56,6 +56,12 @@ add_test(NAME verify_outputs_follow_their_formats
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/harness/check_output_formats.py
                  ${PROJECT_BINARY_DIR}/verify-results)
 set_tests_properties(verify_outputs_follow_their_formats PROPERTIES FIXTURES_REQUIRED verify_results TIMEOUT 600)
+# The Python reader (postprocess/rbc_results.py) gives back every group, dataset and attribute of
+# those results.h5 files and every entry of their summary.json unchanged.
+add_test(NAME postprocess_reader_reads_every_result
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/postprocess/test_rbc_results.py
+                 ${PROJECT_BINARY_DIR}/verify-results)
+set_tests_properties(postprocess_reader_reads_every_result PROPERTIES FIXTURES_REQUIRED verify_results TIMEOUT 600)
 
 # The deal.II references and their sparse LU: their own executable with an MPI-initialising main.
 add_executable(test_channel_flow reference_fem/test_channel_flow.cc reference_fem/test_sparse_lu.cc)
