@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(rbc_sph_verification LANGUAGES C CXX
+project(rbc_sph_verification VERSION 1.0.0 LANGUAGES C CXX
         DESCRIPTION "Verification harness for SPH simulations of red blood cells in microchannels")
 
 set(CMAKE_CXX_STANDARD 17)
@@ -21,6 +21,29 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra)
+
+# The instruction set of optimised builds: RBC_MARCH (-march=RBC_MARCH), by default x86-64-v2
+# (SSE4.2, POPCNT: every x86-64 machine since about 2009, and results bitwise the same on all of
+# them) where the compiler targets x86-64, none elsewhere (aarch64 and others build with the
+# compiler's default). -DRBC_MARCH=native is faster on the build machine only; -DRBC_MARCH= off.
+# A -march already in CMAKE_CXX_FLAGS or CMAKE_CXX_FLAGS_RELEASE is left as it is.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=x86-64-v2 RBC_COMPILER_HAS_X86_64_V2)
+if(RBC_COMPILER_HAS_X86_64_V2)
+  set(rbc_default_march x86-64-v2)
+else()
+  set(rbc_default_march "")
+endif()
+set(RBC_MARCH "${rbc_default_march}" CACHE STRING "-march of optimised builds (empty: the compiler's default)")
+if(RBC_MARCH AND NOT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}" MATCHES "-march=")
+  string(MAKE_C_IDENTIFIER "RBC_COMPILER_HAS_MARCH_${RBC_MARCH}" rbc_march_check)
+  check_cxx_compiler_flag(-march=${RBC_MARCH} ${rbc_march_check})
+  if(NOT ${rbc_march_check})
+    message(FATAL_ERROR "RBC_MARCH = '${RBC_MARCH}': the compiler refuses -march=${RBC_MARCH}; allowed: an "
+                        "architecture it knows (x86-64-v2, native, ...) or empty for its default")
+  endif()
+  add_compile_options($<$<AND:$<COMPILE_LANGUAGE:CXX>,$<NOT:$<CONFIG:Debug>>>:-march=${RBC_MARCH}>)
+endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -46,6 +69,7 @@ function(rbc_use_deal_ii target)
   target_link_libraries(${target} PRIVATE deal.ii)
 endfunction()
 
+include(GNUInstallDirs)
 enable_testing()
 
 add_subdirectory(sph)
@@ -53,3 +77,20 @@ add_subdirectory(reference_fem)
 add_subdirectory(coupling)
 add_subdirectory(studies)
 add_subdirectory(tests)
+
+# Installed: the particle solver as a CMake package (find_package(RbcSph), target RbcSph::sph: the
+# library and its headers, <sph/simulation.h> ...), the rbc-study command, its parameter files and
+# the postprocess scripts it runs (share/rbc-sph/). tests/package/ builds a program against it.
+include(CMakePackageConfigHelpers)
+install(TARGETS rbc_sph EXPORT RbcSphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY sph/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sph FILES_MATCHING PATTERN "*.h")
+install(EXPORT RbcSphTargets NAMESPACE RbcSph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/RbcSph)
+configure_package_config_file(cmake/RbcSphConfig.cmake.in ${PROJECT_BINARY_DIR}/RbcSphConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/RbcSph)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/RbcSphConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/RbcSphConfig.cmake ${PROJECT_BINARY_DIR}/RbcSphConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/RbcSph)
+install(TARGETS rbc-study RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY postprocess/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rbc-sph/postprocess
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY studies/prm/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rbc-sph/prm)

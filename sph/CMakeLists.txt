@@ -20,8 +20,11 @@ set(rbc_sph_sources
   contour.cc
   membrane.cc)
 add_library(rbc_sph ${rbc_sph_sources})
-target_include_directories(rbc_sph PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(rbc_sph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rbc_sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# Installed as RbcSph::sph (find_package(RbcSph); the top-level CMakeLists.txt).
+set_target_properties(rbc_sph PROPERTIES EXPORT_NAME sph)
 
 # The same core with only the Poiseuille scene's policies compiled in (RBC_SPH_POLICIES_ONLY in
 # step_policies.h): what the general core's cost for a fluid-only scene is measured against

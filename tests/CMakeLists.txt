@@ -63,6 +63,12 @@ add_test(NAME postprocess_reader_reads_every_result
                  ${PROJECT_BINARY_DIR}/verify-results)
 set_tests_properties(postprocess_reader_reads_every_result PROPERTIES FIXTURES_REQUIRED verify_results TIMEOUT 600)
 
+# The installed package from another CMake project: install to a temporary prefix, then
+# find_package(RbcSph) and a Poiseuille start-up program on RbcSph::sph (tests/package/).
+add_test(NAME installed_package_builds_a_program_on_the_solver
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consume_installed_package.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(installed_package_builds_a_program_on_the_solver PROPERTIES TIMEOUT 600)
+
 # The deal.II references and their sparse LU: their own executable with an MPI-initialising main.
 add_executable(test_channel_flow reference_fem/test_channel_flow.cc reference_fem/test_sparse_lu.cc)
 target_link_libraries(test_channel_flow PRIVATE rbc_reference_fem GTest::gtest)

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
 namespace studies {
 
@@ -19,10 +20,21 @@ std::string quoted(const std::string& s) {
 }  // namespace
 
 std::string plot_script_path(const Study& study) {
-  const char* from_environment = std::getenv("RBC_POSTPROCESS_DIR");
-  const std::filesystem::path folder = from_environment ? from_environment : RBC_POSTPROCESS_DIR;
-  const std::filesystem::path script = folder / study.plot_script();
-  return std::filesystem::exists(script) ? script.string() : std::string();
+  // RBC_POSTPROCESS_DIR from the environment; else the source tree's postprocess/ the command was
+  // built from; else, installed, PREFIX/share/rbc-sph/postprocess beside PREFIX/bin/rbc-study.
+  std::vector<std::filesystem::path> folders;
+  if (const char* from_environment = std::getenv("RBC_POSTPROCESS_DIR")) folders.emplace_back(from_environment);
+  else {
+    folders.emplace_back(RBC_POSTPROCESS_DIR);
+    std::error_code error;
+    const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (!error) folders.push_back(executable.parent_path().parent_path() / "share" / "rbc-sph" / "postprocess");
+  }
+  for (const std::filesystem::path& folder : folders) {
+    const std::filesystem::path script = folder / study.plot_script();
+    if (std::filesystem::exists(script)) return script.string();
+  }
+  return std::string();
 }
 
 bool make_plots(const Study& study, const std::string& output_directory) {
