@@ -1,10 +1,12 @@
 // Scheme choices of the SPH core, each against a reference the code does not produce: the
-// start-up series (Morris, Fox & Zhu 1997) on SPHinXsys's 2D Poiseuille case, through the study a
-// user runs. The study's own L2 check is set to the test's bound, so the run's verdict is the test.
+// start-up series (Morris, Fox & Zhu 1997) on SPHinXsys's 2D Poiseuille case and on the quick
+// Poiseuille ladder, through the study a user runs. The study's own checks are set to the test's
+// bounds, so the run's verdict is the test.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 
 #include "tests/studies/harness/rbc_study_command.h"
@@ -44,5 +46,45 @@ TEST(SchemeChoices, FullRiemannDissipationAsPublishedOnSphinxsysPoiseuille) {
   EXPECT_LT(l2, 8e-3);
   EXPECT_GT(l2, 1e-3);  // a resolution-limited error, not an exact one
 }
+
+// The choices whose error is first order on the Poiseuille start-up (the quick ladder, 10 and 20
+// across, t = 0.0225 and 0.225 s): the dummy walls hold no-slip at the wall particles, not at the
+// wall line (measured L2 at 20 across 1.27e-2 and 7.86e-2, Linf up to 9.6e-2, order 0.82 and
+// 0.98), and the strain-rate viscosity with Morris's walls (1.73e-2 and 8.80e-2, Linf up to 0.141,
+// orders 0.91 and 0.93). The bounds: twice the measured errors, and at least first order less the
+// pre-asymptotic margin (0.7); a slip that does not shrink with dx, or a factor error in the wall
+// layer, breaks them.
+struct FirstOrderChoice {
+  const char* name;
+  std::string settings;
+  double l2[2], linf;  // measured at 20 across, at the two times; the largest Linf
+};
+
+class FirstOrderChoices : public ::testing::TestWithParam<FirstOrderChoice> {};
+
+void PrintTo(const FirstOrderChoice& c, std::ostream* os) { *os << c.name; }
+
+TEST_P(FirstOrderChoices, ConvergeAtFirstOrderWithinTwiceTheirMeasuredError) {
+  const FirstOrderChoice& c = GetParam();
+  const std::string output = fresh_folder(std::string("first_order_") + c.name);
+  const Outcome o = rbc_study("run poiseuille-convergence --quick --no-plots --threads 1 --set snapshots=false " +
+                              c.settings + " --set check.L2=" + std::to_string(2.0 * c.l2[1]) +
+                              " --set check.L2_developed=" + std::to_string(2.0 * c.l2[1]) +
+                              " --set check.Linf=" + std::to_string(2.0 * c.linf) +
+                              " --set check.L2_order=0.7 --output " + output);
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  std::ifstream in(output + "/summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  const auto& finest = summary["runs"].back();
+  ASSERT_EQ(finest["resolution"].get<int>(), 20);
+  for (int t = 0; t < 2; ++t) EXPECT_LT(finest["errors"][t]["L2"].get<double>(), 2.0 * c.l2[t]) << c.name << ", time " << t;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    OnThePoiseuilleStartup, FirstOrderChoices,
+    ::testing::Values(FirstOrderChoice{"dummy_walls", "--set wall_model=dummy", {1.267e-2, 7.855e-2}, 9.605e-2},
+                      FirstOrderChoice{"strain_rate_viscosity_with_morris_walls", "--set viscosity_form=strain_rate",
+                                       {1.728e-2, 8.800e-2}, 1.409e-1}),
+    [](const ::testing::TestParamInfo<FirstOrderChoice>& info) { return std::string(info.param.name); });
 
 }  // namespace
