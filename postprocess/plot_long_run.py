@@ -4,7 +4,7 @@
     postprocess/plot_long_run.py RESULTS_DIR
 
 reads RESULTS_DIR/results.h5 and box.h5 and writes RESULTS_DIR/plots/long_run.{png,pdf}: against
-the step, the total momentum over the series' steady momentum, the fluid's mass and volume drifts
+the step, the total momentum over the series' steady momentum, the fluid's volume drift
 and the periodic box's momentum drift, the error against the start-up series, and the resident
 memory of the process.
 """
@@ -22,7 +22,6 @@ def main(results):
         g = f["poiseuille"]
         steps = g["steps"][()]
         momentum = g["momentum_x"][()] / g.attrs["steady_momentum"]
-        mass = g["mass"][()] / g["mass"][0] - 1.0
         volume = g["volume"][()] / g["volume"][0] - 1.0
         l2 = g["L2"][()]
         resident = g["resident_kB"][()] / 1024.0
@@ -33,7 +32,6 @@ def main(results):
     axes[0].plot(steps, momentum, "-", lw=1)
     axes[0].set_ylabel("P_x / P_x of the steady series")
     axes[0].set_title("momentum against the steady series", fontsize=9)
-    axes[1].plot(steps, np.abs(mass) + 1e-17, label="|mass drift|")
     axes[1].plot(steps, np.abs(volume) + 1e-17, label="|volume drift|")
     axes[1].plot(box_steps, box_drift + 1e-17, label="periodic box |P - P(0)| / sum m|v|")
     axes[1].set_yscale("log")

@@ -155,7 +155,7 @@ def stability_boundary(s):
 
 
 def long_run(s):
-    rows = [["steps", s["steps"]], ["fluid mass drift", sci(s["mass_drift"], 1)],
+    rows = [["steps", s["steps"]],
             ["fluid volume drift", sci(s["volume_drift"], 1)],
             ["max abs(P_y) / P_x", sci(s["cross_momentum_over_momentum"], 1)],
             ["periodic box: max abs(P - P(0)) / sum m abs(v)", sci(s["box"]["momentum_drift"], 1)],

@@ -1,7 +1,7 @@
 // Study `long-run`: a million steps of the Poiseuille start-up (docs/physics.md
-// section 2), far past its steady state, watching what must not drift: the total mass sum m (the
-// particles carry it), the fluid's volume sum m / rho (the weakly compressible fluid must not
-// creep), the total momentum once steady (body force and wall drag in balance) against the
+// section 2), far past its steady state, watching what must not drift: the fluid's volume sum
+// m / rho (the weakly compressible fluid must not creep; its mass, sum m, the particles carry
+// unchanged), the total momentum once steady (body force and wall drag in balance) against the
 // series' steady momentum, the momentum across the channel (zero), the error against the series,
 // and the process's resident memory (no growth: no allocation inside a step). Beside it the same
 // number of steps of a doubly periodic box of fluid with random velocities and no walls or force,
@@ -42,7 +42,7 @@ double resident_kilobytes() {
 
 struct Sample {
   std::uint64_t steps = 0;
-  double time = 0.0, mass = 0.0, volume = 0.0, momentum_x = 0.0, momentum_y = 0.0, l2 = 0.0, resident_kb = 0.0;
+  double time = 0.0, volume = 0.0, momentum_x = 0.0, momentum_y = 0.0, l2 = 0.0, resident_kb = 0.0;
 };
 
 Sample sample(const sph::Simulation& simulation, const StartupScene& scene) {
@@ -52,7 +52,6 @@ Sample sample(const sph::Simulation& simulation, const StartupScene& scene) {
   const sph::Particles& p = simulation.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (sph::is_wall(p.kind[i])) continue;
-    s.mass += p.m[i];
     s.volume += p.m[i] / p.rho[i];
     s.momentum_x += p.m[i] * p.vx[i];
     s.momentum_y += p.m[i] * p.vy[i];
@@ -128,7 +127,7 @@ class LongRunStudy : public Study {
  public:
   std::string name() const override { return "long-run"; }
   std::string summary() const override {
-    return "a million steps of the Poiseuille start-up: mass, volume and momentum drift, error and memory over "
+    return "a million steps of the Poiseuille start-up: volume and momentum drift, error and memory over "
            "the run (a benchmark of reliability)";
   }
 
@@ -225,9 +224,8 @@ class LongRunStudy : public Study {
     const Sample &first = series.front(), &last = series.back();
     // The second half of the run is steady: the momentum's drift over it.
     const Sample& middle = series[series.size() / 2];
-    double mass_drift = 0.0, volume_drift = 0.0, cross_momentum = 0.0, steady_drift = 0.0;
+    double volume_drift = 0.0, cross_momentum = 0.0, steady_drift = 0.0;
     for (const Sample& s : series) {
-      mass_drift = std::max(mass_drift, std::abs(s.mass / first.mass - 1.0));
       volume_drift = std::max(volume_drift, std::abs(s.volume / first.volume - 1.0));
       cross_momentum = std::max(cross_momentum, std::abs(s.momentum_y) / std::abs(last.momentum_x));
       if (s.steps >= middle.steps) steady_drift = std::max(steady_drift, std::abs(s.momentum_x / middle.momentum_x - 1.0));
@@ -255,7 +253,6 @@ class LongRunStudy : public Study {
     };
     h5.write("poiseuille", "steps", column([](const Sample& s) { return s.steps; }));
     h5.write("poiseuille", "time", column([](const Sample& s) { return s.time; }));
-    h5.write("poiseuille", "mass", column([](const Sample& s) { return s.mass; }));
     h5.write("poiseuille", "volume", column([](const Sample& s) { return s.volume; }));
     h5.write("poiseuille", "momentum_x", column([](const Sample& s) { return s.momentum_x; }));
     h5.write("poiseuille", "momentum_y", column([](const Sample& s) { return s.momentum_y; }));
@@ -277,7 +274,6 @@ class LongRunStudy : public Study {
     j["end_time_s"] = last.time;
     j["wall_time_s"] = wall_time;
     j["ns_per_particle_step"] = 1e9 * wall_time / (particles * double(last.steps));
-    j["mass_drift"] = mass_drift;
     j["volume_drift"] = volume_drift;
     j["momentum_drift_second_half"] = steady_drift;
     j["momentum_against_steady_series"] = last.momentum_x / steady_momentum - 1.0;
@@ -288,7 +284,6 @@ class LongRunStudy : public Study {
     j["resident_kB_peak"] = resident_peak;
     j["resident_growth_kB"] = growth_kb;
     j["definitions"] = {
-        {"mass_drift", "max over samples |sum m / sum m(0) - 1| (fluid)"},
         {"volume_drift", "max over samples |sum m/rho / (sum m/rho)(0) - 1| (fluid)"},
         {"momentum_drift_second_half", "max over the samples of the second half |P_x / P_x(middle) - 1|"},
         {"momentum_against_steady_series", "P_x(end) / sum m u_steady(y) - 1"},
@@ -309,7 +304,6 @@ class LongRunStudy : public Study {
     table.add_row({"particles", std::to_string(long(particles))});
     table.add_row({"wall time [s]", Table::fixed(wall_time, 1)});
     table.add_row({"ns per particle-step", Table::fixed(j["ns_per_particle_step"].get<double>(), 1)});
-    table.add_row({"max |mass drift|", Table::scientific(mass_drift, 2)});
     table.add_row({"max |volume drift|", Table::scientific(volume_drift, 2)});
     table.add_row({"momentum drift, second half", Table::scientific(steady_drift, 2)});
     table.add_row({"momentum vs steady series", Table::scientific(j["momentum_against_steady_series"].get<double>(), 2)});

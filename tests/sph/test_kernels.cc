@@ -2,7 +2,10 @@
 // check"), for every kernel at the smoothing ratios the studies use.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 #include "sph/kernels.h"
 
@@ -65,7 +68,8 @@ TYPED_TEST(KernelTest, DerivativeMatchesFiniteDifferences) {
 
 TYPED_TEST(KernelTest, LatticeSumsAreConsistentAtStudyRatios) {
   // At h / dx = 1.3 every kernel's lattice sum of W is 1 to within 1.1% (Wendland C2 is the
-  // least accurate on lattices), and the lattice gradient of a constant vanishes by symmetry.
+  // least accurate on lattices), and at these mirror-symmetric offsets the lattice gradient of a
+  // constant vanishes as for any radial function (off them: the test below).
   for (double offset : {0.0, 0.25, 0.5}) {
     const auto s = lattice_sums<TypeParam>(1.3, offset, 0.0);
     EXPECT_NEAR(s.integral, 1.0, 0.011) << "offset " << offset;
@@ -74,6 +78,47 @@ TYPED_TEST(KernelTest, LatticeSumsAreConsistentAtStudyRatios) {
       EXPECT_NEAR(s.gradient_x, 0.0, 1e-14);
     }
   }
+}
+
+// The largest lattice error of the gradient's moments around a point off every symmetry of the
+// lattice (offsets (0.3, 0.17) and (0.11, 0.42) of a site, where no term cancels by mirror
+// symmetry): |sum grad W| (0 for an exact quadrature), |M_xx - 1|, |M_yy - 1| and |M_xy|, M_ab =
+// -sum x_a d W / d x_b (the identity: integration by parts of x_a against grad W).
+template <class Kernel>
+double gradient_moment_error(double h) {
+  const Kernel kernel(h);
+  const int n = static_cast<int>(std::ceil(kernel.radius())) + 1;
+  double largest = 0.0;
+  for (const auto& [ox, oy] : {std::pair{0.3, 0.17}, std::pair{0.11, 0.42}}) {
+    double gx = 0.0, gy = 0.0, mxx = 0.0, myy = 0.0, mxy = 0.0;
+    for (int i = -n; i <= n; ++i)
+      for (int j = -n; j <= n; ++j) {
+        const double dx = ox - i, dy = oy - j, r = std::hypot(dx, dy);
+        if (r == 0.0) continue;
+        const double f = kernel.derivative(r) / r;
+        gx += f * dx;
+        gy += f * dy;
+        mxx -= f * dx * dx;
+        myy -= f * dy * dy;
+        mxy -= f * dx * dy;
+      }
+    for (double e : {gx, gy, mxx - 1.0, myy - 1.0, mxy}) largest = std::max(largest, std::abs(e));
+  }
+  return largest;
+}
+
+TYPED_TEST(KernelTest, GradientMomentsOffTheLatticesSymmetriesApproachTheIdentity) {
+  // Measured largest errors at h / dx = 1.3 and 2: cubic 1.67e-2 and 1.17e-3, quintic 6.3e-4 and
+  // 7.6e-6, Wendland C2 2.78e-2 and 3.09e-3 (its lattice constant, docs/physics.md section 1);
+  // the bounds twice those. A wrong derivative (another kernel's, a missing 1 / h) is off by O(1).
+  double measured_13 = 0.0, measured_20 = 0.0;
+  if constexpr (std::is_same_v<TypeParam, sph::CubicSpline>) measured_13 = 1.668e-2, measured_20 = 1.174e-3;
+  if constexpr (std::is_same_v<TypeParam, sph::QuinticSpline>) measured_13 = 6.307e-4, measured_20 = 7.559e-6;
+  if constexpr (std::is_same_v<TypeParam, sph::WendlandC2>) measured_13 = 2.776e-2, measured_20 = 3.086e-3;
+  const double e13 = gradient_moment_error<TypeParam>(1.3), e20 = gradient_moment_error<TypeParam>(2.0);
+  EXPECT_LT(e13, 2.0 * measured_13);
+  EXPECT_LT(e20, 2.0 * measured_20);
+  EXPECT_LT(e20, e13);  // a wider kernel is a finer quadrature
 }
 
 TEST(QuinticSpline, LatticeSumsAreAccurateForTheStudies) {

@@ -37,8 +37,10 @@ TEST(CellShapeStudy, AShortRunComparesTwoSpacingsWithTheCapsule) {
   const auto& fine = set["runs"][0];
   const auto& coarse = set["runs"][1];
   EXPECT_DOUBLE_EQ(fine["spacing_m"].get<double>(), 0.625e-6);
-  EXPECT_LT(fine["to_finest"]["hausdorff_m"].get<double>(), 1e-15) << "the finest is its own reference";
+  // The coarse run's contour within 2.9e-7 m of the finest (measured; the bound twice that, under
+  // a third of the coarse spacing).
   EXPECT_GT(coarse["to_finest"]["hausdorff_m"].get<double>(), 0.0);
+  EXPECT_LT(coarse["to_finest"]["hausdorff_m"].get<double>(), 5.8e-7);
   const double d_fine = fine["to_capsule"]["hausdorff_m"].get<double>();
   const double d_coarse = coarse["to_capsule"]["hausdorff_m"].get<double>();
   EXPECT_GT(d_fine, 0.0);

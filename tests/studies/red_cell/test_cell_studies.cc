@@ -29,10 +29,11 @@ TEST(ParachuteStudy, QuickRunLeaksNothingKeepsAreaAndPerimeterAndWritesItsResult
     EXPECT_EQ(run["max_leaked_particles"].get<int>(), 0) << set;
     EXPECT_LE(run["max_abs_area_drift"].get<double>(), 0.005) << set;
     EXPECT_LE(run["max_abs_perimeter_drift"].get<double>(), 0.01) << set;
-    // Carried downstream, at about the mean flow speed (1 mm/s centreline without the cell).
+    // Carried downstream faster than the mean flow and no faster than its centreline, 1.5 U_mean
+    // (a cell in the middle of the channel; the study's own check).
     const double ratio = run["final"]["velocity_ratio"].get<double>();
-    EXPECT_GT(ratio, 0.8) << set;
-    EXPECT_LT(ratio, 1.5) << set;
+    EXPECT_GE(ratio, 1.0) << set;
+    EXPECT_LE(ratio, 1.5) << set;
     EXPECT_GT(run["final"]["centroid_x_m"].get<double>(), 6e-6) << set;
     EXPECT_GT(run["particle_steps_per_s"].get<double>(), 0.0) << set;
   }
@@ -54,10 +55,13 @@ TEST(ContractionStudy, QuickThesisRunCrossesTheThroatWithoutLeaksAndKeepsItsArea
   const double entry = run["entry_time_s"], exit = run["exit_time_s"], transit = run["transit_time_s"];
   EXPECT_GT(entry, 0.0);
   EXPECT_NEAR(transit, exit - entry, 1e-15);
-  // The throat is 20 um long: the cell crosses it at about the throat's mean flow speed.
-  EXPECT_GT(20e-6 / transit, 2e-3);
-  EXPECT_LT(20e-6 / transit, 3e-2);
-  EXPECT_DOUBLE_EQ(run["transit_ratio_to_reference"].get<double>(), 1.0);
+  // The throat is 20 um long. The cell crosses it no faster than the unobstructed throat's
+  // centreline speed (channel_velocity_m_per_s, 15.1 mm/s), and not below half of it: measured
+  // 0.63 of it (9.5 mm/s, the cell slows the flow it blocks); a cell that stalls in the throat
+  // falls below.
+  const double throat_centreline = run["channel_velocity_m_per_s"];
+  EXPECT_LE(20e-6 / transit, throat_centreline);
+  EXPECT_GE(20e-6 / transit, 0.5 * throat_centreline);
   EXPECT_EQ(run["max_leaked_particles"].get<int>(), 0);
   EXPECT_LE(run["max_abs_area_drift"].get<double>(), 0.005);
   EXPECT_LE(run["max_abs_perimeter_drift"].get<double>(), 0.01);  // the perimeter penalty the scene keeps

@@ -1,5 +1,5 @@
 // The study `long-run` (the million steps are a benchmark run, docs/verification/reliability.md): its quick
-// variant takes exactly its steps, keeps the fluid's mass exactly and its cross-channel momentum at
+// variant takes exactly its steps, keeps the fluid's volume and its cross-channel momentum at
 // round-off, ends at the series' steady momentum to within the discretisation error, conserves the
 // periodic box's momentum to round-off, and reports its memory; bad inputs are refused.
 #include <gtest/gtest.h>
@@ -22,12 +22,12 @@ TEST(LongRunStudy, QuickVariantConservesWhatItMustAndReportsMemory) {
   std::ifstream in(folder + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_EQ(s["steps"], 20000);  // exactly: the compensated clock lands on every sample
-  EXPECT_EQ(s["mass_drift"], 0.0);
-  EXPECT_LT(s["volume_drift"].get<double>(), 1e-3);  // weak compressibility, Ma = 0.1
+  // Measured: volume drift 9.0e-5, steady momentum 5.3e-3 off the series', L2 3.5e-3 at the end;
+  // the bounds twice those (the discretisation error at the quick resolution).
+  EXPECT_LT(s["volume_drift"].get<double>(), 1.8e-4);
   EXPECT_LT(s["cross_momentum_over_momentum"].get<double>(), 1e-12);
-  // At 10 across the steady momentum is off the series' by the discretisation error (L2 ~ 1e-2).
-  EXPECT_LT(std::abs(s["momentum_against_steady_series"].get<double>()), 3e-2);
-  EXPECT_LT(s["L2_end"].get<double>(), 2e-2);
+  EXPECT_LT(std::abs(s["momentum_against_steady_series"].get<double>()), 1.1e-2);
+  EXPECT_LT(s["L2_end"].get<double>(), 7e-3);
   EXPECT_LT(s["box"]["momentum_drift"].get<double>(), 1e-14);
   EXPECT_EQ(s["box"]["steps"], 20000);
   EXPECT_GT(s["resident_kB_end"].get<double>(), 0.0);

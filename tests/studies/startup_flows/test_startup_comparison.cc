@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "tests/studies/harness/rbc_study_command.h"
@@ -26,10 +28,15 @@ TEST(StartupComparisonStudy, SphConvergesToEverySundialsReference) {
     const std::string c = coarse["case"];
     ASSERT_EQ(fine["case"], c);
     ASSERT_EQ(fine["errors"].size(), 2u);
+    // Measured at 40 across, the larger of the two times: Couette 2.4e-4, Poiseuille 4.4e-4,
+    // pulsatile 5.6e-4, two layers 7.3e-4; the bounds twice those, and second order 20 -> 40.
+    const std::map<std::string, double> measured{
+        {"couette", 2.40e-4}, {"poiseuille", 4.42e-4}, {"pulsatile", 5.62e-4}, {"two_layer", 7.30e-4}};
+    ASSERT_EQ(measured.count(c), 1u) << c;
     for (std::size_t k = 0; k < 2; ++k) {
       const double e_coarse = coarse["errors"][k]["L2"], e_fine = fine["errors"][k]["L2"];
-      EXPECT_LT(e_fine, e_coarse) << c << " at t" << k;
-      EXPECT_LT(e_fine, 2e-2) << c << " at t" << k;  // 20 across: within 2% of U_ref
+      EXPECT_GE(std::log2(e_coarse / e_fine), 1.5) << c << " at t" << k << ": " << e_coarse << " -> " << e_fine;
+      EXPECT_LT(e_fine, 2.0 * measured.at(c)) << c << " at t" << k;
       if (c == "couette" || c == "poiseuille") {
         EXPECT_LT(fine["errors"][k]["series_minus_sundials_over_U_ref"].get<double>(), 1e-8) << c;
       }
