@@ -335,6 +335,7 @@ def overview(results):
             verify = json.load(f)
         quick = {x["study"]: x for x in verify["studies"]}
     rows, versions, machines = [], set(), set()
+    quick_version = verify.get("provenance", {}).get("code_version", "?") if quick else None
     for study in sorted(set(quick) | {d for d in os.listdir(results) if os.path.exists(
             os.path.join(results, d, "summary.json")) and d != "verify"}, key=study_order):
         q = quick.get(study)
@@ -356,7 +357,10 @@ def overview(results):
             cells += ["not in this record", "-", "-"]
         rows.append(cells)
     table = markdown(["study", "quick (verify)", "full run", "full wall time", "command"], rows)
-    return table + f"\ncode {', '.join(sorted(versions)) or '?'} · {'; '.join(sorted(machines)) or '?'}\n"
+    if quick:
+        machines.add(verify.get("provenance", {}).get("machine", "?"))
+    head = f"quick variants: `rbc-study run verify`, code {quick_version} · " if quick else ""
+    return table + f"\n{head}full runs: code {', '.join(sorted(versions)) or '?'} · {'; '.join(sorted(machines)) or '?'}\n"
 
 
 def study_order(name):
