@@ -39,9 +39,11 @@ namespace fs = std::filesystem;
 using namespace rbc_study_test;
 
 // Long enough (about 2 s on one thread after the 1 s start-up) to be stopped part-way.
+// Long enough (about 9 s on one thread) that the random kills below, 0.3-3 s after a start, land
+// mostly while it runs, on the machine's faster days too.
 const std::vector<std::string> study_arguments = {"run", "poiseuille-convergence", "--quick", "--set",
-                                                  "resolutions=20,40", "--threads", "1", "--no-plots",
-                                                  "--checkpoint-interval", "0.05"};
+                                                  "resolutions=20,40", "--set", "times=0.0225,1.5",
+                                                  "--threads", "1", "--no-plots", "--checkpoint-interval", "0.05"};
 
 std::string joined(const std::vector<std::string>& arguments) {
   std::string line;
