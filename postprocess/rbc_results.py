@@ -94,10 +94,10 @@ def _read_group(h5_group, group):
         if isinstance(member, h5py.Group):
             child = Group(_attributes(member))
             _read_group(member, child)
-            dict.__setitem__(group, name, child)
+            group[name] = child
         else:
             data = _attribute(member[()])
-            dict.__setitem__(group, name, data)
+            group[name] = data
 
 
 def read_hdf5(path):

@@ -21,13 +21,10 @@ constexpr double reynolds_number = 0.1;
 
 enum class Flow { taylor_green, shear_wave };
 
-struct Decay {
-  double l2 = 0.0;  // sqrt(mean |v - v_exact|^2) / (U e^(-rate t)) over the particles at their positions
-};
-
 // n x n particles on the lattice, c = 10 U, from the exact velocity and (through the equation of
-// state) pressure to t = one e-fold of the decay.
-Decay decaying_flow(Flow flow, int n, const sph::Physics& numerics) {
+// state) pressure to t = one e-fold of the decay: sqrt(mean |v - v_exact|^2) / (U e^(-rate t))
+// over the particles at their positions.
+double decaying_flow(Flow flow, int n, const sph::Physics& numerics) {
   const double dx = box / n, nu = top_speed * box / reynolds_number, k = 2.0 * M_PI / box;
   const double rate = (flow == Flow::taylor_green ? 2.0 : 1.0) * nu * k * k;
   auto exact = [&](double x, double y, double decay, double& u, double& v) {
@@ -62,10 +59,10 @@ Decay decaying_flow(Flow flow, int n, const sph::Physics& numerics) {
     exact(p.x[i], p.y[i], decay, u, v);
     sum += (p.vx[i] - u) * (p.vx[i] - u) + (p.vy[i] - v) * (p.vy[i] - v);
   }
-  return {std::sqrt(sum / double(p.size())) / (top_speed * decay)};
+  return std::sqrt(sum / double(p.size())) / (top_speed * decay);
 }
 
-Decay taylor_green(int n, const sph::Physics& numerics) { return decaying_flow(Flow::taylor_green, n, numerics); }
+double taylor_green(int n, const sph::Physics& numerics) { return decaying_flow(Flow::taylor_green, n, numerics); }
 
 // The start-up studies' numerics without walls: the quintic spline at h = dx, summation density,
 // Morris viscosity, explicit kick-drift-kick at the viscous bound, the equation of state without a
@@ -158,7 +155,7 @@ TEST_P(TaylorGreenChoice, DecaysAsTheExactVortexAtReynolds0_1) {
   const Choice& c = GetParam();
   sph::Physics physics = base_numerics();
   c.set(physics);
-  const double e20 = taylor_green(20, physics).l2, e40 = taylor_green(40, physics).l2;
+  const double e20 = taylor_green(20, physics), e40 = taylor_green(40, physics);
   EXPECT_LT(e20, 2.0 * c.measured_20) << c.name;
   EXPECT_LT(e40, 2.0 * c.measured_40) << c.name;
   if (c.second_order) {
@@ -177,7 +174,7 @@ TEST(TaylorGreen, KernelCorrectionRemovesTheWendlandLatticeConstant) {
   plain.smoothing_length = 1.3;
   sph::Physics corrected = plain;
   corrected.kernel_correction = true;
-  EXPECT_LT(taylor_green(40, corrected).l2, taylor_green(40, plain).l2 / 3.0);
+  EXPECT_LT(taylor_green(40, corrected), taylor_green(40, plain) / 3.0);
 }
 
 // The shear wave's strain is all in the off-diagonal component, which the Taylor-Green vortex
@@ -193,7 +190,7 @@ TEST(ShearWave, DecaysAsTheExactWaveWithEitherViscosityForm) {
                         Form{sph::ViscosityForm::strain_rate, 2.863e-2, 6.368e-3}}) {
     sph::Physics p = base_numerics();
     p.viscosity = f.form;
-    const double e20 = decaying_flow(Flow::shear_wave, 20, p).l2, e40 = decaying_flow(Flow::shear_wave, 40, p).l2;
+    const double e20 = decaying_flow(Flow::shear_wave, 20, p), e40 = decaying_flow(Flow::shear_wave, 40, p);
     EXPECT_LT(e20, 2.0 * f.measured_20) << sph::to_string(f.form);
     EXPECT_LT(e40, 2.0 * f.measured_40) << sph::to_string(f.form);
     EXPECT_GE(std::log2(e20 / e40), 1.5) << sph::to_string(f.form) << ": " << e20 << " -> " << e40;

@@ -7,35 +7,12 @@
 #include <type_traits>
 #include <utility>
 
+#include "lattice_sums.h"
 #include "sph/kernels.h"
 
 namespace {
 
-template <class Kernel>
-struct LatticeSums {
-  double integral = 0.0, gradient_x = 0.0, gradient_y = 0.0, second_moment = 0.0;
-};
-
-// Sums over a square lattice of spacing 1 around a point offset by (ox, oy) from a lattice site.
-template <class Kernel>
-LatticeSums<Kernel> lattice_sums(double h, double ox, double oy) {
-  const Kernel kernel(h);
-  LatticeSums<Kernel> s;
-  const int n = static_cast<int>(std::ceil(kernel.radius())) + 1;
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j) {
-      const double dx = ox - i, dy = oy - j, r = std::hypot(dx, dy);
-      s.integral += kernel.value(r);
-      if (r > 0.0) {
-        const double f = kernel.derivative(r) / r;
-        s.gradient_x += f * dx;
-        s.gradient_y += f * dy;
-        // -sum x_ij . grad W_ij = 2 in 2D for an exact quadrature (the divergence of x).
-        s.second_moment -= f * (dx * dx + dy * dy);
-      }
-    }
-  return s;
-}
+using sph_test::lattice_sums;
 
 template <class Kernel>
 class KernelTest : public ::testing::Test {};
@@ -82,27 +59,14 @@ TYPED_TEST(KernelTest, LatticeSumsAreConsistentAtStudyRatios) {
 
 // The largest lattice error of the gradient's moments around a point off every symmetry of the
 // lattice (offsets (0.3, 0.17) and (0.11, 0.42) of a site, where no term cancels by mirror
-// symmetry): |sum grad W| (0 for an exact quadrature), |M_xx - 1|, |M_yy - 1| and |M_xy|, M_ab =
-// -sum x_a d W / d x_b (the identity: integration by parts of x_a against grad W).
+// symmetry): |sum grad W|, |M_xx - 1|, |M_yy - 1| and |M_xy|.
 template <class Kernel>
 double gradient_moment_error(double h) {
-  const Kernel kernel(h);
-  const int n = static_cast<int>(std::ceil(kernel.radius())) + 1;
   double largest = 0.0;
   for (const auto& [ox, oy] : {std::pair{0.3, 0.17}, std::pair{0.11, 0.42}}) {
-    double gx = 0.0, gy = 0.0, mxx = 0.0, myy = 0.0, mxy = 0.0;
-    for (int i = -n; i <= n; ++i)
-      for (int j = -n; j <= n; ++j) {
-        const double dx = ox - i, dy = oy - j, r = std::hypot(dx, dy);
-        if (r == 0.0) continue;
-        const double f = kernel.derivative(r) / r;
-        gx += f * dx;
-        gy += f * dy;
-        mxx -= f * dx * dx;
-        myy -= f * dy * dy;
-        mxy -= f * dx * dy;
-      }
-    for (double e : {gx, gy, mxx - 1.0, myy - 1.0, mxy}) largest = std::max(largest, std::abs(e));
+    const auto s = lattice_sums<Kernel>(h, ox, oy);
+    for (double e : {s.gradient_x, s.gradient_y, s.moment_xx - 1.0, s.moment_yy - 1.0, s.moment_xy})
+      largest = std::max(largest, std::abs(e));
   }
   return largest;
 }
@@ -127,7 +91,7 @@ TEST(QuinticSpline, LatticeSumsAreAccurateForTheStudies) {
   for (double offset : {0.0, 0.3, 0.5}) {
     const auto s = lattice_sums<sph::QuinticSpline>(1.0, offset, offset);
     EXPECT_NEAR(s.integral, 1.0, 2e-4) << "offset " << offset;
-    EXPECT_NEAR(s.second_moment, 2.0, 2.5e-3) << "offset " << offset;
+    EXPECT_NEAR(s.second_moment(), 2.0, 2.5e-3) << "offset " << offset;
   }
 }
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lattice_sums.h"
 #include "sph/channel_fill.h"
 #include "sph/simulation.h"
 
@@ -71,21 +72,11 @@ Column hydrostatic_column(sph::WallModel wall_model) {
   return column;
 }
 
-// The lattice constant of the kernel's gradient: kappa = -sum_j dx^2 y_j^2 W'(r_j) / r_j over the
-// square lattice of spacing dx around a particle (1 for the continuous kernel). The symmetric
-// pressure force sum_j m (p_i / rho_i^2 + p_j / rho_j^2) grad W of a linear pressure on the lattice
-// is kappa (rho0 / rho^2) dp/dy, so the column balances gravity at dp/dy = -rho^2 g / (rho0 kappa).
-double wendland_gradient_lattice_constant() {
-  const double dx = column_height / particles_across;
-  const sph::WendlandC2 kernel(1.3 * dx);
-  double kappa = 0.0;
-  for (int a = -6; a <= 6; ++a)
-    for (int b = -6; b <= 6; ++b) {
-      const double x = a * dx, y = b * dx, r = std::hypot(x, y);
-      if (r > 0.0) kappa -= dx * dx * y * y * kernel.derivative(r) / r;
-    }
-  return kappa;
-}
+// The lattice constant of the kernel's gradient: kappa = M_yy = -sum_j dx^2 y_j^2 W'(r_j) / r_j over
+// the square lattice around a particle (1 for the continuous kernel). The symmetric pressure force
+// sum_j m (p_i / rho_i^2 + p_j / rho_j^2) grad W of a linear pressure on the lattice is kappa
+// (rho0 / rho^2) dp/dy, so the column balances gravity at dp/dy = -rho^2 g / (rho0 kappa).
+double wendland_gradient_lattice_constant() { return sph_test::lattice_sums<sph::WendlandC2>(1.3, 0.0, 0.0).moment_yy; }
 
 // Measured: the pressure within 2.9e-3 rho0 g H of a straight line at every fluid particle, its
 // slope within 0.2% of the balance above (kappa = 0.974), the fluid at rest to 6.3e-8 sqrt(g H).
