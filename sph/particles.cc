@@ -17,7 +17,7 @@ template <class F>
 void for_each_double_array(Particles& p, F&& f) {
   for (auto* a : {&p.x, &p.y, &p.vx, &p.vy, &p.ax, &p.ay, &p.rho, &p.drho, &p.p, &p.m, &p.mu, &p.rho0,
                   &p.xsph_vx, &p.xsph_vy, &p.wall_nx, &p.wall_ny, &p.wall_depth, &p.ghost_vx,
-                  &p.ghost_vy, &p.strain_xx, &p.strain_xy, &p.strain_yy, &p.prior_ax, &p.prior_ay, &p.shift_x, &p.shift_y,
+                  &p.ghost_vy, &p.strain_xx, &p.strain_xy, &p.strain_yy, &p.prior_ax, &p.prior_ay, &p.shift_x, &p.shift_y, &p.shift_vx, &p.shift_vy,
                   &p.correction_xx, &p.correction_xy, &p.correction_yy})
     f(*a);
 }

@@ -34,8 +34,9 @@ struct Particles {
   // Dual time stepping: the viscous acceleration of the last advection step, held over its
   // acoustic sub-steps (m/s^2; zero with single time stepping).
   std::vector<double> prior_ax, prior_ay;
-  // Particle shifting: the displacement the next drift adds (m), computed once per advection step.
-  std::vector<double> shift_x, shift_y;
+  // Particle shifting: the displacement the next drift adds (m), computed once per advection step,
+  // and the velocity change that goes with it, (grad v) dr (m/s).
+  std::vector<double> shift_x, shift_y, shift_vx, shift_vy;
   // Kernel-gradient correction: the symmetric matrix B (xx, xy, yy), computed once per advection
   // step; the identity when the correction is off.
   std::vector<double> correction_xx, correction_xy, correction_yy;

@@ -21,6 +21,7 @@ constexpr ViscousIntegration viscous_integrations[] = {
 constexpr TimeStepping time_steppings[] = {TimeStepping::single, TimeStepping::dual};
 constexpr RiemannDissipation riemann_dissipations[] = {RiemannDissipation::none, RiemannDissipation::density,
                                                        RiemannDissipation::full};
+constexpr ShiftingScale shifting_scales[] = {ShiftingScale::uniform, ShiftingScale::speed};
 }  // namespace
 
 std::string to_string(DensityForm f) {
@@ -89,6 +90,10 @@ std::string to_string(RiemannDissipation d) {
 
 RiemannDissipation riemann_dissipation_from_string(const std::string& s) { return value_named(s, riemann_dissipations); }
 
+std::string to_string(ShiftingScale s) { return s == ShiftingScale::speed ? "speed" : "uniform"; }
+
+ShiftingScale shifting_scale_from_string(const std::string& s) { return value_named(s, shifting_scales); }
+
 InterfaceViscosity interface_viscosity_from_string(const std::string& s) { return value_named(s, interface_viscosities); }
 
 std::vector<std::string> density_form_names() { return names_of(density_forms); }
@@ -99,6 +104,7 @@ std::vector<std::string> interface_viscosity_names() { return names_of(interface
 std::vector<std::string> viscous_integration_names() { return names_of(viscous_integrations); }
 std::vector<std::string> time_stepping_names() { return names_of(time_steppings); }
 std::vector<std::string> riemann_dissipation_names() { return names_of(riemann_dissipations); }
+std::vector<std::string> shifting_scale_names() { return names_of(shifting_scales); }
 
 TimeStepBounds time_step_bounds(double h, double c, double nu_max, double a_max, double membrane_mass,
                                 double membrane_stiffness) {

@@ -67,6 +67,13 @@ enum class TimeStepping { single, dual };
 // (docs/physics.md section 1, density).
 enum class RiemannDissipation { none, density, full };
 
+// How strongly particle shifting acts on each particle (docs/physics.md section 1, particle
+// shifting). uniform: the whole shift every advection step (SPHinXsys's transport-velocity
+// correction); speed: scaled by 4 |v_i| tau / h, the fraction of the advection bound's h / 4 that
+// the particle travels in the advection step tau (after Skillen et al. 2013's shifting diffusion
+// D = A h |v| dt), so that a slow flow, which the viscous bound steps, is hardly shifted.
+enum class ShiftingScale { uniform, speed };
+
 // The viscosity a pair of particles of two phases shares (Hu & Adams 2006).
 enum class InterfaceViscosity {
   arithmetic,  // (mu_i + mu_j) / 2
@@ -81,6 +88,7 @@ std::string to_string(InterfaceViscosity);
 std::string to_string(ViscousIntegration);  // explicit, crank_nicolson, backward_euler
 std::string to_string(TimeStepping);        // single, dual
 std::string to_string(RiemannDissipation);  // none, density, full
+std::string to_string(ShiftingScale);       // uniform, speed
 // Each throws std::invalid_argument whose message lists the allowed names.
 DensityForm density_form_from_string(const std::string&);
 ViscosityForm viscosity_form_from_string(const std::string&);
@@ -90,6 +98,7 @@ InterfaceViscosity interface_viscosity_from_string(const std::string&);
 ViscousIntegration viscous_integration_from_string(const std::string&);
 TimeStepping time_stepping_from_string(const std::string&);
 RiemannDissipation riemann_dissipation_from_string(const std::string&);
+ShiftingScale shifting_scale_from_string(const std::string&);
 // The names of every value of each choice, in the order the parameter files list them.
 std::vector<std::string> density_form_names();
 std::vector<std::string> viscosity_form_names();
@@ -99,6 +108,7 @@ std::vector<std::string> interface_viscosity_names();
 std::vector<std::string> viscous_integration_names();
 std::vector<std::string> time_stepping_names();
 std::vector<std::string> riemann_dissipation_names();
+std::vector<std::string> shifting_scale_names();
 
 // F(t) = F0 (1 + amplitude sin(angular_frequency t)), m/s^2, on every particle but the walls.
 struct BodyForce {
@@ -145,9 +155,11 @@ struct Physics {
   bool kernel_correction = false;
   // Particle shifting against the clustering a shear flow leaves (Xu et al. 2009, Lind et al.
   // 2012; SPHinXsys's transport-velocity correction): once per advection step every fluid particle
-  // moves by dr_i = -shifting_coefficient h^2 sum_j V_j grad_i W_ij (walls included), at most
-  // 0.1 h, toward a uniform arrangement; 0: off. Not with a cell (the membrane's sides must stay).
+  // moves by dr_i = -shifting_coefficient s_i h^2 sum_j V_j grad_i W_ij (walls included), at most
+  // 0.1 h, toward a uniform arrangement, s_i by shifting_scale; 0: off. Its velocity becomes that
+  // of where it lands (Lind et al. 2012). Not with a cell (the membrane's sides must stay).
   double shifting_coefficient = 0.0;
+  ShiftingScale shifting_scale = ShiftingScale::uniform;
   // In every continuity density (density) and also every pressure force (full) of the run.
   RiemannDissipation riemann_dissipation = RiemannDissipation::none;
   TimeStepping time_stepping = TimeStepping::single;

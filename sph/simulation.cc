@@ -70,10 +70,10 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   if (physics.kernel_correction && physics.viscosity != ViscosityForm::morris)
     throw std::invalid_argument("kernel_correction needs viscosity_form = morris (it corrects the Morris "
                                 "viscous term); allowed with strain_rate: off");
-  if (!(physics.shifting_coefficient >= 0.0 && physics.shifting_coefficient <= 1.0)) {
+  if (!(physics.shifting_coefficient >= 0.0 && physics.shifting_coefficient <= 2.0)) {
     std::ostringstream message;
     message << "shifting_coefficient = " << physics.shifting_coefficient
-            << " is not allowed; allowed: 0 <= coefficient <= 1 (0: off)";
+            << " is not allowed; allowed: 0 <= coefficient <= 2 (0: off)";
     throw std::invalid_argument(message.str());
   }
   if (physics.shifting_coefficient > 0.0 && !membrane_.empty())
@@ -172,7 +172,7 @@ void Simulation::restore(const SimulationState& s) {
   if (q.size() != n) refuse(std::to_string(q.size()) + " particles, the scene has " + std::to_string(n));
   for (const auto* a : {&q.y, &q.vx, &q.vy, &q.ax, &q.ay, &q.rho, &q.drho, &q.p, &q.m, &q.mu, &q.rho0, &q.xsph_vx,
                         &q.xsph_vy, &q.wall_nx, &q.wall_ny, &q.wall_depth, &q.ghost_vx, &q.ghost_vy, &q.strain_xx,
-                        &q.strain_xy, &q.strain_yy, &q.prior_ax, &q.prior_ay, &q.shift_x, &q.shift_y,
+                        &q.strain_xy, &q.strain_yy, &q.prior_ax, &q.prior_ay, &q.shift_x, &q.shift_y, &q.shift_vx, &q.shift_vy,
                         &q.correction_xx, &q.correction_xy, &q.correction_yy})
     if (a->size() != n) refuse("its particle arrays have different lengths");
   if (q.kind.size() != n || q.id.size() != n || q.ring.size() != n || s.built_x.size() != n || s.built_y.size() != n)

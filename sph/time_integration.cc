@@ -243,7 +243,7 @@ void Simulation::kick(double half_dt) {
 // The first kick and the drift in one sweep (one thread team instead of three with the rebuild
 // test); returns whether the particles have moved apart far enough for a new search
 // (NeighbourList::needs_rebuild).
-// A pending particle shift (shifting_coefficient) is added to the drift once. Also records the
+// A pending particle shift (shifting_coefficient) is added to the drift once, with its velocity correction. Also records the
 // largest speed, which sets the next advection step.
 bool Simulation::kick_and_drift(double half_dt, double dt) {
   Particles& p = particles_;
@@ -264,7 +264,9 @@ bool Simulation::kick_and_drift(double half_dt, double dt) {
     if (shifting) {
       x += p.shift_x[i];
       y += p.shift_y[i];
-      p.shift_x[i] = p.shift_y[i] = 0.0;
+      p.vx[i] += p.shift_vx[i];  // the velocity of the place it moves to (regularity_pass)
+      p.vy[i] += p.shift_vy[i];
+      p.shift_x[i] = p.shift_y[i] = p.shift_vx[i] = p.shift_vy[i] = 0.0;
     }
     p.x[i] = domain_.wrap_x(x);
     p.y[i] = domain_.wrap_y(y);

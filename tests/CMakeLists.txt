@@ -1,11 +1,17 @@
 # One GoogleTest executable per module, mirroring the source folders; ctest runs them all.
 include(GoogleTest)
 
+# ctest runs two tests at once on two cores, each with two OpenMP threads. Threads that spin at a
+# barrier while another process holds their core slow the barrier-heavy implicit viscosity of the
+# cell studies tenfold and more (a quick contraction beside verify: 15 s alone, over 8 minutes);
+# waiting passively they yield the core.
+set(RBC_TEST_ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
 function(rbc_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${RBC_TEST_ENVIRONMENT})
 endfunction()
 
 rbc_test(test_sph
@@ -30,6 +36,7 @@ rbc_test(test_studies
           studies/harness/test_run_time_checks.cc
           studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc
           studies/startup_flows/test_startup_comparison.cc studies/startup_flows/test_scheme_choices.cc
+          studies/startup_flows/test_reynolds_range.cc
           studies/channels/test_fem_studies.cc
           studies/red_cell/test_cell_studies.cc
           studies/comparisons/test_contraction_flow.cc studies/comparisons/test_capsule_reference.cc
@@ -49,7 +56,8 @@ target_include_directories(test_studies PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # 4 if a check fails). The longest test: it starts first.
 add_test(NAME verify_every_check_passes
          COMMAND rbc-study run verify --output ${PROJECT_BINARY_DIR}/verify-results)
-set_tests_properties(verify_every_check_passes PROPERTIES COST 100000 TIMEOUT 1800 FIXTURES_SETUP verify_results)
+set_tests_properties(verify_every_check_passes PROPERTIES COST 100000 TIMEOUT 1800 FIXTURES_SETUP verify_results
+                     ENVIRONMENT ${RBC_TEST_ENVIRONMENT})
 # Its files read by the tools they are for: pdflatex compiles every LaTeX table, every Markdown
 # table has its rule's cells, h5py reads results.h5's text as str, every VTK file has its TimeValue
 # and is in a .pvd.
@@ -74,18 +82,18 @@ set_tests_properties(installed_package_builds_a_program_on_the_solver PROPERTIES
 add_executable(test_channel_flow reference_fem/test_channel_flow.cc reference_fem/test_sparse_lu.cc)
 target_link_libraries(test_channel_flow PRIVATE rbc_reference_fem GTest::gtest)
 rbc_use_deal_ii(test_channel_flow)
-gtest_discover_tests(test_channel_flow DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_channel_flow DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${RBC_TEST_ENVIRONMENT})
 # The immersed-boundary capsule (the SPH membrane laws in deal.II's Stokes flow; serial): its own
 # executable with an MPI-initialising main.
 add_executable(test_immersed_capsule coupling/test_immersed_capsule.cc)
 target_link_libraries(test_immersed_capsule PRIVATE rbc_coupling_fem GTest::gtest)
 rbc_use_deal_ii(test_immersed_capsule)
-gtest_discover_tests(test_immersed_capsule DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_immersed_capsule DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${RBC_TEST_ENVIRONMENT})
 # The same suite on two MPI ranks: every check must hold with the mesh distributed.
 add_test(NAME test_channel_flow_on_two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_channel_flow>)
 set_tests_properties(test_channel_flow_on_two_ranks PROPERTIES
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;${RBC_TEST_ENVIRONMENT}")
 
 # The fuzz target of the input readers (tests/fuzz/fuzz_inputs.cc): clang's libFuzzer with
 # AddressSanitizer and UndefinedBehaviorSanitizer, built apart from the GCC build from the few

@@ -28,7 +28,7 @@ const std::vector<double>& RunRecord::array(const std::string& name) const {
 
 namespace {
 
-constexpr const char* format_name = "rbc-study checkpoint 2";
+constexpr const char* format_name = "rbc-study checkpoint 3";
 
 // The particle arrays by name: one list for writing and reading.
 using RealArray = std::vector<double> sph::Particles::*;
@@ -47,6 +47,7 @@ const std::vector<std::pair<const char*, RealArray>>& particle_arrays() {
       {"strain_xy", &sph::Particles::strain_xy}, {"strain_yy", &sph::Particles::strain_yy},
       {"prior_ax", &sph::Particles::prior_ax}, {"prior_ay", &sph::Particles::prior_ay},
       {"shift_x", &sph::Particles::shift_x},   {"shift_y", &sph::Particles::shift_y},
+      {"shift_vx", &sph::Particles::shift_vx}, {"shift_vy", &sph::Particles::shift_vy},
       {"correction_xx", &sph::Particles::correction_xx}, {"correction_xy", &sph::Particles::correction_xy},
       {"correction_yy", &sph::Particles::correction_yy}};
   return arrays;

@@ -6,7 +6,7 @@
 namespace studies {
 
 void declare_sph_numerics_parameters(ParameterSet& p, const std::string& sound_speed,
-                                     const std::string& sound_speed_meaning) {
+                                     const std::string& sound_speed_meaning, bool zero_sound_speed_allowed) {
   p.declare_choice("kernel", "quintic_spline", "smoothing kernel", sph::kernel_type_names());
   p.declare_real("smoothing_ratio", "1.0", "", "smoothing length over particle spacing, h / dx", 0.5, true, 4.0, true);
   p.declare_choice("wall_model", "adami", "wall boundary model (docs/physics.md section 1)", sph::wall_model_names());
@@ -19,7 +19,8 @@ void declare_sph_numerics_parameters(ParameterSet& p, const std::string& sound_s
   p.declare_choice("equation_of_state", "relative",
                    "p = c^2 rho0 (rho / rho0 - 1) + p_b (relative) or p = c^2 rho (absolute)", sph::equation_of_state_names());
   p.declare_real_unbounded("background_pressure", "0", "Pa", "p_b of the relative equation of state");
-  p.declare_real("sound_speed", sound_speed, "m/s", "artificial sound speed c: " + sound_speed_meaning, 0.0, false);
+  p.declare_real("sound_speed", sound_speed, "m/s", "artificial sound speed c: " + sound_speed_meaning, 0.0,
+                 zero_sound_speed_allowed);
   p.declare_real("time_step_factor", "1", "", "time step as a fraction of the stability bound", 0.0, false, 10.0, true);
   declare_viscous_integration_parameters(p);
 }
@@ -49,9 +50,14 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                    "also a pair pressure rho0 w min(3w, c) between approaching particles (sph/physics.h)",
                    sph::riemann_dissipation_names());
   p.declare_real("shifting_coefficient", "0", "",
-                 "particle shifting once per advection step, dr = -C h^2 sum V grad W, at most 0.1 h (0: off; "
-                 "not with a cell)",
-                 0.0, true, 1.0, true);
+                 "particle shifting once per advection step, dr = -C s h^2 sum V grad W, at most 0.1 h, the "
+                 "particle taking the velocity of where it lands (0: off; not with a cell)",
+                 0.0, true, 2.0, true);
+  p.declare_choice("shifting_scale", "uniform",
+                   "s of the particle shift: uniform, s = 1 (SPHinXsys); speed, s = 4 |v| tau / h, the fraction of "
+                   "h/4 the particle travels in the advection step tau (after Skillen et al. 2013), so that a slow "
+                   "flow is hardly shifted",
+                   sph::shifting_scale_names());
   p.declare_real("neighbour_skin", "0.1", "",
                  "Verlet skin of the neighbour lists over the support radius: a longer list per particle, rebuilt "
                  "less often (sph/neighbour_list.h)",
@@ -74,6 +80,7 @@ void read_sph_numerics(const ParameterSet& p, double spacing, sph::Physics& phys
   physics.kernel_correction = p.flag("kernel_correction");
   physics.riemann_dissipation = sph::riemann_dissipation_from_string(p.choice("riemann_dissipation"));
   physics.shifting_coefficient = p.real("shifting_coefficient");
+  physics.shifting_scale = sph::shifting_scale_from_string(p.choice("shifting_scale"));
   physics.neighbour_skin = p.real("neighbour_skin");
   if (physics.time_stepping == sph::TimeStepping::dual &&
       physics.viscous_integration != sph::ViscousIntegration::explicit_step)

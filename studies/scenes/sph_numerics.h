@@ -16,8 +16,10 @@ namespace studies {
 // defaults (Morris 1997's quintic spline, h = dx, Adami walls, summation density, Morris
 // viscosity, the relative equation of state); a scene changes what it needs with set_default.
 // What a scene without a cell sweeps (contraction-flow, work-precision).
+// With zero_sound_speed_allowed, sound_speed = 0 is accepted: the scene then derives c itself
+// (its meaning says how).
 void declare_sph_numerics_parameters(ParameterSet& parameters, const std::string& sound_speed,
-                                     const std::string& sound_speed_meaning);
+                                     const std::string& sound_speed_meaning, bool zero_sound_speed_allowed = false);
 
 // The viscous time integration (explicit in the step, or implicit: Crank-Nicolson or backward
 // Euler) and the implicit solver's tolerance, the time stepping (single or dual), the kernel

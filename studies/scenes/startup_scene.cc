@@ -30,19 +30,27 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
   else
     p.declare_real("wall_velocity", "2.5e-5", "m/s", "velocity v0 of the upper plate from t = 0", 0.0,
                    false);
-  // Morris 1997's walls and the equation of state without a background pressure (docs/verification/
-  // startup-flows.md, why two defaults differ from Morris 1997).
-  declare_sph_numerics_parameters(p, "2.5e-4", "Mach number U_ref / c <= 0.1 (docs/physics.md section 1)");
+  // Morris 1997's walls (docs/verification/startup-flows.md, why two defaults differ from Morris
+  // 1997), and a sound speed that follows the flow: Mach 0.1 of the exact solution's U_ref.
+  declare_sph_numerics_parameters(p, "0",
+                                  "0: ten times the exact solution's largest speed U_ref (Mach 0.1); else Mach number "
+                                  "U_ref / c <= 0.1 (docs/physics.md section 1)",
+                                  true);
   p.set_default("wall_model", "morris");
-  p.set_default("equation_of_state", "absolute");
   if (couette) {
     // Sliding plates: the summation density of the wall layer changes as the wall lattice slides
-    // past the fluid's (a first-order error), the background pressure c^2 rho0 acts through the
-    // lattice error of the pressure gradient, and at h = dx the lattice error of the viscous sum is
+    // past the fluid's (a first-order error), and at h = dx the lattice error of the viscous sum is
     // a resolution-independent 0.6% of the decay rate (docs/verification/startup-flows.md, Couette).
     p.set_default("density_form", "continuity");
-    p.set_default("equation_of_state", "relative");
     p.set_default("smoothing_ratio", "1.5");
+  } else {
+    // Particle shifting by speed: without it the lattice of a Poiseuille flow locks under the
+    // shear from Reynolds numbers of a few up (the summation density of rows sliding past each
+    // other changes with their offsets, a barrier of order c^2 delta rho that grows with Re at a
+    // fixed Mach number), and the flow runs as a plug; by speed, a slow flow is left as it was
+    // (docs/verification/startup-flows.md, the defaults over Reynolds numbers).
+    p.set_default("shifting_coefficient", "1");
+    p.set_default("shifting_scale", "speed");
   }
   p.declare_real("viscous_regularisation", "1e-4", "",
                  "eta^2 / h^2 in the Morris viscous term's r^2 + eta^2 (Morris 1997: 0.01, which biases the "
@@ -84,6 +92,7 @@ StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, cons
     physics.body_force.x = p.real("body_force");
     scene.exact = std::make_unique<reference_fem::PoiseuilleSeries>(plates, physics.body_force.x);
   }
+  if (physics.sound_speed == 0.0) physics.sound_speed = 10.0 * scene.exact->reference_velocity();
   // The expected maximum speed is U_ref; ten times that means the run has gone wrong.
   physics.speed_limit = 10.0 * scene.exact->reference_velocity();
 

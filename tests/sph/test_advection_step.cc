@@ -1,9 +1,11 @@
 // What the core evaluates once per advection step (sph/simulation.h, Physics::time_stepping,
 // kernel_correction, shifting_coefficient): the kernel-gradient correction makes the Morris
 // Laplacian of a shear wave exact on a lattice where the plain sum misses by the lattice constant;
-// shifting leaves a lattice alone and evens out a jittered one; dual time stepping conserves
+// shifting leaves a lattice alone, evens out a jittered one and moves each particle with the
+// velocity of where it lands; dual time stepping conserves
 // momentum, gives the single-step Poiseuille start-up, and is refused where it does not apply; the
-// Riemann solver's dissipation keeps it stable where its sub-steps would pump sound waves.
+// Riemann solver's dissipation keeps it stable where its sub-steps would pump sound waves; XSPH
+// moves a shear wave with the kernel's smoothed velocity.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -132,11 +134,88 @@ TEST(Shifting, EvensOutAJitteredBox) {
   EXPECT_LT(with, 0.5 * before);
 }
 
+// A shear wave u = U sin(k y) over a jittered box (8%, 20 x 20, one wave over the box), one step of
+// a millionth of the stability bound, so that the forces change the velocities by a negligible
+// 1e-5 of what the shift does: each shifted particle must carry the wave's velocity at the place it
+// lands. Left uncorrected, the mismatch would be U k dy, all of it; with the Taylor correction what
+// is left is the corrected gradient's error on this wave over the quintic's support of 3 dx,
+// O((3 k h)^2) = 0.9 times a small constant: measured 2.5% of the uncorrected mismatch. The bound is
+// twice that; a gradient of the wrong sign or scale leaves 100% or more.
+TEST(Shifting, CarriesTheVelocityOfWhereTheParticleLands) {
+  Box b = box_at_rest(0.08);
+  b.physics.shifting_coefficient = 0.2;
+  const double speed = 1e-3, k = 2.0 * M_PI / (b.domain.y_max - b.domain.y_min);
+  for (std::size_t i = 0; i < b.particles.size(); ++i) b.particles.vx[i] = speed * std::sin(k * b.particles.y[i]);
+  b.physics.forced_time_step = 1e-6 * sph::Simulation(b.particles, b.physics, b.domain).next_time_step();
+  sph::Simulation simulation(b.particles, b.physics, b.domain);
+  simulation.advance_to(b.physics.forced_time_step);
+  std::vector<double> y0(b.particles.size());
+  for (std::size_t i = 0; i < b.particles.size(); ++i) y0[std::size_t(b.particles.id[i])] = b.particles.y[i];
+  const sph::Particles& p = simulation.particles();
+  double uncorrected = 0.0, left = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double there = speed * std::sin(k * p.y[i]);
+    uncorrected += std::abs(there - speed * std::sin(k * y0[std::size_t(p.id[i])]));
+    left += std::abs(p.vx[i] - there);
+  }
+  ASSERT_GT(uncorrected, 1e-4 * speed * double(p.size())) << "the shift moved the particles across the wave";
+  EXPECT_LT(left, 0.05 * uncorrected) << "left " << left << " of " << uncorrected;
+}
+
+// XSPH (thesis eq. 3.52) moves a particle with v_i + eps sum_j V_j (v_j - v_i) W_ij. On a shear wave
+// u = U sin(k y), an eigenfunction of the kernel's convolution, that is u (1 + eps (W^(k) - 1)) with
+// W^(k) = 2 pi int_0^R W(r) J0(k r) r dr the kernel's Fourier transform, a quadrature here that
+// the SPH sums do not enter. The wave has 4 periods over a lattice of 40 x 40 (k h = 0.63, W^(k) =
+// 0.909), the step a millionth of the stability bound (the forces change nothing measurable). What
+// the lattice sum leaves against the integral for the quintic at h = dx is 1.8e-4 of the
+// correction, measured; the bound is 5e-4, and an error of eps or of the sign shows in full.
+double kernel_fourier_transform(const sph::QuinticSpline& kernel, double k) {
+  const int n = 4000;  // Simpson's rule on [0, R]: the kernel's pieces are smooth to their knots' 4th derivative
+  const double radius = kernel.radius(), dr = radius / n;
+  double sum = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double r = i * dr, weight = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    sum += weight * kernel.value(r) * std::cyl_bessel_j(0.0, k * r) * r;
+  }
+  return 2.0 * M_PI * sum * dr / 3.0;
+}
+
+TEST(Xsph, MovesAShearWaveWithTheKernelsSmoothedVelocity) {
+  Box b = sph_test::jittered_periodic_box(40, 1e-5, 0.0, 0.0, 1);
+  b.physics.kernel = sph::KernelType::quintic_spline;
+  b.physics.smoothing_length = 1e-5;
+  b.physics.sound_speed = 1e-2;
+  b.physics.equation_of_state = sph::EquationOfState::relative;
+  b.physics.xsph_epsilon = 0.5;
+  const double speed = 1e-3, k = 4 * 2.0 * M_PI / (b.domain.y_max - b.domain.y_min);
+  for (std::size_t i = 0; i < b.particles.size(); ++i) b.particles.vx[i] = speed * std::sin(k * b.particles.y[i]);
+  const double dt = 1e-6 * sph::Simulation(b.particles, b.physics, b.domain).next_time_step();
+  b.physics.forced_time_step = dt;
+  sph::Simulation simulation(b.particles, b.physics, b.domain);
+  simulation.advance_to(dt);
+  std::vector<double> x0(b.particles.size()), u0(b.particles.size());
+  for (std::size_t i = 0; i < b.particles.size(); ++i) {
+    x0[std::size_t(b.particles.id[i])] = b.particles.x[i];
+    u0[std::size_t(b.particles.id[i])] = b.particles.vx[i];
+  }
+  const double transform = kernel_fourier_transform(sph::QuinticSpline(b.physics.smoothing_length), k);
+  ASSERT_LT(transform, 0.95) << "the wave must be short enough for the smoothing to show";
+  const sph::Particles& p = simulation.particles();
+  double measured = 0.0, expected = 0.0;  // projections of the XSPH drift on the wave
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t id = std::size_t(p.id[i]);
+    const double drift = b.domain.minimum_image_dx(p.x[i] - x0[id]) / dt - u0[id];
+    measured += drift * u0[id];
+    expected += b.physics.xsph_epsilon * (transform - 1.0) * u0[id] * u0[id];
+  }
+  EXPECT_NEAR(measured / expected, 1.0, 5e-4) << "W^(k) = " << transform;
+}
+
 TEST(Shifting, IsRefusedOutOfRange) {
   Box b = box_at_rest(0.0);
   b.physics.shifting_coefficient = -0.1;
   EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
-  b.physics.shifting_coefficient = 1.5;
+  b.physics.shifting_coefficient = 2.5;
   EXPECT_THROW(sph::Simulation(b.particles, b.physics, b.domain), std::invalid_argument);
 }
 

@@ -156,6 +156,11 @@ TEST(PolicyCostBenchmark, SceneIsTheStudiesSquarePoiseuilleScene) {
   EXPECT_EQ(s.forced_time_step, q.forced_time_step);
   EXPECT_EQ(s.neighbour_skin, q.neighbour_skin);
   EXPECT_EQ(s.reorder_interval, q.reorder_interval);
+  EXPECT_EQ(s.shifting_coefficient, q.shifting_coefficient);
+  EXPECT_EQ(s.shifting_scale, q.shifting_scale);
+  EXPECT_EQ(s.kernel_correction, q.kernel_correction);
+  EXPECT_EQ(s.time_stepping, q.time_stepping);
+  EXPECT_EQ(s.riemann_dissipation, q.riemann_dissipation);
 }
 
 }  // namespace

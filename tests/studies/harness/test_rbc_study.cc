@@ -41,7 +41,7 @@ INSTANTIATE_TEST_SUITE_P(
                  {"'kinematic_viscosity'", "-1e-6", "> 0"}},
         BadInput{"zero viscosity", run + "--set kinematic_viscosity=0", {"'kinematic_viscosity'", "> 0"}},
         BadInput{"zero density", run + "--set density=0", {"'density'", "> 0"}},
-        BadInput{"negative sound speed", run + "--set sound_speed=-3", {"'sound_speed'", "-3", "> 0"}},
+        BadInput{"negative sound speed", run + "--set sound_speed=-3", {"'sound_speed'", "-3", ">= 0"}},
         BadInput{"zero spacing (zero width)", run + "--set channel_width=0", {"'channel_width'", "> 0"}},
         BadInput{"fewer than 4 across", run + "--set resolutions=3,20", {"'resolutions'", "'3'", ">= 4"}},
         BadInput{"period below two supports", run + "--set channel_length=1e-4",
