@@ -15,12 +15,13 @@ namespace sph {
 // V_j = m_j / rho_j: the kernel-gradient correction B_i = M_i^-1, M_i = sum_j V_j x_ji (x)
 // grad_i W_ij = -sum_j V_j x_ij x_ij^T W'(r) / r (Bonet & Lok 1999; the identity where M_i is
 // near singular), and the particle shift dr_i = -C s_i h^2 sum_j V_j grad_i W_ij (Xu et al. 2009,
-// Lind et al. 2012; s_i = 1, or 4 |v_i| tau / h by speed over the advection step tau), at most 0.1 h, which the next drift adds: where the particles are uniform
-// the sum vanishes; it points toward the denser side, and the shift away from it. The shifted
-// particle carries the velocity of the place it moves to, v_i + (grad v)_i dr_i (Lind et al.
-// 2012's Taylor correction, docs/physics.md section 1, particle shifting), with the gradient from the fluid
-// neighbours alone, corrected by their own moments: (grad v)_i = sum_j V_j (v_j - v_i) (x)
-// grad_i W_ij M_f^-1, exact for a linear field however the support is cut by a wall.
+// Lind et al. 2012; s_i = 1, or by speed 4 |v_i| tau / h over the advection step tau), at most
+// 0.1 h, which the next drift adds: where the particles are uniform the sum vanishes; it points
+// toward the denser side, and the shift away from it. The shifted particle carries the velocity
+// of the place it moves to, v_i + (grad v)_i dr_i (Lind et al. 2012's Taylor correction;
+// docs/physics.md section 1, particle shifting), with the gradient from the fluid neighbours
+// alone, corrected by their own moments: (grad v)_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij
+// M_f^-1, exact for a linear field however the support is cut by a wall.
 template <class Kernel>
 void Simulation::regularity_pass() {
   Particles& p = particles_;

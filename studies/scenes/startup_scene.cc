@@ -44,13 +44,11 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
     p.set_default("density_form", "continuity");
     p.set_default("smoothing_ratio", "1.5");
   } else {
-    // Particle shifting by speed: without it the lattice of a Poiseuille flow locks under the
-    // shear from Reynolds numbers of a few up (the summation density of rows sliding past each
-    // other changes with their offsets, a barrier of order c^2 delta rho that grows with Re at a
-    // fixed Mach number), and the flow runs as a plug; by speed, a slow flow is left as it was
-    // (docs/verification/startup-flows.md, the defaults over Reynolds numbers).
-    p.set_default("shifting_coefficient", "1");
-    p.set_default("shifting_scale", "speed");
+    // p = c^2 rho: its background pressure keeps the lattice of a slow Poiseuille flow even (with
+    // p = c^2 (rho - rho0) the thesis case's error at 80 across grows 2.2-fold by t = l^2/nu).
+    // From Re of a few up the same pressure locks the sheared lattice; there the relative equation
+    // of state with shifting by speed holds (docs/verification/startup-flows.md, Reynolds numbers).
+    p.set_default("equation_of_state", "absolute");
   }
   p.declare_real("viscous_regularisation", "1e-4", "",
                  "eta^2 / h^2 in the Morris viscous term's r^2 + eta^2 (Morris 1997: 0.01, which biases the "

@@ -1,7 +1,7 @@
 // The Poiseuille scene of the studies on a square period (studies/scenes/startup_scene.h,
 // make_square_startup_scene at its defaults: 1 mm gap, water, F = 2e-4 m/s^2, c = 10 U_ref =
-// 2.5e-4 m/s, quintic kernel, h = dx, Morris walls, summation density, p = c^2 (rho - rho0),
-// shifting by speed with C = 1), built from the SPH core
+// 2.5e-4 m/s, quintic kernel, h = dx, Morris walls, summation density, p = c^2 rho), built from
+// the SPH core
 // alone, for the benchmark that links a core with only these policies compiled in (policy_cost.cc:
 // it cannot link the studies, which link the general core). tests/studies/cost/test_bench.cc checks that
 // it is the studies' scene, particle for particle and field for field of the physics.
@@ -27,10 +27,8 @@ inline Scene poiseuille_square_scene(int across) {
   p.density = sph::DensityForm::summation;
   p.viscosity = sph::ViscosityForm::morris;
   p.wall_model = sph::WallModel::morris;
-  p.equation_of_state = sph::EquationOfState::relative;
+  p.equation_of_state = sph::EquationOfState::absolute;
   p.sound_speed = 10.0 * (force * gap * gap / (8.0 * nu));  // Mach 0.1
-  p.shifting_coefficient = 1.0;
-  p.shifting_scale = sph::ShiftingScale::speed;
   p.reference_density = rho0;
   p.body_force.x = force;
   p.speed_limit = 10.0 * force * gap * gap / (8.0 * nu);  // 10 U_ref

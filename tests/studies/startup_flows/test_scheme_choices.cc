@@ -16,8 +16,8 @@ namespace {
 using namespace rbc_study_test;
 
 // SPHinXsys's Poiseuille case (width 1, nu 0.1, c 15, Re 15, Wendland C2 at h = 1.3 dx, Adami walls,
-// dual time stepping, the kernel correction, its uniform shifting and number-density masses) at 20 across, on a
-// period of one width, to two viscous times (t = 20: steady to the error's digits shown).
+// dual time stepping, the kernel correction, its uniform shifting and number-density masses) at 20
+// across, on a period of one width, to two viscous times (t = 20: steady to the error's digits shown).
 const std::string sphinxsys_poiseuille =
     "run poiseuille-convergence --no-plots --threads 1 --set resolutions=20 --set times=20 "
     "--set channel_width=1 --set channel_length=1 --set kinematic_viscosity=0.1 --set density=1 "
@@ -50,8 +50,8 @@ TEST(SchemeChoices, FullRiemannDissipationAsPublishedOnSphinxsysPoiseuille) {
 
 // The choices whose error is first order on the Poiseuille start-up (the quick ladder, 10 and 20
 // across, t = 0.0225 and 0.225 s): the dummy walls hold no-slip at the wall particles, not at the
-// wall line (measured L2 at 20 across 1.27e-2 and 7.85e-2, Linf up to 9.6e-2, order 0.82 and
-// 0.98), and the strain-rate viscosity with Morris's walls (1.73e-2 and 8.79e-2, Linf up to 0.141,
+// wall line (measured L2 at 20 across 1.27e-2 and 7.86e-2, Linf up to 9.6e-2, order 0.82 and
+// 0.98), and the strain-rate viscosity with Morris's walls (1.73e-2 and 8.80e-2, Linf up to 0.141,
 // orders 0.91 and 0.93). The bounds: twice the measured errors, and at least first order less the
 // pre-asymptotic margin (0.7); a slip that does not shrink with dx, or a factor error in the wall
 // layer, breaks them.
@@ -85,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
     OnThePoiseuilleStartup, FirstOrderChoices,
     ::testing::Values(FirstOrderChoice{"dummy_walls", "--set wall_model=dummy", {1.267e-2, 7.855e-2}, 9.605e-2},
                       FirstOrderChoice{"strain_rate_viscosity_with_morris_walls", "--set viscosity_form=strain_rate",
-                                       {1.728e-2, 8.788e-2}, 1.407e-1}),
+                                       {1.728e-2, 8.800e-2}, 1.409e-1}),
     [](const ::testing::TestParamInfo<FirstOrderChoice>& info) { return std::string(info.param.name); });
 
 }  // namespace
