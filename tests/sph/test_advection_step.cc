@@ -84,8 +84,24 @@ double unevenness(const sph::Particles& p, const sph::Domain& domain, double h) 
   return std::sqrt(sum / double(p.size()));
 }
 
-Box box_at_rest(double jitter) {
-  Box b = sph_test::jittered_periodic_box(20, 1e-5, jitter, 0.0, 5);
+// values[i] of particle i, indexed by its id (the particles may be reordered in a run).
+std::vector<double> by_id(const sph::Particles& p, const std::vector<double>& values) {
+  std::vector<double> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[std::size_t(p.id[i])] = values[i];
+  return out;
+}
+
+// The box after one step of a millionth of its stability bound: what the step's own moves do
+// (a shift, XSPH), with the forces' change of the velocities negligible beside it.
+sph::Simulation after_one_negligible_step(Box b) {
+  b.physics.forced_time_step = 1e-6 * sph::Simulation(b.particles, b.physics, b.domain).next_time_step();
+  sph::Simulation simulation(b.particles, b.physics, b.domain);
+  simulation.advance_to(b.physics.forced_time_step);
+  return simulation;
+}
+
+Box box_at_rest(double jitter, int n = 20) {
+  Box b = sph_test::jittered_periodic_box(n, 1e-5, jitter, 0.0, 5);
   b.physics.kernel = sph::KernelType::quintic_spline;
   b.physics.smoothing_length = 1e-5;
   b.physics.sound_speed = 1e-2;
@@ -99,13 +115,8 @@ TEST(Shifting, LeavesALatticeAtRestAlone) {
   sph::Simulation simulation(b.particles, b.physics, b.domain);
   simulation.advance_to(200 * simulation.next_time_step());
   ASSERT_GT(simulation.advection_steps(), 10u);
-  // The particles may be reordered: compare by id.
   double moved = 0.0;
-  std::vector<double> x0(b.particles.size()), y0(b.particles.size());
-  for (std::size_t i = 0; i < b.particles.size(); ++i) {
-    x0[std::size_t(b.particles.id[i])] = b.particles.x[i];
-    y0[std::size_t(b.particles.id[i])] = b.particles.y[i];
-  }
+  const std::vector<double> x0 = by_id(b.particles, b.particles.x), y0 = by_id(b.particles, b.particles.y);
   const sph::Particles& p = simulation.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::size_t id = std::size_t(p.id[i]);
@@ -146,11 +157,8 @@ TEST(Shifting, CarriesTheVelocityOfWhereTheParticleLands) {
   b.physics.shifting_coefficient = 0.2;
   const double speed = 1e-3, k = 2.0 * M_PI / (b.domain.y_max - b.domain.y_min);
   for (std::size_t i = 0; i < b.particles.size(); ++i) b.particles.vx[i] = speed * std::sin(k * b.particles.y[i]);
-  b.physics.forced_time_step = 1e-6 * sph::Simulation(b.particles, b.physics, b.domain).next_time_step();
-  sph::Simulation simulation(b.particles, b.physics, b.domain);
-  simulation.advance_to(b.physics.forced_time_step);
-  std::vector<double> y0(b.particles.size());
-  for (std::size_t i = 0; i < b.particles.size(); ++i) y0[std::size_t(b.particles.id[i])] = b.particles.y[i];
+  const sph::Simulation simulation = after_one_negligible_step(b);
+  const std::vector<double> y0 = by_id(b.particles, b.particles.y);
   const sph::Particles& p = simulation.particles();
   double uncorrected = 0.0, left = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -181,23 +189,13 @@ double kernel_fourier_transform(const sph::QuinticSpline& kernel, double k) {
 }
 
 TEST(Xsph, MovesAShearWaveWithTheKernelsSmoothedVelocity) {
-  Box b = sph_test::jittered_periodic_box(40, 1e-5, 0.0, 0.0, 1);
-  b.physics.kernel = sph::KernelType::quintic_spline;
-  b.physics.smoothing_length = 1e-5;
-  b.physics.sound_speed = 1e-2;
-  b.physics.equation_of_state = sph::EquationOfState::relative;
+  Box b = box_at_rest(0.0, 40);
   b.physics.xsph_epsilon = 0.5;
   const double speed = 1e-3, k = 4 * 2.0 * M_PI / (b.domain.y_max - b.domain.y_min);
   for (std::size_t i = 0; i < b.particles.size(); ++i) b.particles.vx[i] = speed * std::sin(k * b.particles.y[i]);
-  const double dt = 1e-6 * sph::Simulation(b.particles, b.physics, b.domain).next_time_step();
-  b.physics.forced_time_step = dt;
-  sph::Simulation simulation(b.particles, b.physics, b.domain);
-  simulation.advance_to(dt);
-  std::vector<double> x0(b.particles.size()), u0(b.particles.size());
-  for (std::size_t i = 0; i < b.particles.size(); ++i) {
-    x0[std::size_t(b.particles.id[i])] = b.particles.x[i];
-    u0[std::size_t(b.particles.id[i])] = b.particles.vx[i];
-  }
+  const sph::Simulation simulation = after_one_negligible_step(b);
+  const double dt = simulation.time();
+  const std::vector<double> x0 = by_id(b.particles, b.particles.x), u0 = by_id(b.particles, b.particles.vx);
   const double transform = kernel_fourier_transform(sph::QuinticSpline(b.physics.smoothing_length), k);
   ASSERT_LT(transform, 0.95) << "the wave must be short enough for the smoothing to show";
   const sph::Particles& p = simulation.particles();
