@@ -121,13 +121,14 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   }
   choose_step_functions();
   update_neighbours(true);
-  ends_advection_step_ = true;  // the first evaluation is a whole one
-  (this->*rates_function_)(0.0);
+  // The first advection step, before the first evaluation: shifting by speed scales with it.
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (!is_wall(particles_.kind[i]))
       max_speed_ = std::max(max_speed_, std::hypot(particles_.vx[i], particles_.vy[i]));
   advection_elapsed_ = 0.0;
   advection_interval_ = advection_interval_now();
+  ends_advection_step_ = true;  // the first evaluation is a whole one
+  (this->*rates_function_)(0.0);
   if (physics.forced_time_step > 0.0) {
     const double bound = time_step_bounds_now().smallest();
     if (physics.forced_time_step > bound) {

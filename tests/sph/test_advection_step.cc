@@ -209,6 +209,39 @@ TEST(Xsph, MovesAShearWaveWithTheKernelsSmoothedVelocity) {
   EXPECT_NEAR(measured / expected, 1.0, 5e-4) << "W^(k) = " << transform;
 }
 
+// Shifting by speed: each shift is the uniform one times s = 4 |v| tau / h. A jittered box moving
+// as a whole at V along x, C small enough that no shift reaches the 0.1 h cap: at V = 1 m/s the
+// advection bound sets tau = h / (4 V) and s = 1; at V = 1 cm/s the viscous bound sets tau =
+// h^2 / (4 nu) and s = V h / nu = 0.1. Compared in the first step's y displacements, which only
+// the shift makes.
+TEST(Shifting, BySpeedScalesEachShiftByTheDistanceItsParticleTravels) {
+  for (const double speed : {1.0, 1e-2}) {
+    const double s = std::min(1.0, speed * 1e-5 / 1e-6);  // V h / nu, at most 1
+    std::vector<double> moved[2];
+    for (const sph::ShiftingScale scale : {sph::ShiftingScale::uniform, sph::ShiftingScale::speed}) {
+      Box b = box_at_rest(0.08);
+      b.physics.sound_speed = 10.0;
+      b.physics.shifting_coefficient = 0.05;
+      b.physics.shifting_scale = scale;
+      for (double& v : b.particles.vx) v = speed;
+      const std::vector<double> y0 = by_id(b.particles, b.particles.y);
+      const sph::Simulation simulation = after_one_negligible_step(b);
+      const sph::Particles& p = simulation.particles();
+      std::vector<double>& dy = moved[scale == sph::ShiftingScale::speed];
+      dy.resize(p.size());
+      for (std::size_t i = 0; i < p.size(); ++i) dy[std::size_t(p.id[i])] = p.y[i] - y0[std::size_t(p.id[i])];
+    }
+    double largest = 0.0, mismatch = 0.0;
+    for (std::size_t i = 0; i < moved[0].size(); ++i) {
+      largest = std::max(largest, std::abs(moved[0][i]));
+      mismatch = std::max(mismatch, std::abs(moved[1][i] - s * moved[0][i]));
+    }
+    ASSERT_GT(largest, 1e-4 * 1e-5) << "the uniform shift moved the particles";
+    EXPECT_LT(largest, 0.1 * 1e-5) << "below the cap";
+    EXPECT_LT(mismatch, 1e-6 * largest) << "V = " << speed;
+  }
+}
+
 TEST(Shifting, IsRefusedOutOfRange) {
   Box b = box_at_rest(0.0);
   b.physics.shifting_coefficient = -0.1;
