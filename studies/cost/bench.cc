@@ -63,10 +63,14 @@ struct BenchScene {
   std::size_t nominal_particles = 0;  // what the particle list asked for (0: the scene's own)
 };
 
-// The Poiseuille scene at its defaults on a square period with about `particles` particles.
+// The Poiseuille scene at its defaults on a square period with about `particles` particles, with
+// the thesis case's p = c^2 rho at every size: from 1e5 particles (a lattice number Re l / dx above
+// 4) equation_of_state = auto would take the relative form with shifting, and the sizes would not
+// step the same work.
 sph::Simulation channel_simulation(std::size_t particles, bool measured_split) {
   ParameterSet p;
   declare_startup_scene_parameters(p, StartupFlowKind::poiseuille);
+  p.set("equation_of_state", "absolute");
   StartupScene scene = make_square_startup_scene(StartupFlowKind::poiseuille, particles, p);
   scene.physics.measured_thread_split = measured_split;
   return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "studies/harness/input_error.h"
 
@@ -187,6 +188,13 @@ void ParameterSet::set_default(const std::string& name, const std::string& value
   check_value(p, value);
   p.default_value = value;
   if (!p.given) p.value = value;
+}
+
+void ParameterSet::add_choice(const std::string& name, const std::string& choice, const std::string& meaning) {
+  Parameter& p = find(name);
+  if (p.type != Type::choice) throw std::logic_error("parameter '" + name + "' is not a choice");
+  p.choices.push_back(choice);
+  p.meaning += "; " + meaning;
 }
 
 void ParameterSet::check_value(const Parameter& p, const std::string& value) const {

@@ -53,6 +53,9 @@ class ParameterSet {
   void declare_text(const std::string& name, const std::string& default_value, const std::string& meaning);
   // Changes the default of a declared parameter (a study's quick variant).
   void set_default(const std::string& name, const std::string& value);
+  // One more value of a declared choice, with what it means appended to the parameter's meaning:
+  // a scene's own value beside the generic ones (the start-up scenes' equation_of_state = auto).
+  void add_choice(const std::string& name, const std::string& choice, const std::string& meaning);
 
   // Throws InputError naming the parameter, the value and what is allowed; an unknown name lists
   // the known ones.

@@ -10,6 +10,29 @@
 
 namespace studies {
 
+namespace {
+
+// The lattice number Lambda = U_ref l^2 / (nu dx) = Re l / dx up to which equation_of_state = auto is
+// absolute: the ratio of the pressure barrier between sliding rows, c^2 rho0 over dx at Mach 0.1,
+// to the viscous stress that shears them (docs/verification/startup-flows.md, over Reynolds numbers).
+constexpr double creeping_lattice_number = 4.0;
+
+// The parameters with equation_of_state = auto made what it stands for at this lattice number: up
+// to the limit p = c^2 rho, unshifted unless shifting is set; above it p = c^2 (rho - rho0) + p_b,
+// shifted by speed at C = 1 unless shifting is set.
+ParameterSet resolve_equation_of_state(ParameterSet p, double lattice_number) {
+  if (p.choice("equation_of_state") != "auto") return p;
+  const bool creeping = lattice_number <= creeping_lattice_number;
+  p.set("equation_of_state", creeping ? "absolute" : "relative");
+  if (!creeping && p.real("shifting_coefficient") == 0.0) {
+    p.set("shifting_coefficient", "1");
+    p.set("shifting_scale", "speed");
+  }
+  return p;
+}
+
+}  // namespace
+
 std::string to_string(StartupFlowKind kind) {
   return kind == StartupFlowKind::couette ? "couette" : "poiseuille";
 }
@@ -37,6 +60,10 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
                                   "U_ref / c <= 0.1 (docs/physics.md section 1)",
                                   true);
   p.set_default("wall_model", "morris");
+  p.add_choice("equation_of_state", "auto",
+               "auto: by the lattice number Re l / dx, absolute up to " + number(creeping_lattice_number) +
+                   ", above it relative with particle shifting (by speed at C = 1 unless shifting_coefficient is "
+                   "set above 0; docs/verification/startup-flows.md, over Reynolds numbers)");
   if (couette) {
     // Sliding plates: the summation density of the wall layer changes as the wall lattice slides
     // past the fluid's (a first-order error), and at h = dx the lattice error of the viscous sum is
@@ -44,11 +71,10 @@ void declare_startup_scene_parameters(ParameterSet& p, StartupFlowKind kind) {
     p.set_default("density_form", "continuity");
     p.set_default("smoothing_ratio", "1.5");
   } else {
-    // p = c^2 rho: its background pressure keeps the lattice of a slow Poiseuille flow even (with
-    // p = c^2 (rho - rho0) the thesis case's error at 80 across grows 2.2-fold by t = l^2/nu).
-    // From Re of a few up the same pressure locks the sheared lattice; there the relative equation
-    // of state with shifting by speed holds (docs/verification/startup-flows.md, Reynolds numbers).
-    p.set_default("equation_of_state", "absolute");
+    // The background pressure of p = c^2 rho keeps the lattice of a slow flow even and locks the
+    // lattice of a fast one, which shifting keeps even (docs/verification/startup-flows.md, over
+    // Reynolds numbers).
+    p.set_default("equation_of_state", "auto");
   }
   p.declare_real("viscous_regularisation", "1e-4", "",
                  "eta^2 / h^2 in the Morris viscous term's r^2 + eta^2 (Morris 1997: 0.01, which biases the "
@@ -75,21 +101,20 @@ StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, cons
   const bool couette = kind == StartupFlowKind::couette;
   const double wall_velocity = couette ? p.real("wall_velocity") : 0.0;
 
+  const reference_fem::PlateFlowParameters plates{gap, nu};
+  if (couette) scene.exact = std::make_unique<reference_fem::CouetteSeries>(plates, wall_velocity);
+  else scene.exact = std::make_unique<reference_fem::PoiseuilleSeries>(plates, p.real("body_force"));
+
   sph::Physics& physics = scene.physics;
   const double spacing = gap / particles_across;
-  read_sph_numerics(p, spacing, physics);
+  scene.lattice_number = scene.exact->reference_velocity() * gap * gap / (nu * spacing);
+  read_sph_numerics(resolve_equation_of_state(p, scene.lattice_number), spacing, physics);
   physics.reference_density = rho0;
   physics.viscous_regularisation = p.real("viscous_regularisation");
   physics.morris_beta_max = p.real("morris_beta_max");
   physics.xsph_epsilon = p.real("xsph_epsilon");
   physics.forced_time_step = p.real("time_step");
-
-  const reference_fem::PlateFlowParameters plates{gap, nu};
-  if (couette) scene.exact = std::make_unique<reference_fem::CouetteSeries>(plates, wall_velocity);
-  else {
-    physics.body_force.x = p.real("body_force");
-    scene.exact = std::make_unique<reference_fem::PoiseuilleSeries>(plates, physics.body_force.x);
-  }
+  if (!couette) physics.body_force.x = p.real("body_force");
   if (physics.sound_speed == 0.0) physics.sound_speed = 10.0 * scene.exact->reference_velocity();
   // The expected maximum speed is U_ref; ten times that means the run has gone wrong.
   physics.speed_limit = 10.0 * scene.exact->reference_velocity();

@@ -33,6 +33,7 @@ struct StartupScene {
   sph::ChannelParticles fill;
   sph::Physics physics;
   std::unique_ptr<reference_fem::StartupFlow> exact;
+  double lattice_number = 0.0;  // Re l / dx = U_ref l^2 / (nu dx), what equation_of_state = auto reads
 };
 
 // Throws InputError naming the parameter for combinations a single range cannot express (a period

@@ -41,6 +41,8 @@ struct RunResult {
   int resolution = 0;
   std::size_t particles = 0, fluid_particles = 0;
   double spacing = 0.0, smoothing_length = 0.0, time_step = 0.0;
+  double lattice_number = 0.0;          // Re l / dx
+  std::string equation_of_state;        // as chosen at that lattice number
   std::uint64_t steps = 0, pair_interactions = 0;
   std::uint64_t viscous_solves = 0, viscous_iterations = 0;  // implicit viscosity
   std::uint64_t advection_steps = 0;  // dual time stepping: the steps that evaluated viscosity
@@ -192,6 +194,8 @@ class StartupConvergenceStudy : public Study {
       run.fluid_particles = setups[index].fluid_particles;
       run.spacing = scene.fill.spacing_y;
       run.smoothing_length = scene.physics.smoothing_length;
+      run.lattice_number = scene.lattice_number;
+      run.equation_of_state = sph::to_string(scene.physics.equation_of_state);
       run.time_step = setups[index].first_time_step;
       run.comparisons = comparisons_from_record(r, scene);
       run.wall_time = r.number("wall_time");
@@ -239,6 +243,8 @@ class StartupConvergenceStudy : public Study {
     h5.attribute(group, "particles_across", double(run.resolution));
     h5.attribute(group, "spacing_m", run.spacing);
     h5.attribute(group, "smoothing_length_m", run.smoothing_length);
+    h5.attribute(group, "lattice_number", run.lattice_number);
+    h5.attribute(group, "equation_of_state", run.equation_of_state);
     write_comparisons(h5, group, run.comparisons, "u_exact");
   }
 
@@ -257,6 +263,8 @@ class StartupConvergenceStudy : public Study {
       r["fluid_particles"] = run.fluid_particles;
       r["spacing_m"] = run.spacing;
       r["smoothing_length_m"] = run.smoothing_length;
+      r["lattice_number"] = run.lattice_number;
+      r["equation_of_state"] = run.equation_of_state;
       r["time_step_s"] = run.time_step;
       r["steps"] = run.steps;
       r["wall_time_s"] = run.wall_time;

@@ -15,10 +15,12 @@ namespace {
 
 // The Poiseuille scene of the studies (studies/scenes/startup_scene.h, its defaults: 1 mm gap, water,
 // c = 2.5e-4 m/s, F = 2e-4 m/s^2, quintic kernel, h = dx, Morris walls) on a square period, n x n
-// fluid particles, n = sqrt(particles); the same scene as `rbc-study bench`'s channel.
+// fluid particles, n = sqrt(particles), with p = c^2 rho at every size; the same scene as
+// `rbc-study bench`'s channel.
 sph::Simulation channel(std::int64_t particles, sph::ViscousIntegration integration) {
   studies::ParameterSet p;
   studies::declare_startup_scene_parameters(p, studies::StartupFlowKind::poiseuille);
+  p.set("equation_of_state", "absolute");
   p.set("viscous_integration", sph::to_string(integration));
   auto scene = studies::make_square_startup_scene(studies::StartupFlowKind::poiseuille, particles, p);
   return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain);

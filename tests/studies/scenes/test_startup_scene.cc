@@ -101,6 +101,27 @@ TEST(StartupScene, CouetteAtTheViscousTimeConvergesAtSecondOrder) {
   EXPECT_GT(coupling::observed_order(coarse, fine, 10, 20), 1.8);
 }
 
+// equation_of_state = auto by the lattice number Lambda = U_ref l^2 / (nu dx): the thesis case at
+// 80 across (U_max = 2.5e-5 m/s, l = 1 mm, nu = 1e-6 m^2/s, dx = 12.5 um) is Lambda = 2; a force
+// 100 times larger (Re 2.5) makes it 200, where the relative equation of state comes with
+// shifting by speed. A value set by hand is kept.
+TEST(StartupScene, ChoosesTheEquationOfStateByTheLatticeNumber) {
+  auto p = scene_parameters(studies::StartupFlowKind::poiseuille);
+  const auto thesis = studies::make_startup_scene(studies::StartupFlowKind::poiseuille, 80, p);
+  EXPECT_NEAR(thesis.lattice_number, 2.0, 1e-12);
+  EXPECT_EQ(thesis.physics.equation_of_state, sph::EquationOfState::absolute);
+  p.set("body_force", "2e-2");
+  const auto inertial = studies::make_startup_scene(studies::StartupFlowKind::poiseuille, 80, p);
+  EXPECT_NEAR(inertial.lattice_number, 200.0, 1e-9);
+  EXPECT_EQ(inertial.physics.equation_of_state, sph::EquationOfState::relative);
+  EXPECT_EQ(inertial.physics.shifting_coefficient, 1.0);
+  EXPECT_EQ(inertial.physics.shifting_scale, sph::ShiftingScale::speed);
+  EXPECT_EQ(thesis.physics.shifting_coefficient, 0.0);
+  p.set("equation_of_state", "absolute");
+  EXPECT_EQ(studies::make_startup_scene(studies::StartupFlowKind::poiseuille, 80, p).physics.equation_of_state,
+            sph::EquationOfState::absolute);
+}
+
 TEST(StartupScene, RefusesImplicitViscosityWithTheStrainRateFormNamingBoth) {
   auto p = scene_parameters(studies::StartupFlowKind::poiseuille);
   p.set("viscous_integration", "crank_nicolson");
