@@ -14,7 +14,8 @@ docs/verification) each region
 is rewritten with the table NAME made from RESULTS/STUDY/summary.json and one line saying the
 command, the code's version and the machine it came from, so that rerunning the studies and this
 script regenerates the pages; README.md's region `overview/studies` (without DOCS) gets every
-study's verdict, quick (RESULTS/verify) and full. A region whose study has no results is left as it is and named on
+study's verdict, quick (RESULTS/verify) and full, with the code of each full run; a study RESULTS
+has no run of keeps its row. A region whose study has no results is left as it is and named on
 stderr; the exit status is 1 if one was, 0 otherwise.
 """
 import glob
@@ -326,21 +327,40 @@ TABLES = {
 }
 
 
-def overview(results):
-    """Every study's verdict: its quick variant's (RESULTS/verify) and its full run's (RESULTS/STUDY)."""
+def cells_of(line):
+    """The cells of a Markdown table row, a bar escaped as \\| kept inside its cell."""
+    return [x.strip() for x in re.split(r"(?<!\\)\|", line.strip())[1:-1]]
+
+
+def overview(results, previous):
+    """Every study's verdict: its quick variant's (RESULTS/verify) and its full run's (RESULTS/STUDY), with
+    the code each full run came from. A study RESULTS holds no full run of keeps its row of `previous`
+    (the region as it was), and without RESULTS/verify the quick column and line are kept, so that
+    rerunning some studies updates their rows only."""
+    kept, kept_quick = {}, None
+    for line in previous.splitlines():
+        if line.startswith("| ") and not line.startswith("| ---"):
+            cells = cells_of(line)
+            if len(cells) == 6 and cells[0] != "study":
+                kept[cells[0]] = cells
+        elif line.startswith("quick variants:"):
+            kept_quick = line.split(" · ")[0]
     quick = {}
     path = os.path.join(results, "verify", "summary.json")
     if os.path.exists(path):
         with open(path) as f:
             verify = json.load(f)
         quick = {x["study"]: x for x in verify["studies"]}
-    rows, versions, machines = [], set(), set()
-    quick_version = verify.get("provenance", {}).get("code_version", "?") if quick else None
-    for study in sorted(set(quick) | {d for d in os.listdir(results) if os.path.exists(
-            os.path.join(results, d, "summary.json")) and d != "verify"}, key=study_order):
-        q = quick.get(study)
+    rows, machines = [], set()
+    studies = set(quick) | set(kept) | {d for d in os.listdir(results) if os.path.exists(
+        os.path.join(results, d, "summary.json")) and d != "verify"}
+    for study in sorted(studies, key=study_order):
+        q, old = quick.get(study), kept.get(study)
         full = os.path.join(results, study, "summary.json")
-        cells = [study, f"{q['status']}, {q['wall_time_s']:.0f} s" if q else "-"]
+        if q:
+            cells = [study, f"{q['status']}, {q['wall_time_s']:.0f} s"]
+        else:
+            cells = [study, old[1] if old and not quick else "-"]
         if os.path.exists(full):
             with open(full) as f:
                 s = json.load(f)
@@ -350,17 +370,29 @@ def overview(results):
             verdict = "no checks" if not checks else f"PASS ({n})" if failed == 0 else f"FAIL ({failed} of {n})"
             p = s.get("provenance", {})
             wall = p.get("wall_time_s")
-            cells += [verdict, minutes(wall) if wall is not None else "-", f"`{p.get('command', '?')}`"]
-            versions.add(p.get("code_version", "?"))
+            cells += [verdict, minutes(wall) if wall is not None else "-", p.get("code_version", "?"),
+                      f"`{p.get('command', '?')}`"]
             machines.add(p.get("machine", "?"))
+        elif old:
+            cells += old[2:]
+            machines.add(previous_machine(previous))
         else:
-            cells += ["not in this record", "-", "-"]
-        rows.append(cells)
-    table = markdown(["study", "quick (verify)", "full run", "full wall time", "command"], rows)
+            cells += ["not in this record", "-", "-", "-"]
+        rows.append([c.replace("\\|", "|") for c in cells])
+    table = markdown(["study", "quick (verify)", "full run", "full wall time", "code", "command"], rows)
     if quick:
         machines.add(verify.get("provenance", {}).get("machine", "?"))
-    head = f"quick variants: `rbc-study run verify`, code {quick_version} · " if quick else ""
-    return table + f"\n{head}full runs: code {', '.join(sorted(versions)) or '?'} · {'; '.join(sorted(machines)) or '?'}\n"
+        head = f"quick variants: `rbc-study run verify`, code {verify.get('provenance', {}).get('code_version', '?')} · "
+    else:
+        head = kept_quick + " · " if kept_quick else ""
+    return table + f"\n{head}{'; '.join(sorted(machines)) or previous_machine(previous)}\n"
+
+
+def previous_machine(previous):
+    for line in previous.splitlines():
+        if line.startswith("quick variants:") or line.startswith("full runs:"):
+            return line.split(" · ")[-1]
+    return "?"
 
 
 def study_order(name):
@@ -377,7 +409,7 @@ def main(results, docs, pages):
     def rewrite(match):
         head, study, table, _, end = match.groups()
         if study == "overview":
-            return head + "\n" + overview(results) + end
+            return head + "\n" + overview(results, match.group(4)) + end
         path = os.path.join(results, study, "summary.json")
         if not os.path.exists(path) or table not in TABLES:
             missing.append(f"{study}/{table}")

@@ -72,6 +72,12 @@ add_test(NAME postprocess_reader_reads_every_result
                  ${PROJECT_BINARY_DIR}/verify-results)
 set_tests_properties(postprocess_reader_reads_every_result PROPERTIES FIXTURES_REQUIRED verify_results TIMEOUT 600)
 
+# The README's overview of the studies regenerated from some studies' results: their rows new,
+# the others kept (postprocess/verification_tables.py).
+add_test(NAME postprocess_overview_keeps_the_rows_of_studies_not_rerun
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/postprocess/test_verification_tables.py)
+set_tests_properties(postprocess_overview_keeps_the_rows_of_studies_not_rerun PROPERTIES TIMEOUT 60)
+
 # The installed package from another CMake project: install to a temporary prefix, then
 # find_package(RbcSph) and a Poiseuille start-up program on RbcSph::sph (tests/package/).
 add_test(NAME installed_package_builds_a_program_on_the_solver
