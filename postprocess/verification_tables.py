@@ -351,7 +351,7 @@ def overview(results, previous):
         with open(path) as f:
             verify = json.load(f)
         quick = {x["study"]: x for x in verify["studies"]}
-    rows, machines = [], set()
+    rows, machines, old_machines = [], set(), previous_machines(previous)
     studies = set(quick) | set(kept) | {d for d in os.listdir(results) if os.path.exists(
         os.path.join(results, d, "summary.json")) and d != "verify"}
     for study in sorted(studies, key=study_order):
@@ -375,7 +375,7 @@ def overview(results, previous):
             machines.add(p.get("machine", "?"))
         elif old:
             cells += old[2:]
-            machines.add(previous_machine(previous))
+            machines |= old_machines
         else:
             cells += ["not in this record", "-", "-", "-"]
         rows.append([c.replace("\\|", "|") for c in cells])
@@ -385,14 +385,15 @@ def overview(results, previous):
         head = f"quick variants: `rbc-study run verify`, code {verify.get('provenance', {}).get('code_version', '?')} · "
     else:
         head = kept_quick + " · " if kept_quick else ""
-    return table + f"\n{head}{'; '.join(sorted(machines)) or previous_machine(previous)}\n"
+    return table + f"\n{head}{'; '.join(sorted(machines or old_machines)) or '?'}\n"
 
 
-def previous_machine(previous):
+def previous_machines(previous):
+    """The machines named by the last line of the region as it was (after its last ' · ', '; '-separated)."""
     for line in previous.splitlines():
         if line.startswith("quick variants:") or line.startswith("full runs:"):
-            return line.split(" · ")[-1]
-    return "?"
+            return set(line.split(" · ")[-1].split("; "))
+    return set()
 
 
 def study_order(name):

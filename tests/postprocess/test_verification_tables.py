@@ -16,7 +16,7 @@ PREVIOUS = """
 | poiseuille-convergence | PASS (7 checks), 2 s | PASS (27 checks) | 1 min 12 s | 1111 | `rbc-study run poiseuille-convergence` |
 | couette-convergence | PASS (7 checks), 2 s | FAIL (1 of 27 checks) | 1 min 42 s | 2222 | `rbc-study run couette-convergence` |
 
-quick variants: `rbc-study run verify`, code 0000 · machine A
+quick variants: `rbc-study run verify`, code 0000 · machine A; machine B
 """
 
 problems = []
