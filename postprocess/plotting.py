@@ -2,6 +2,7 @@
 PNG and PDF under a temporary name renamed into place (no reader sees a half-written plot), and the
 cell contours' geometry the capsule and cell-shape plots both need."""
 import os
+import sys
 
 import matplotlib
 
@@ -32,6 +33,14 @@ def save(figure, directory, stem):
     os.makedirs(directory, exist_ok=True)
     for extension in ("png", "pdf"):
         path = os.path.join(directory, f"{stem}.{extension}")
-        figure.savefig(path + ".part", format=extension, dpi=150, bbox_inches="tight")
-        os.replace(path + ".part", path)
+        try:
+            figure.savefig(path + ".part", format=extension, dpi=150, bbox_inches="tight")
+            os.replace(path + ".part", path)
+        except OSError as error:
+            # A full disk or a refused write: nothing half-written stays, and the script fails
+            # (rbc-study then ends with exit code 6) naming the file and the system's reason.
+            if os.path.exists(path + ".part"):
+                os.remove(path + ".part")
+            plt.close(figure)
+            sys.exit(f"plot: cannot write '{path}': {error.strerror or error}")
     plt.close(figure)

@@ -38,12 +38,14 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <system_error>
 
 namespace reference_fem {
 
@@ -775,10 +777,17 @@ void ChannelFlow::write_vtu(const std::string& path, double time) const {
     text.insert(field_data + std::string("<FieldData>").size(), time_value.str());
     std::ofstream out(part, std::ios::binary | std::ios::trunc);
     out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + part);
+    if (!out.flush()) {
+      const int error_number = errno != 0 ? errno : EIO;
+      std::remove(part.c_str());
+      throw std::system_error(error_number, std::generic_category(), "cannot write '" + path + "'");
+    }
   }
-  if (Utilities::MPI::this_mpi_process(flow.communicator) == 0 && std::rename(part.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + part + " to " + path);
+  if (Utilities::MPI::this_mpi_process(flow.communicator) == 0 && std::rename(part.c_str(), path.c_str()) != 0) {
+    const int error_number = errno;
+    std::remove(part.c_str());
+    throw std::system_error(error_number, std::generic_category(), "cannot rename into '" + path + "'");
+  }
   MPI_Barrier(flow.communicator);
 }
 

@@ -33,7 +33,7 @@ rbc_test(test_studies
           studies/harness/test_checkpoint.cc studies/harness/test_outputs.cc studies/harness/test_rbc_study.cc
           studies/harness/test_verify.cc studies/harness/test_verdicts.cc studies/harness/test_repository_text.cc
           studies/harness/test_rank_sweep.cc studies/harness/test_determinism.cc
-          studies/harness/test_run_time_checks.cc
+          studies/harness/test_run_time_checks.cc studies/harness/test_faults.cc
           studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc
           studies/startup_flows/test_startup_comparison.cc studies/startup_flows/test_scheme_choices.cc
           studies/startup_flows/test_reynolds_range.cc
@@ -44,7 +44,12 @@ rbc_test(test_studies
           studies/cost/test_bench.cc
           studies/reliability/test_stability_map.cc studies/reliability/test_long_run.cc
   LIBRARIES rbc_studies)
+# A full disk injected into a program (LD_PRELOAD) where a test may not mount a small tmpfs.
+add_library(rbc_full_disk SHARED studies/harness/full_disk.c)
+target_link_libraries(rbc_full_disk PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(test_studies rbc_full_disk)
 target_compile_definitions(test_studies PRIVATE RBC_STUDY_EXECUTABLE="$<TARGET_FILE:rbc-study>"
+                                               RBC_FULL_DISK_LIBRARY="$<TARGET_FILE:rbc_full_disk>"
                                                RBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_studies rbc-study)

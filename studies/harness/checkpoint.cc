@@ -1,14 +1,23 @@
 #include "studies/harness/checkpoint.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
 
 #include "studies/harness/hdf5_file.h"
 #include "studies/harness/input_error.h"
+#include "studies/harness/provenance.h"
 
 namespace fs = std::filesystem;
 
@@ -28,7 +37,126 @@ const std::vector<double>& RunRecord::array(const std::string& name) const {
 
 namespace {
 
-constexpr const char* format_name = "rbc-study checkpoint 3";
+constexpr const char* format_name = "rbc-study checkpoint 4";
+
+// The header at the start of every checkpoint, in HDF5's user block (the library and h5py read
+// the file past it): text lines "key value", then zeros to header_bytes.
+//   rbc-study checkpoint 4
+//   code v1.2-3-gabcdef      the rbc-study that wrote it
+//   study poiseuille-convergence
+//   run poiseuille_n020
+//   bytes 123456             the whole file's length
+//   crc64 0123456789abcdef   CRC-64 (ECMA-182, as xz) of the bytes after the header
+constexpr std::size_t header_bytes = 512;
+
+// CRC-64/XZ, bytewise from its table: about 400 MB/s, a few ms for a checkpoint of 10^5 particles.
+std::uint64_t crc64(std::uint64_t crc, const unsigned char* data, std::size_t size) {
+  static const std::array<std::uint64_t, 256> table = [] {
+    std::array<std::uint64_t, 256> t{};
+    for (std::uint64_t k = 0; k < 256; ++k) {
+      std::uint64_t c = k;
+      for (int bit = 0; bit < 8; ++bit) c = (c & 1) ? (c >> 1) ^ 0xC96C5795D7870F42ULL : c >> 1;
+      t[k] = c;
+    }
+    return t;
+  }();
+  crc = ~crc;
+  for (std::size_t k = 0; k < size; ++k) crc = table[(crc ^ data[k]) & 0xFF] ^ (crc >> 8);
+  return ~crc;
+}
+
+Checkpoint read_checkpoint_contents(const std::string& path);
+
+struct Header {
+  std::map<std::string, std::string> fields;
+  std::string field(const std::string& key) const {
+    const auto it = fields.find(key);
+    return it == fields.end() ? std::string() : it->second;
+  }
+};
+
+// The length and the CRC-64 of what follows the header in an open file.
+std::pair<std::uint64_t, std::uint64_t> body_length_and_crc(int fd) {
+  std::vector<unsigned char> buffer(1 << 20);
+  std::uint64_t crc = 0, length = header_bytes;
+  off_t offset = header_bytes;
+  for (;;) {
+    const ssize_t n = ::pread(fd, buffer.data(), buffer.size(), offset);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw std::system_error(errno, std::generic_category(), "read");
+    if (n == 0) break;
+    crc = crc64(crc, buffer.data(), static_cast<std::size_t>(n));
+    offset += n;
+    length += static_cast<std::uint64_t>(n);
+  }
+  return {length, crc};
+}
+
+std::string hex(std::uint64_t value) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+  return text;
+}
+
+// The file: the header, in the user block the HDF5 image was made with (the library's image
+// leaves it out), then the image.
+std::string sealed(const std::string& image, const Checkpoint& c) {
+  const std::uint64_t crc = crc64(0, reinterpret_cast<const unsigned char*>(image.data()), image.size());
+  std::string header = std::string(format_name) + "\ncode " + code_version() + "\nstudy " + c.study + "\nrun " +
+                       c.run + "\nbytes " + std::to_string(header_bytes + image.size()) + "\ncrc64 " + hex(crc) +
+                       "\n";
+  if (header.size() >= header_bytes) throw std::logic_error("checkpoint: the header does not fit its block");
+  header.resize(header_bytes, '\0');
+  return header + image;
+}
+
+// Reads and verifies the header of `path`; throws CheckpointRefused saying what is wrong.
+Header verified_header(const std::string& path, const std::string& study) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0)
+    throw CheckpointRefused("checkpoint '" + path + "' cannot be opened: " + std::strerror(errno));
+  std::string text(header_bytes, '\0');
+  const ssize_t n = ::pread(fd, text.data(), text.size(), 0);
+  std::pair<std::uint64_t, std::uint64_t> body{0, 0};
+  std::string read_error;
+  try {
+    if (n == static_cast<ssize_t>(header_bytes)) body = body_length_and_crc(fd);
+  } catch (const std::system_error& e) {
+    read_error = e.code().message();
+  }
+  ::close(fd);
+  const std::string name = "checkpoint '" + path + "'";
+  if (!read_error.empty()) throw CheckpointRefused(name + " cannot be read: " + read_error);
+  const std::size_t got = n > 0 ? static_cast<std::size_t>(n) : 0;
+  if (got >= 8 && text.compare(0, 8, "\x89HDF\r\n\x1a\n") == 0)
+    throw CheckpointRefused(name + " has no checkpoint header: it was written by an rbc-study older than the "
+                            "format '" + format_name + "', or is not a checkpoint");
+  if (got < 21 || text.compare(0, 21, "rbc-study checkpoint ") != 0)
+    throw CheckpointRefused(name + " is not an rbc-study checkpoint");
+  if (got < header_bytes)
+    throw CheckpointRefused(name + " is cut short: " + std::to_string(got) + " bytes, less than its header");
+  Header header;
+  std::istringstream lines(text.substr(0, text.find('\0')));
+  std::string line;
+  std::getline(lines, line);
+  if (line != format_name)
+    throw CheckpointRefused(name + " is of the format '" + line + "', and this rbc-study reads '" + format_name +
+                            "' only");
+  while (std::getline(lines, line)) {
+    const std::size_t space = line.find(' ');
+    if (space != std::string::npos) header.fields[line.substr(0, space)] = line.substr(space + 1);
+  }
+  if (!study.empty() && header.field("study") != study)
+    throw CheckpointRefused(name + " is of study '" + header.field("study") + "', not '" + study + "'");
+  const std::string length = std::to_string(body.first);
+  if (header.field("bytes") != length)
+    throw CheckpointRefused(name + " is cut short: " + length + " bytes of the " + header.field("bytes") +
+                            " written (a crash of the machine, or a copy that did not finish)");
+  if (header.field("crc64") != hex(body.second))
+    throw CheckpointRefused(name + " is damaged: the CRC-64 of its contents is " + hex(body.second) +
+                            ", not the " + header.field("crc64") + " written");
+  return header;
+}
 
 // The particle arrays by name: one list for writing and reading.
 using RealArray = std::vector<double> sph::Particles::*;
@@ -66,8 +194,14 @@ std::uint64_t as_count(double x) { return static_cast<std::uint64_t>(x); }
 
 }  // namespace
 
+std::string previous_checkpoint(const std::string& path) {
+  const std::string suffix = ".h5";
+  const bool h5 = path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return (h5 ? path.substr(0, path.size() - suffix.size()) : path) + ".previous.h5";
+}
+
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  Hdf5File h5(path);
+  Hdf5File h5(path, header_bytes);
   const sph::SimulationState& s = c.state;
   h5.attribute("/", "format", format_name);
   h5.attribute("/", "finished", c.finished ? 1.0 : 0.0);
@@ -103,10 +237,37 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   h5.attribute("record", "format", format_name);  // the group exists even for an empty record
   for (const auto& [name, values] : c.record.arrays) h5.write("record", name, values);
   for (const auto& [name, value] : c.record.numbers) h5.attribute("record", name, value);
-  h5.close();
+  OutputDirectory::write_temporary(path, sealed(h5.image(), c), true);
+  // The two generations: once the new file is whole on the disk, the newest becomes the previous
+  // one and the new file the newest.
+  std::error_code error;
+  if (fs::exists(path, error)) {
+    fs::rename(path, previous_checkpoint(path), error);
+    if (error) {
+      std::error_code ignored;
+      fs::remove(OutputDirectory::temporary(path), ignored);
+      throw std::system_error(error, "cannot rename '" + path + "' to '" + previous_checkpoint(path) + "'");
+    }
+  }
+  OutputDirectory::publish(path);
+  sync_to_disk(fs::path(path).parent_path().string());
 }
 
-Checkpoint read_checkpoint(const std::string& path) {
+Checkpoint read_checkpoint(const std::string& path, const std::string& study) {
+  const Header header = verified_header(path, study);
+  try {
+    Checkpoint c = read_checkpoint_contents(path);
+    c.study = header.field("study");
+    c.run = header.field("run");
+    c.code_version = header.field("code");
+    return c;
+  } catch (const std::runtime_error& e) {
+    throw CheckpointRefused("checkpoint '" + path + "' cannot be read: " + e.what());
+  }
+}
+
+namespace {
+Checkpoint read_checkpoint_contents(const std::string& path) {
   Hdf5Reader h5(path);
   if (h5.text_attribute("/", "format") != format_name)
     throw std::runtime_error("'" + path + "' is not an rbc-study checkpoint (" + format_name + ")");
@@ -147,6 +308,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     if (name != "format") c.record.numbers[name] = h5.real_attribute("record", name);
   return c;
 }
+}  // namespace
 
 // The stop flag: set by the handler, read by the runs after every step.
 namespace {
@@ -178,12 +340,36 @@ std::string Checkpoints::path(const std::string& tag) const { return out_.file("
 
 Checkpoints::Restored Checkpoints::restore(const std::string& tag, sph::Simulation& simulation,
                                            RunRecord& record) const {
-  if (!settings_.restart || !fs::exists(path(tag))) return Restored::nothing;
-  Checkpoint c = read_checkpoint(path(tag));
+  const std::string newest = path(tag), previous = previous_checkpoint(newest);
+  if (!settings_.restart || (!fs::exists(newest) && !fs::exists(previous))) return Restored::nothing;
+  // The newest generation, or the one before it when the newest is refused.
+  Checkpoint c;
+  std::string used, refused;
+  for (const std::string& file : {newest, previous}) {
+    if (!fs::exists(file)) continue;
+    try {
+      c = read_checkpoint(file, settings_.study);
+      used = file;
+      break;
+    } catch (const CheckpointRefused& e) {
+      refused += std::string(refused.empty() ? "" : "; ") + e.what();
+    }
+  }
+  if (used.empty())
+    throw InputError("--restart: run " + tag + " has no checkpoint to continue from: " + refused +
+                     ". To run " + tag + " afresh within the restart, remove " + newest + " and " + previous +
+                     "; or start the study afresh without --restart");
+  if (used == previous)
+    std::cerr << "rbc-study: " << (refused.empty() ? "checkpoint '" + newest + "' is missing" : refused)
+              << "; run " << tag << " continues from its previous checkpoint '" << previous << "' (t = "
+              << c.state.time << " s)\n";
+  if (c.code_version != code_version())
+    std::cerr << "rbc-study: checkpoint '" << used << "' was written by rbc-study " << c.code_version
+              << ", this is " << code_version() << ": the run continues bit for bit only if the two compute alike\n";
   try {
     simulation.restore(c.state);
   } catch (const std::invalid_argument& e) {
-    throw InputError("--restart: checkpoint '" + path(tag) + "' does not fit run " + tag + ": " + e.what());
+    throw InputError("--restart: checkpoint '" + used + "' does not fit run " + tag + ": " + e.what());
   }
   record = std::move(c.record);
   return c.finished ? Restored::finished : Restored::unfinished;
@@ -191,7 +377,7 @@ Checkpoints::Restored Checkpoints::restore(const std::string& tag, sph::Simulati
 
 void Checkpoints::write(const std::string& tag, const sph::Simulation& simulation, const RunRecord& record,
                         bool finished) {
-  write_checkpoint(path(tag), {simulation.state(), record, finished});
+  write_checkpoint(path(tag), {simulation.state(), record, finished, settings_.study, tag, code_version()});
   last_write_ = now();
 }
 
@@ -224,7 +410,7 @@ void begin_checkpointed_run(const OutputDirectory& out, const CheckpointedComman
   j["study"] = command.study;
   j["quick"] = command.quick;
   j["parameters"] = command.parameters;
-  out.write_text("checkpoints/command.json", j.dump(2) + "\n");
+  out.write_text("checkpoints/command.json", j.dump(2) + "\n", true);
 }
 
 CheckpointedCommand read_checkpointed_command(const std::string& directory) {

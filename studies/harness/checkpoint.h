@@ -2,8 +2,15 @@
 // keeps, for each of its runs, a checkpoint file OUTPUT/checkpoints/TAG.h5: the simulation's state
 // (sph::SimulationState) and what the run has recorded so far (RunRecord). It is written every
 // `interval` seconds of wall time, when the process is asked to stop (SIGINT, SIGTERM; the run
-// then ends with Interrupted) and when the run ends. Each file is written under a temporary name
-// and renamed, so a run killed outright (SIGKILL) loses at most one interval.
+// then ends with Interrupted) and when the run ends. Each file is written under a temporary name,
+// forced to the disk and renamed, so a run killed outright (SIGKILL), or a machine that goes down,
+// loses at most one interval.
+//
+// Checkpoints defend themselves (docs/architecture.md, "Faults"): each file opens with a header
+// (the format, the code version, the study and the run, its length and a CRC-64 of the rest), and
+// a file cut short, damaged, of another study or of another format is refused by name. Two
+// generations are kept, TAG.h5 and TAG.previous.h5: a restart whose newest checkpoint is refused
+// continues from the one before.
 //
 // `rbc-study run STUDY --restart DIR` reads the study, its variant and its parameters from
 // DIR/checkpoints/command.json and restores every run from its checkpoint: a finished run is not
@@ -34,14 +41,28 @@ struct RunRecord {
   const std::vector<double>& array(const std::string& name) const;  // throws if missing
 };
 
-// One checkpoint file: the state, the record, and whether the run had ended.
+// One checkpoint file: the state, the record, whether the run had ended, and whose it is.
 struct Checkpoint {
   sph::SimulationState state;
   RunRecord record;
   bool finished = false;
+  std::string study, run;      // the study and the run (its tag) that wrote it
+  std::string code_version;    // of the rbc-study that wrote it (read back; written as this build's)
 };
+
+// A checkpoint that cannot be used: cut short, damaged, not a checkpoint, or of another study or
+// format. The message names the file and says which.
+class CheckpointRefused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes `path` (the one it replaces kept as previous_checkpoint(path)); throws std::system_error
+// naming the file when the file system refuses, leaving the generations there were.
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
-Checkpoint read_checkpoint(const std::string& path);  // throws std::runtime_error naming the file
+// Reads and verifies `path`; throws CheckpointRefused. `study`: the study it must be of (any if empty).
+Checkpoint read_checkpoint(const std::string& path, const std::string& study = "");
+std::string previous_checkpoint(const std::string& path);  // TAG.h5 -> TAG.previous.h5
 
 // The run was asked to stop (SIGINT or SIGTERM) and its checkpoint is written.
 class Interrupted : public std::runtime_error {
@@ -61,6 +82,7 @@ int stop_signal();  // 0 until a stop is requested, then the signal
 struct CheckpointSettings {
   double interval = 300.0;  // s of wall time between checkpoints (0: only at a stop and a run's end)
   bool restart = false;     // continue from the checkpoints in the output folder
+  std::string study;        // the study whose runs these are (written in, and required of, each file)
 };
 
 class Checkpoints {
@@ -69,7 +91,8 @@ class Checkpoints {
 
   enum class Restored { nothing, unfinished, finished };
   // Restores run `tag` from its checkpoint when restarting and there is one: the simulation (of
-  // the same scene) and the record.
+  // the same scene) and the record. The newest checkpoint, or if it is refused the previous one
+  // (said on stderr); InputError naming both when neither can be used.
   Restored restore(const std::string& tag, sph::Simulation& simulation, RunRecord& record) const;
   // After every step of run `tag`: writes its checkpoint when the interval has passed, or when a
   // stop is requested, and then throws Interrupted. `record` is called only when writing.

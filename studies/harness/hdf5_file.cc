@@ -11,14 +11,43 @@
 namespace studies {
 
 namespace {
-void require(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
-}
+// The library's own error printout off while a writer or reader works: a failure is reported by
+// the exception, with the system's reason (a full disk is one line, not a stack of forty).
+class QuietHdf5 {
+ public:
+  QuietHdf5() {
+    H5Eget_auto2(H5E_DEFAULT, &printer_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, printer_, data_); }
+  QuietHdf5(const QuietHdf5&) = delete;
+  QuietHdf5& operator=(const QuietHdf5&) = delete;
+
+ private:
+  H5E_auto2_t printer_ = nullptr;
+  void* data_ = nullptr;
+};
 }  // namespace
 
-Hdf5File::Hdf5File(const std::string& path) : path_(path) {
-  file_ = H5Fcreate(OutputDirectory::temporary(path).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("HDF5: cannot create '" + path + "'");
+// The file is built in memory (HDF5's core driver, no backing store) and written by
+// OutputDirectory::write_file: every system call on the disk is then this code's, and a full disk
+// fails one write() with its reason. (A file the library fails to close on a full disk stays in
+// its tables, and its closing at exit faults.)
+Hdf5File::Hdf5File(const std::string& path, std::size_t user_block) : path_(path) {
+  QuietHdf5 quiet;
+  const hid_t creation = H5Pcreate(H5P_FILE_CREATE);
+  if (user_block > 0) H5Pset_userblock(creation, user_block);
+  const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_core(access, 1 << 20, 0);
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, creation, access);
+  H5Pclose(access);
+  H5Pclose(creation);
+  if (file_ < 0) throw std::runtime_error("HDF5: cannot create '" + path + "' in memory");
+}
+
+// A failed write into the in-memory file: out of memory, or a name written twice.
+void Hdf5File::require(int status, const std::string& what) const {
+  if (status < 0) throw std::runtime_error("HDF5: cannot write " + what + " into '" + path_ + "'");
 }
 
 Hdf5File::Hdf5File(Hdf5File&& other) noexcept : path_(std::move(other.path_)), file_(other.file_) {
@@ -26,10 +55,10 @@ Hdf5File::Hdf5File(Hdf5File&& other) noexcept : path_(std::move(other.path_)), f
 }
 
 Hdf5File::~Hdf5File() {
-  // Not closed: the run failed part-way; leave no half-written file behind.
+  // Not closed: the run failed part-way; nothing of it reached the disk.
   if (file_ >= 0) {
+    QuietHdf5 quiet;
     H5Fclose(file_);
-    std::remove(OutputDirectory::temporary(path_).c_str());
   }
 }
 
@@ -50,21 +79,22 @@ long long Hdf5File::open_group(const std::string& group) {
     H5Gclose(current);
     current = next;
   }
-  if (current < 0) throw std::runtime_error("HDF5: cannot open group '" + group + "'");
+  if (current < 0) throw std::runtime_error("HDF5: cannot make the group '" + group + "' in '" + path_ + "'");
   return current;
 }
 
 void Hdf5File::write_array(const std::string& group, const std::string& name, long long file_type,
                            long long memory_type, const void* data, std::size_t size) {
+  QuietHdf5 quiet;
   const hid_t g = open_group(group);
   const hsize_t extent = size;
   const hid_t space = H5Screate_simple(1, &extent, nullptr);
   const hid_t set = H5Dcreate2(g, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = H5Dwrite(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  H5Dclose(set);
+  const herr_t status = set < 0 ? herr_t(-1) : H5Dwrite(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if (set >= 0) H5Dclose(set);
   H5Sclose(space);
   H5Gclose(g);
-  require(status, "writing " + group + "/" + name);
+  require(status, group + "/" + name);
 }
 
 void Hdf5File::write(const std::string& group, const std::string& name, const std::vector<double>& values) {
@@ -77,14 +107,15 @@ void Hdf5File::write(const std::string& group, const std::string& name, const st
 
 void Hdf5File::scalar_attribute(const std::string& group, const std::string& name, long long file_type,
                                 long long memory_type, const void* data) {
+  QuietHdf5 quiet;
   const hid_t g = open_group(group);
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t a = H5Acreate2(g, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = H5Awrite(a, memory_type, data);
-  H5Aclose(a);
+  const herr_t status = a < 0 ? herr_t(-1) : H5Awrite(a, memory_type, data);
+  if (a >= 0) H5Aclose(a);
   H5Sclose(space);
   H5Gclose(g);
-  require(status, "attribute " + group + "@" + name);
+  require(status, "the attribute " + group + "@" + name);
 }
 
 void Hdf5File::attribute(const std::string& group, const std::string& name, double value) {
@@ -110,27 +141,38 @@ void Hdf5File::attribute(const std::string& group, const std::string& name, cons
   H5Tclose(type);
 }
 
+std::string Hdf5File::image() {
+  if (file_ < 0) throw std::logic_error("HDF5: '" + path_ + "' is closed");
+  QuietHdf5 quiet;
+  std::string bytes;
+  const bool flushed = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
+  const ssize_t size = flushed ? H5Fget_file_image(file_, nullptr, 0) : -1;
+  if (size > 0) {
+    bytes.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file_, bytes.data(), bytes.size()) != size) bytes.clear();
+  }
+  H5Fclose(file_);
+  file_ = -1;
+  if (bytes.empty()) throw std::runtime_error("HDF5: cannot take the image of '" + path_ + "'");
+  return bytes;
+}
+
 void Hdf5File::close() {
   if (file_ < 0) return;
-  const herr_t status = H5Fclose(file_);
-  file_ = -1;
-  require(status, "closing " + path_);
-  OutputDirectory::publish(path_);
+  OutputDirectory::write_file(path_, image());
 }
 
 Hdf5Reader::Hdf5Reader(const std::string& path) : path_(path) {
-  // Without the library's own error printout: a missing or broken file is reported by the exception.
-  H5E_auto2_t printer = nullptr;
-  void* printer_data = nullptr;
-  H5Eget_auto2(H5E_DEFAULT, &printer, &printer_data);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  QuietHdf5 quiet;  // a missing or broken file is reported by the exception
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  H5Eset_auto2(H5E_DEFAULT, printer, printer_data);
   if (file_ < 0) throw std::runtime_error("HDF5: cannot open '" + path + "' for reading");
 }
 
 Hdf5Reader::~Hdf5Reader() {
-  if (file_ >= 0) H5Fclose(file_);
+  if (file_ >= 0) {
+    QuietHdf5 quiet;
+    H5Fclose(file_);
+  }
 }
 
 bool Hdf5Reader::exists(const std::string& path) const {

@@ -1,8 +1,11 @@
 // A small writer for results.h5 over the HDF5 C library (the OpenMPI build that deal.II links;
 // docs/architecture.md, Debian pitfalls). Groups are paths like "poiseuille/n040/t0"; the file is
-// written under a temporary name and renamed into place by close().
+// built in memory and written, under a temporary name renamed into place, by close(). A write the
+// file system refuses throws std::system_error naming the file, with the system's reason; nothing
+// half-written stays.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -10,7 +13,9 @@ namespace studies {
 
 class Hdf5File {
  public:
-  explicit Hdf5File(const std::string& path);
+  // `user_block`: bytes reserved at the file's start for the writer's own header (0, or a power of
+  // two from 512; HDF5 and h5py read the file past it).
+  explicit Hdf5File(const std::string& path, std::size_t user_block = 0);
   ~Hdf5File();
   Hdf5File(const Hdf5File&) = delete;
   Hdf5File& operator=(const Hdf5File&) = delete;
@@ -22,10 +27,13 @@ class Hdf5File {
   void attribute(const std::string& group, const std::string& name, double value);
   void integer_attribute(const std::string& group, const std::string& name, long value);
   void attribute(const std::string& group, const std::string& name, const std::string& value);  // UTF-8, variable length
-  // Flushes, closes and renames the file into place.
+  // Writes the file (OutputDirectory::write_file) and closes it.
   void close();
+  // Closes the file and returns its bytes, for the caller to complete and write.
+  std::string image();
 
  private:
+  void require(int status, const std::string& what) const;
   long long open_group(const std::string& group);
   void scalar_attribute(const std::string& group, const std::string& name, long long file_type,
                         long long memory_type, const void* data);

@@ -5,11 +5,16 @@
 //                 [--no-plots] [--checkpoint-interval S] [--restart DIR]
 //   rbc-study bench [options of run]     (the same as: rbc-study run bench ...)
 // Exit codes: 0 success, every check passed; 2 bad input (nothing written); 3 the run became
-// unstable; 4 a check failed (after every result was written); 128 + the signal when stopped by
-// SIGINT or SIGTERM (after writing a checkpoint); 1 anything else.
+// unstable; 4 a check failed (after every result was written); 5 the file system refused a write
+// (no space, a quota, a permission, an I/O error: the file and the reason named, the checkpoints
+// kept, no half-written file left); 6 a plot script failed (the results and the verdict complete);
+// 128 + the signal when stopped by SIGINT or SIGTERM (after writing a checkpoint); 1 anything else.
 #include <omp.h>
 
+#include <csignal>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -28,6 +33,8 @@ namespace {
 constexpr int exit_bad_input = 2;
 constexpr int exit_unstable = 3;
 constexpr int exit_check_failed = 4;
+constexpr int exit_file_system = 5;
+constexpr int exit_plot_failed = 6;
 
 void print_usage(std::ostream& out) {
   out << "usage:\n"
@@ -52,8 +59,9 @@ void print_usage(std::ostream& out) {
          "                      checkpoints (its study, variant and parameters are read from there)\n"
          "  --set check.NAME=V  tighten or relax the bound of one of the study's checks (listed by params)\n"
          "exit codes: 0 success, every check passed; 2 bad input (nothing written); 3 the run became\n"
-         "            unstable; 4 a check failed (every result written); 130/143 stopped by SIGINT/SIGTERM\n"
-         "            after writing a checkpoint\n";
+         "            unstable; 4 a check failed (every result written); 5 a file could not be written\n"
+         "            (no space, quota, permission, I/O error; the checkpoints kept); 6 a plot script failed\n"
+         "            (the results complete); 130/143 stopped by SIGINT/SIGTERM after writing a checkpoint\n";
 }
 
 // The names of the studies that answer yes, comma-separated.
@@ -142,6 +150,18 @@ Command parse(int argc, char** argv) {
   return c;
 }
 
+// The command that continues a stopped run from its checkpoints.
+std::string restart_command(const Command& c, const studies::Study& study, const studies::RunContext& context) {
+  return (context.ranks > 1 ? "mpirun -np " + std::to_string(context.ranks) + " " : std::string()) +
+         "rbc-study run " + study.name() + " --restart " + context.output_directory +
+         (c.threads > 0 ? " --threads " + std::to_string(c.threads) : std::string());
+}
+
+int run_study(const Command& c, const studies::Study& study, const studies::ParameterSet& parameters, bool quick,
+              studies::RunContext& context);
+void report_file_system_fault(const std::system_error& e, const Command& c, const studies::Study& study,
+                              const studies::RunContext& context);
+
 int run(const Command& c) {
   if (c.verb == "list") {
     for (const auto& study : studies::all_studies())
@@ -195,7 +215,40 @@ int run(const Command& c) {
   context.quick = quick;
   context.checkpoints.interval = c.checkpoint_interval;
   context.checkpoints.restart = !c.restart.empty();
+  context.checkpoints.study = study.name();
   studies::check_output_directory_writable(context.output_directory);
+  try {
+    return run_study(c, study, parameters, quick, context);
+  } catch (const std::system_error& e) {
+    // The file system refused a write (std::filesystem's errors are system errors too).
+    report_file_system_fault(e, c, study, context);
+    return exit_file_system;
+  }
+}
+
+// What a refused write leaves and how to go on: the file and the system's reason, the files kept,
+// and the command that continues once the fault is removed. The file cut short is removed.
+void report_file_system_fault(const std::system_error& e, const Command& c, const studies::Study& study,
+                              const studies::RunContext& context) {
+  studies::remove_partial_files(context.output_directory);
+  const std::string prefix = context.ranks > 1 ? "rbc-study (rank " + std::to_string(context.rank) + "): " : "rbc-study: ";
+  std::cerr << "\n" << prefix << e.what() << "\n";
+  std::error_code error;
+  const bool can_restart = study.restartable() &&
+                           std::filesystem::exists(context.output_directory + "/checkpoints/command.json", error);
+  if (can_restart) {
+    std::cerr << prefix << "kept: every file written before, and in " << context.output_directory
+              << "/checkpoints the last complete checkpoint of each run\n"
+              << prefix << "once the fault is removed (space freed, permission given), continue with: "
+              << restart_command(c, study, context) << "\n";
+  } else {
+    std::cerr << prefix << "kept: every file written before in " << context.output_directory
+              << "; once the fault is removed (space freed, permission given), run the study again\n";
+  }
+}
+
+int run_study(const Command& c, const studies::Study& study, const studies::ParameterSet& parameters, bool quick,
+              studies::RunContext& context) {
   // Rank 0 clears what a killed run left and, starting afresh, the old checkpoints; the other
   // ranks wait for it before they write theirs.
   if (context.rank == 0) {
@@ -215,27 +268,34 @@ int run(const Command& c) {
     if (context.rank == 0)
       std::cerr << "\nrbc-study: " << e.what() << "\n"
                 << "rbc-study: continue with: "
-                << (context.ranks > 1 ? "mpirun -np " + std::to_string(context.ranks) + " " : std::string())
-                << "rbc-study run " << study.name() << " --restart " << context.output_directory
-                << (c.threads > 0 ? " --threads " + std::to_string(c.threads) : std::string()) << "\n";
+                << restart_command(c, study, context) << "\n";
     return 128 + e.signal();
   }
   if (context.rank != 0) return 0;
-  if (c.plots) studies::make_plots(study, context.output_directory);
+  const bool plots_failed = c.plots && studies::make_plots(study, context.output_directory) == studies::Plots::failed;
   studies::print_verdict(std::cout, checks);
   const std::size_t failed = studies::failures(checks);
-  if (failed == 0) return 0;
-  std::cerr << "\nrbc-study: " << failed << " of " << checks.size() << " checks failed (tables/checks.txt in "
-            << context.output_directory << "):\n";
-  for (const studies::Check& check : checks)
-    if (!check.passed()) std::cerr << "  " << check.statement() << "\n";
-  return exit_check_failed;
+  if (failed > 0) {
+    std::cerr << "\nrbc-study: " << failed << " of " << checks.size() << " checks failed (tables/checks.txt in "
+              << context.output_directory << "):\n";
+    for (const studies::Check& check : checks)
+      if (!check.passed()) std::cerr << "  " << check.statement() << "\n";
+    return exit_check_failed;
+  }
+  if (plots_failed) {
+    std::cerr << "\nrbc-study: the plot script failed (its message above); the results and the verdict are complete\n";
+    return exit_plot_failed;
+  }
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   reference_fem::MpiSession mpi(argc, argv);  // deal.II is linked: MPI for every run (docs/architecture.md)
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
+  // instead of ending the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   for (int k = 1; k < argc; ++k) {
     if (std::strcmp(argv[k], "--version") == 0) {
       std::cout << "rbc-study " << studies::code_version() << "\n";
@@ -251,6 +311,9 @@ int main(int argc, char** argv) {
   } catch (const studies::InputError& e) {
     std::cerr << "rbc-study: bad input: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const studies::PlotsFailed& e) {
+    std::cerr << "\nrbc-study: " << e.what() << "\n";
+    return exit_plot_failed;
   } catch (const reference_fem::SolverFailure& e) {
     std::cerr << "\nrbc-study: the solver failed: " << e.what() << "\n";
     return exit_unstable;

@@ -1,12 +1,14 @@
 #include "studies/harness/output_directory.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
-#include <unistd.h>
 
 #include "studies/harness/input_error.h"
 
@@ -37,9 +39,27 @@ OutputDirectory::OutputDirectory(const std::string& path) : root_(path) {
     throw InputError("output folder '" + path + "' cannot be created: " + error.message());
 }
 
+std::system_error file_system_error(const std::string& action, const std::string& file, int error_number) {
+  return std::system_error(error_number != 0 ? error_number : EIO, std::generic_category(),
+                           "cannot " + action + " '" + file + "'");
+}
+
+void sync_to_disk(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw file_system_error("open", path, errno);
+  const int status = ::fsync(fd);
+  const int error_number = errno;
+  ::close(fd);
+  // A folder's fsync is refused by some file systems (EINVAL): its entries are then as durable as
+  // that file system makes them.
+  if (status != 0 && error_number != EINVAL) throw file_system_error("write to the disk", path, error_number);
+}
+
 std::string OutputDirectory::file(const std::string& relative) const {
   const fs::path full = fs::path(root_) / relative;
-  fs::create_directories(full.parent_path());
+  std::error_code error;
+  fs::create_directories(full.parent_path(), error);
+  if (error) throw std::system_error(error, "cannot create the folder '" + full.parent_path().string() + "'");
   return full.string();
 }
 
@@ -50,17 +70,39 @@ std::string OutputDirectory::temporary(const std::string& final_path) {
 void OutputDirectory::publish(const std::string& final_path) {
   std::error_code error;
   fs::rename(temporary(final_path), final_path, error);
-  if (error) throw std::runtime_error("cannot rename into '" + final_path + "': " + error.message());
+  if (error) {
+    std::error_code ignored;
+    fs::remove(temporary(final_path), ignored);
+    throw std::system_error(error, "cannot rename into '" + final_path + "'");
+  }
 }
 
-void OutputDirectory::write_text(const std::string& relative, const std::string& content) const {
-  const std::string path = file(relative);
-  {
-    std::ofstream out(temporary(path), std::ios::binary);
-    out << content;
-    if (!out) throw std::runtime_error("cannot write '" + temporary(path) + "'");
-  }
+void OutputDirectory::write_file(const std::string& path, const std::string& content, bool durable) {
+  write_temporary(path, content, durable);
   publish(path);
+}
+
+void OutputDirectory::write_temporary(const std::string& path, const std::string& content, bool durable) {
+  const std::string part = temporary(path);
+  const int fd = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw file_system_error("create", part, errno);
+  std::size_t written = 0;
+  int error_number = 0;
+  while (written < content.size() && error_number == 0) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n > 0) written += static_cast<std::size_t>(n);
+    else if (n < 0 && errno != EINTR) error_number = errno;
+  }
+  if (error_number == 0 && durable && ::fsync(fd) != 0) error_number = errno;
+  if (::close(fd) != 0 && error_number == 0) error_number = errno;
+  if (error_number != 0) {
+    ::unlink(part.c_str());
+    throw file_system_error("write", path, error_number);
+  }
+}
+
+void OutputDirectory::write_text(const std::string& relative, const std::string& content, bool durable) const {
+  write_file(file(relative), content, durable);
 }
 
 void remove_partial_files(const std::string& path) {

@@ -1,5 +1,6 @@
 #include "studies/harness/plots.h"
 
+#include "studies/harness/output_directory.h"
 #include "studies/harness/study.h"
 
 #include <cstdlib>
@@ -37,23 +38,25 @@ std::string plot_script_path(const Study& study) {
   return std::string();
 }
 
-bool make_plots(const Study& study, const std::string& output_directory) {
+Plots make_plots(const Study& study, const std::string& output_directory) {
   const std::string script = plot_script_path(study);
-  if (script.empty()) return false;
+  if (script.empty()) return Plots::not_made;
   const std::string command = std::string(python) + " " + quoted(script) + " " + quoted(output_directory);
   const std::string check = std::string(python) + " -c 'import matplotlib, h5py' > /dev/null 2>&1";
   if (std::system(check.c_str()) != 0) {
     std::cout << "plots: not made (Debian's python3 with python3-matplotlib and python3-h5py is needed: bash "
                  "scripts/install-dependencies.sh); to make them: "
               << command << "\n";
-    return false;
+    return Plots::not_made;
   }
   std::cout.flush();
   if (std::system(command.c_str()) != 0) {
-    std::cout << "plots: the plot script failed (the results are complete); to retry: " << command << "\n";
-    return false;
+    remove_partial_files(output_directory);
+    std::cout.flush();
+    std::cerr << "plots: the plot script failed (the results are complete); to retry: " << command << "\n";
+    return Plots::failed;
   }
-  return true;
+  return Plots::made;
 }
 
 }  // namespace studies

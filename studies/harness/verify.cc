@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 struct StudyOutcome {
   std::string name, summary, status = "completed", folder;
   double wall_time = 0.0;
-  bool completed = true;
+  bool completed = true, plots_failed = false;
   std::vector<Check> checks;
 };
 
@@ -54,7 +54,8 @@ std::string status_of(const StudyOutcome& o) {
   if (!o.completed) return o.status;
   const std::size_t failed = failures(o.checks);
   const std::string n = std::to_string(o.checks.size()) + (o.checks.size() == 1 ? " check" : " checks");
-  return failed == 0 ? "PASS (" + n + ")" : "FAIL (" + std::to_string(failed) + " of " + n + ")";
+  return (failed == 0 ? "PASS (" + n + ")" : "FAIL (" + std::to_string(failed) + " of " + n + ")") +
+         (o.plots_failed ? "; its plot script failed" : "");
 }
 
 std::string read_file(const fs::path& path) {
@@ -204,7 +205,7 @@ class VerifyStudy : public Study {
       const auto start = std::chrono::steady_clock::now();
       try {
         o.checks = study->run(sp, c);
-        make_plots(*study, o.folder);
+        o.plots_failed = make_plots(*study, o.folder) == Plots::failed;
         print_verdict(std::cout, o.checks);
       } catch (const sph::InstabilityError& e) {
         o.completed = false, o.status = std::string("unstable: ") + e.what();
@@ -230,16 +231,20 @@ class VerifyStudy : public Study {
                                     {"failed_checks", failures(o.checks)},
                                     {"wall_time_s", o.wall_time}});
     out.write_text("summary.json", summary.dump(2) + "\n");
-    std::size_t incomplete = 0;
+    std::size_t incomplete = 0, plots_failed = 0;
     std::cout << "\nverify: " << outcomes.size() << " studies in " << seconds(total) << " s\n";
     for (const StudyOutcome& o : outcomes) {
       std::cout << "  " << o.name << ": " << status_of(o) << " (" << seconds(o.wall_time) << " s)\n";
       incomplete += !o.completed;
+      plots_failed += o.plots_failed;
     }
     std::cout << "report: " << out.file("report.html") << " (and report.md, junit.xml)\n";
     if (incomplete > 0)
       throw sph::InstabilityError("verify: " + std::to_string(incomplete) + " of " + std::to_string(outcomes.size()) +
                                   " studies did not complete (report.md says which and why)");
+    if (plots_failed > 0 && failures(checks) == 0)
+      throw PlotsFailed("verify: the plot scripts of " + std::to_string(plots_failed) + " of " +
+                        std::to_string(outcomes.size()) + " studies failed (report.md says which); every check passed");
     return checks;
   }
 

@@ -12,8 +12,8 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "studies/harness/output_directory.h"
@@ -29,14 +29,15 @@ void write_poly_data(const std::string& path, vtkPolyData* data, double time) {
     time_array->SetValue(0, time);
     data->GetFieldData()->AddArray(time_array);
   }
+  // Written to memory and then to the disk by write_file: a full disk fails one write() with its
+  // reason (VTK's writer frees its arrays twice when the disk fills under it).
   vtkNew<vtkXMLPolyDataWriter> writer;
-  const std::string temporary = OutputDirectory::temporary(path);
-  writer->SetFileName(temporary.c_str());
+  writer->WriteToOutputStringOn();
   writer->SetInputData(data);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("VTK: cannot write '" + path + "'");
-  OutputDirectory::publish(path);
+  if (writer->Write() != 1) throw std::runtime_error("VTK: cannot make the snapshot '" + path + "' in memory");
+  OutputDirectory::write_file(path, writer->GetOutputString());
 }
 }  // namespace
 
@@ -144,18 +145,15 @@ void PvdCollection::add(double time, const std::string& relative_file) {
 }
 
 void PvdCollection::write() const {
-  {
-    std::ofstream out(OutputDirectory::temporary(path_));
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "  <Collection>\n";
-    out << std::setprecision(17);
-    for (const auto& [time, file] : entries_)
-      out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
-    out << "  </Collection>\n</VTKFile>\n";
-    if (!out) throw std::runtime_error("cannot write '" + path_ + "'");
-  }
-  OutputDirectory::publish(path_);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  out << std::setprecision(17);
+  for (const auto& [time, file] : entries_)
+    out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+  out << "  </Collection>\n</VTKFile>\n";
+  OutputDirectory::write_file(path_, out.str());
 }
 
 }  // namespace studies

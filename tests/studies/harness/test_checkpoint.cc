@@ -26,9 +26,11 @@
 #include <vector>
 
 #include "tests/studies/harness/hdf5_read.h"
+#include "tests/studies/harness/same_results.h"
 #include "tests/studies/harness/rbc_study_command.h"
 #include "studies/harness/checkpoint.h"
 #include "studies/harness/parameters.h"
+#include "studies/harness/provenance.h"
 #include "studies/scenes/startup_scene.h"
 
 extern char** environ;
@@ -67,13 +69,6 @@ pid_t spawn_rbc_study(const std::vector<std::string>& arguments, const std::stri
   posix_spawn_file_actions_destroy(&actions);
   EXPECT_EQ(status, 0) << "cannot start " << argv[0];
   return pid;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // What is wrong with a file a reader may open (empty if nothing): every .h5 opens and every
@@ -117,25 +112,6 @@ std::vector<std::string> defects_in(const std::string& folder) {
     if (!d.empty()) found.push_back(entry.path().string() + ": " + d);
   }
   return found;
-}
-
-void expect_same_results(const std::string& reference, const std::string& folder) {
-  const auto a = all_datasets(reference + "/results.h5"), b = all_datasets(folder + "/results.h5");
-  ASSERT_FALSE(a.empty());
-  ASSERT_EQ(a.size(), b.size());
-  for (const auto& [name, values] : a) {
-    ASSERT_TRUE(b.count(name)) << name;
-    EXPECT_TRUE(values == b.at(name)) << name << " differs from the uninterrupted run's";
-  }
-  std::size_t snapshots = 0;
-  for (const auto& entry : fs::directory_iterator(reference + "/vtk")) {
-    const fs::path other = fs::path(folder) / "vtk" / entry.path().filename();
-    ASSERT_TRUE(fs::exists(other)) << other;
-    EXPECT_EQ(read_text(entry.path()), read_text(other)) << other << " differs from the uninterrupted run's";
-    ++snapshots;
-  }
-  EXPECT_GT(snapshots, 4u);
-  EXPECT_FALSE(fs::exists(fs::path(folder) / "checkpoints")) << "the checkpoints stay after the study ended";
 }
 
 std::string uninterrupted_run() {
@@ -188,14 +164,17 @@ TEST(Checkpoint, FileReadsBackToTheBit) {
   studies::StartupScene scene = studies::make_startup_scene(studies::StartupFlowKind::poiseuille, 10, p);
   sph::Simulation simulation(scene.fill.particles, scene.physics, scene.fill.domain);
   simulation.advance_to(20 * simulation.next_time_step());
-  studies::Checkpoint written{simulation.state(), {}, true};
+  studies::Checkpoint written{simulation.state(), {}, true, "poiseuille-convergence", "poiseuille_n010", ""};
   written.record.arrays["u"] = {1.0, -2.5, 1e-300};
   written.record.numbers["wall_time"] = 0.1;
   const std::string path = fresh_folder("checkpoint_file") + ".h5";
   studies::write_checkpoint(path, written);
   ASSERT_FALSE(fs::exists(path + ".part"));
-  const studies::Checkpoint read = studies::read_checkpoint(path);
+  const studies::Checkpoint read = studies::read_checkpoint(path, "poiseuille-convergence");
   EXPECT_TRUE(read.finished);
+  EXPECT_EQ(read.study, "poiseuille-convergence");
+  EXPECT_EQ(read.run, "poiseuille_n010");
+  EXPECT_EQ(read.code_version, studies::code_version());
   EXPECT_EQ(read.record.arrays, written.record.arrays);
   EXPECT_EQ(read.record.numbers, written.record.numbers);
   const sph::SimulationState &a = written.state, &b = read.state;
@@ -221,6 +200,144 @@ TEST(Checkpoint, FileReadsBackToTheBit) {
   simulation.advance_to(40 * restored.next_time_step());
   restored.advance_to(40 * restored.next_time_step());
   EXPECT_EQ(simulation.particles().vx, restored.particles().vx);
+}
+
+// A checkpoint of a few steps of the Poiseuille start-up at 10 across, at `steps` steps.
+studies::Checkpoint small_checkpoint(int steps) {
+  studies::ParameterSet p;
+  studies::declare_startup_scene_parameters(p, studies::StartupFlowKind::poiseuille);
+  studies::StartupScene scene = studies::make_startup_scene(studies::StartupFlowKind::poiseuille, 10, p);
+  sph::Simulation simulation(scene.fill.particles, scene.physics, scene.fill.domain);
+  simulation.advance_to(steps * simulation.next_time_step());
+  return {simulation.state(), {}, false, "poiseuille-convergence", "poiseuille_n010", ""};
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << bytes;
+}
+
+// The message a refused file gives, or "" if it is read.
+std::string refusal(const std::string& path, const std::string& study = "poiseuille-convergence") {
+  try {
+    (void)studies::read_checkpoint(path, study);
+  } catch (const studies::CheckpointRefused& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Checkpoint, KeepsTwoGenerationsAndRefusesEveryDamagedOrForeignFileByName) {
+  const std::string folder = fresh_folder("checkpoint_generations");
+  fs::create_directories(folder);
+  const std::string path = folder + "/poiseuille_n010.h5";
+  const studies::Checkpoint first = small_checkpoint(3), second = small_checkpoint(6);
+  studies::write_checkpoint(path, first);
+  EXPECT_FALSE(fs::exists(studies::previous_checkpoint(path)));
+  studies::write_checkpoint(path, second);
+  EXPECT_EQ(studies::previous_checkpoint(path), folder + "/poiseuille_n010.previous.h5");
+  EXPECT_EQ(studies::read_checkpoint(path).state.time, second.state.time);
+  EXPECT_EQ(studies::read_checkpoint(studies::previous_checkpoint(path)).state.time, first.state.time);
+  EXPECT_NE(first.state.time, second.state.time);
+
+  const std::string good = read_text(path);
+  ASSERT_GT(good.size(), 4096u);
+  const std::string copy = folder + "/copy.h5";
+  struct Case {
+    std::string what, bytes, study, expected;
+  };
+  std::string flipped = good;
+  flipped[2 * good.size() / 3] ^= 0x10;  // one bit in the particle arrays
+  std::string other_format = good;
+  other_format.replace(0, 22, "rbc-study checkpoint 9");
+  const std::vector<Case> cases = {
+      {"cut short", good.substr(0, good.size() / 2), "poiseuille-convergence", "is cut short"},
+      {"cut short in its header", good.substr(0, 100), "poiseuille-convergence", "less than its header"},
+      {"one bit flipped", flipped, "poiseuille-convergence", "is damaged: the CRC-64"},
+      {"of another study", good, "couette-convergence", "is of study 'poiseuille-convergence', not 'couette-convergence'"},
+      {"of another format", other_format, "poiseuille-convergence", "is of the format 'rbc-study checkpoint 9'"},
+      {"an HDF5 file without the header", good.substr(512), "poiseuille-convergence", "has no checkpoint header"},
+      {"not a checkpoint", "set resolutions = 10\n", "poiseuille-convergence", "is not an rbc-study checkpoint"},
+  };
+  for (const Case& c : cases) {
+    write_bytes(copy, c.bytes);
+    const std::string message = refusal(copy, c.study);
+    EXPECT_NE(message.find("'" + copy + "'"), std::string::npos) << c.what << ": " << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << c.what << ": " << message;
+  }
+  // The good file is read, the same bytes under another name too.
+  write_bytes(copy, good);
+  EXPECT_EQ(refusal(copy), "");
+}
+
+// The checkpoints of a run stopped part-way with SIGTERM: the folder, with both generations of
+// every run that wrote two.
+std::string stopped_run(const std::string& name) {
+  const std::string folder = fresh_folder(name);
+  std::vector<std::string> arguments = study_arguments;
+  arguments.insert(arguments.end(), {"--output", folder});
+  const pid_t pid = spawn_rbc_study(arguments, folder + ".log");
+  wait_until_stepping(folder, 700);
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGTERM) << read_text(folder + ".log");
+  return folder;
+}
+
+// The runs' newest checkpoints that have a previous generation beside them.
+std::vector<std::string> newest_with_previous(const std::string& folder) {
+  std::vector<std::string> newest;
+  for (const auto& entry : fs::directory_iterator(folder + "/checkpoints")) {
+    const std::string path = entry.path().string();
+    if (entry.path().extension() == ".h5" && path.find(".previous.") == std::string::npos &&
+        fs::exists(studies::previous_checkpoint(path)))
+      newest.push_back(path);
+  }
+  return newest;
+}
+
+TEST(Checkpoint, RestartPassesOverADamagedNewestCheckpointToThePreviousAndEndsBitwise) {
+  const std::string reference = uninterrupted_run();
+  const std::string folder = stopped_run("checkpoint_damaged_newest");
+  const std::vector<std::string> newest = newest_with_previous(folder);
+  ASSERT_FALSE(newest.empty()) << "the stopped run kept no second generation";
+  for (const std::string& path : newest) {  // cut short, as a crash of the machine leaves a file
+    const std::string bytes = read_text(path);
+    write_bytes(path, bytes.substr(0, bytes.size() / 3));
+  }
+  const Outcome o = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1 --no-plots");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("'" + newest.front() + "' is cut short"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("continues from its previous checkpoint '" + studies::previous_checkpoint(newest.front())),
+            std::string::npos)
+      << o.output;
+  expect_same_results(reference, folder);
+}
+
+TEST(Checkpoint, BothGenerationsDamagedAreRefusedWithWhatToDoAndDoingItEndsBitwise) {
+  const std::string reference = uninterrupted_run();
+  const std::string folder = stopped_run("checkpoint_damaged_both");
+  const std::vector<std::string> newest = newest_with_previous(folder);
+  ASSERT_FALSE(newest.empty());
+  const std::string path = newest.front(), previous = studies::previous_checkpoint(path);
+  for (const std::string& file : {path, previous}) {
+    std::string bytes = read_text(file);
+    bytes[bytes.size() / 2] ^= 0x01;
+    write_bytes(file, bytes);
+  }
+  const Outcome refused = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1 --no-plots");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  for (const std::string& file : {path, previous})
+    EXPECT_NE(refused.output.find("'" + file + "' is damaged"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("remove " + path + " and " + previous), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(folder + "/results.h5"));
+  // As it says: that run's checkpoints removed, the restart runs it afresh, the others continue.
+  fs::remove(path);
+  fs::remove(previous);
+  const Outcome o = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1 --no-plots");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  expect_same_results(reference, folder);
 }
 
 TEST(Checkpoint, SigtermStopsWithACheckpointAndRestartEndsBitwiseAsTheUninterruptedRun) {

@@ -1,0 +1,164 @@
+// Faults of the file system a run stands on, injected: a disk that fills up at any point of a
+// study (a small tmpfs where the test may mount one; everywhere, a full disk injected by a
+// preloaded library, tests/studies/harness/full_disk.c) ends the run with exit code 5, a message
+// naming the file and the system's reason and the command that continues, and no half-written
+// file; once the fault is removed, --restart ends with results bitwise equal to an uninterrupted
+// run's. A plot script that cannot write its figure ends the study with exit code 6, its results
+// whole. (The damaged checkpoints are in test_checkpoint.cc.)
+#include <gtest/gtest.h>
+#include <sys/mount.h>
+
+#include <cmath>
+#include <iostream>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tests/studies/harness/rbc_study_command.h"
+#include "tests/studies/harness/same_results.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rbc_study_test;
+
+// Two resolutions, five snapshots each, checkpoints every 0.05 s, and the plots.
+const std::string study_arguments =
+    "run poiseuille-convergence --quick --set resolutions=10,20 --threads 1 --checkpoint-interval 0.05";
+
+std::string uninterrupted_run() {
+  static const std::string folder = [] {
+    const std::string f = fresh_folder("faults_reference");
+    const Outcome o = rbc_study(study_arguments + " --output " + f);
+    EXPECT_EQ(o.exit_code, 0) << o.output;
+    return f;
+  }();
+  return folder;
+}
+
+// The bytes of the files in a folder, and what a tmpfs charges for them (whole 4 kB pages).
+std::uintmax_t bytes_in(const std::string& folder, bool in_pages) {
+  std::uintmax_t total = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (entry.is_regular_file()) {
+      const std::uintmax_t size = entry.file_size();
+      total += in_pages ? (size + 4095) / 4096 * 4096 : size;
+    }
+  return total;
+}
+
+std::vector<std::string> partial_files(const std::string& folder) {
+  std::vector<std::string> found;
+  std::error_code error;
+  for (auto it = fs::recursive_directory_iterator(folder, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error))
+    if (it->path().extension() == ".part") found.push_back(it->path().string());
+  return found;
+}
+
+// A disk of `bytes` for the folder: a tmpfs mounted there, or (when `injected`, or when mounting
+// is not allowed) the preloaded library that fails the writes under it past that many bytes.
+class SmallDisk {
+ public:
+  SmallDisk(const std::string& folder, std::uintmax_t bytes, bool injected) : folder_(folder) {
+    fs::create_directories(folder);
+    folder_ = fs::canonical(folder).string();
+    if (!injected) {
+      const std::string options = "size=" + std::to_string(bytes);
+      mounted_ = ::mount("tmpfs", folder_.c_str(), "tmpfs", 0, options.c_str()) == 0;
+    }
+    if (!mounted_)
+      environment_ = std::string("LD_PRELOAD=") + RBC_FULL_DISK_LIBRARY + " RBC_FULL_DISK_FOLDER=" + folder_ +
+                     " RBC_FULL_DISK_BYTES=" + std::to_string(bytes) + " ";
+  }
+  ~SmallDisk() {
+    if (mounted_) ::umount2(folder_.c_str(), MNT_DETACH);
+  }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+
+  const std::string& folder() const { return folder_; }
+  bool mounted() const { return mounted_; }
+  // The command line prefix that runs a program on this disk.
+  const std::string& environment() const { return environment_; }
+  // The fault removed: room enough.
+  void free_space() {
+    if (mounted_) ::mount("tmpfs", folder_.c_str(), "tmpfs", MS_REMOUNT, "size=256m");
+    environment_.clear();
+  }
+
+ private:
+  std::string folder_, environment_;
+  bool mounted_ = false;
+};
+
+struct DiskCase {
+  bool injected;
+  double fraction;  // of the uninterrupted run's files
+};
+
+std::string case_name(const ::testing::TestParamInfo<DiskCase>& info) {
+  return std::string(info.param.injected ? "injected" : "tmpfs") + "_" +
+         std::to_string(static_cast<int>(std::lround(100 * info.param.fraction))) + "_percent";
+}
+
+class FullDisk : public ::testing::TestWithParam<DiskCase> {};
+
+TEST_P(FullDisk, EndsWithItsExitCodeNamingTheFileAndRestartEndsBitwise) {
+  const std::string reference = uninterrupted_run();
+  const DiskCase c = GetParam();
+  const std::string name = case_name(::testing::TestParamInfo<DiskCase>(c, 0));
+  const std::uintmax_t size = static_cast<std::uintmax_t>(c.fraction * bytes_in(reference, !c.injected));
+  SmallDisk small(fresh_folder("faults_" + name), size, c.injected);
+  if (!c.injected && !small.mounted()) GTEST_SKIP() << "a tmpfs cannot be mounted here; the injected cases stand in";
+  const std::string folder = small.folder() + "/results";
+  const Outcome full = run_command(small.environment() + RBC_STUDY_EXECUTABLE + " " + study_arguments +
+                                   " --output " + folder);
+  EXPECT_TRUE(partial_files(small.folder()).empty()) << partial_files(small.folder()).front();
+  ASSERT_TRUE(full.exit_code == 5 || full.exit_code == 6) << full.output;
+  const std::size_t said = full.output.find("cannot write '");
+  std::cout << name << ": exit code " << full.exit_code << ", "
+            << (said == std::string::npos ? std::string("?") : full.output.substr(said, full.output.find('\n', said) - said))
+            << "\n";
+  if (full.exit_code == 5) {
+    EXPECT_NE(full.output.find("cannot write '" + folder + "/"), std::string::npos) << full.output;
+    EXPECT_NE(full.output.find("No space left on device"), std::string::npos) << full.output;
+    EXPECT_NE(full.output.find("--restart " + folder), std::string::npos) << full.output;
+    small.free_space();
+    const Outcome restarted = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1");
+    ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
+  } else {  // the results written, the plots not
+    EXPECT_NE(full.output.find("plot: cannot write '" + folder + "/plots/"), std::string::npos) << full.output;
+    EXPECT_NE(full.output.find("the results and the verdict are complete"), std::string::npos) << full.output;
+  }
+  EXPECT_TRUE(partial_files(small.folder()).empty()) << partial_files(small.folder()).front();
+  expect_same_results(reference, folder);
+}
+
+// Points of the run the disk fills at: the first checkpoints, the snapshots, the second
+// resolution's checkpoints, and (the two generations of checkpoints still there, so more than the
+// finished run's files) results.h5 and the tables. The injected disk counts every byte written,
+// the files rewritten too, and so fills earlier.
+INSTANTIATE_TEST_SUITE_P(Faults, FullDisk,
+                         ::testing::Values(DiskCase{false, 0.15}, DiskCase{false, 0.4}, DiskCase{false, 0.7},
+                                           DiskCase{false, 1.1}, DiskCase{false, 1.2}, DiskCase{true, 0.05},
+                                           DiskCase{true, 0.3}, DiskCase{true, 0.8}),
+                         case_name);
+
+TEST(Faults, APlotThatCannotBeWrittenEndsWithExitCode6AndLeavesNoPartFile) {
+  const std::string reference = uninterrupted_run();
+  const std::string folder = fresh_folder("faults_plots");
+  fs::create_directories(folder + "/plots");
+  // The full disk under plots/ only: the study writes its results, the plot script cannot.
+  SmallDisk plots(folder + "/plots", 20000, true);
+  const Outcome o = run_command(plots.environment() + RBC_STUDY_EXECUTABLE + " " + study_arguments + " --output " +
+                                folder);
+  EXPECT_EQ(o.exit_code, 6) << o.output;
+  EXPECT_NE(o.output.find("plot: cannot write '" + folder + "/plots/"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("No space left on device"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("verdict: PASS"), std::string::npos) << o.output;
+  EXPECT_TRUE(partial_files(folder).empty()) << partial_files(folder).front();
+  expect_same_results(reference, folder);
+}
+
+}  // namespace
