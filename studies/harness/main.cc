@@ -233,6 +233,7 @@ void report_file_system_fault(const std::system_error& e, const Command& c, cons
   studies::remove_partial_files(context.output_directory);
   const std::string prefix = context.ranks > 1 ? "rbc-study (rank " + std::to_string(context.rank) + "): " : "rbc-study: ";
   std::cerr << "\n" << prefix << e.what() << "\n";
+  if (context.rank != 0) return;  // what is kept and how to go on: said once, by rank 0
   std::error_code error;
   const bool can_restart = study.restartable() &&
                            std::filesystem::exists(context.output_directory + "/checkpoints/command.json", error);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <numeric>
 #include <stdexcept>
+#include <system_error>
 
 #include "studies/harness/input_error.h"
 #include "reference_fem/channel_flow.h"
@@ -64,6 +65,14 @@ std::vector<std::vector<std::uint8_t>> all_gather(const std::vector<std::uint8_t
   if (kind == "interrupted") throw Interrupted(failure.at("signal").get<int>(), message);
   if (kind == "input") throw InputError(message);
   if (kind == "solver") throw reference_fem::SolverFailure(message);
+  if (kind == "file_system") {
+    // The message as the failing rank said it: "cannot write 'FILE'" and the system's reason.
+    const std::error_code code(failure.at("code").get<int>(), std::generic_category());
+    const std::string reason = ": " + code.message();
+    const bool ends_with_reason = message.size() >= reason.size() &&
+                                  message.compare(message.size() - reason.size(), reason.size(), reason) == 0;
+    throw std::system_error(code, ends_with_reason ? message.substr(0, message.size() - reason.size()) : message);
+  }
   throw std::runtime_error(message);
 }
 
@@ -76,8 +85,8 @@ std::vector<nlohmann::json> RankSweep::run(const std::function<nlohmann::json(st
     return results;
   }
   nlohmann::json ours = {{"results", nlohmann::json::array()}, {"failure", nullptr}};
-  auto fail = [&](std::size_t k, const std::string& kind, const std::exception& e, int signal = 0) {
-    ours["failure"] = {{"run", k}, {"kind", kind}, {"message", e.what()}, {"signal", signal}};
+  auto fail = [&](std::size_t k, const std::string& kind, const std::exception& e, int signal = 0, int code = 0) {
+    ours["failure"] = {{"run", k}, {"kind", kind}, {"message", e.what()}, {"signal", signal}, {"code", code}};
   };
   for (std::size_t k = 0; k < owner_.size(); ++k) {
     if (!mine(k)) continue;
@@ -92,6 +101,8 @@ std::vector<nlohmann::json> RankSweep::run(const std::function<nlohmann::json(st
       fail(k, "input", e);
     } catch (const reference_fem::SolverFailure& e) {
       fail(k, "solver", e);
+    } catch (const std::system_error& e) {
+      fail(k, "file_system", e, 0, e.code().value());
     } catch (const std::exception& e) {
       fail(k, "other", e);
     }

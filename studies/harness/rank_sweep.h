@@ -34,7 +34,8 @@ class RankSweep {
   // every rank. On one rank that is all (a run that throws ends the study at once, as without MPI).
   // On several, a run that throws ends its rank's runs; when every rank is done, the failure of the
   // lowest-numbered run is thrown on every rank, as what it was (sph::InstabilityError,
-  // Interrupted, InputError, reference_fem::SolverFailure; anything else as std::runtime_error),
+  // Interrupted, InputError, reference_fem::SolverFailure, std::system_error (a refused write);
+  // anything else as std::runtime_error),
   // so that every rank ends with the same exit code and message.
   std::vector<nlohmann::json> run(const std::function<nlohmann::json(std::size_t)>& run) const;
 

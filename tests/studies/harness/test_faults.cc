@@ -6,10 +6,12 @@
 // run's. A plot script that cannot write its figure ends the study with exit code 6, its results
 // whole. (The damaged checkpoints are in test_checkpoint.cc.)
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/mount.h>
 
 #include <cmath>
 #include <iostream>
+#include <ostream>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -28,7 +30,8 @@ const std::string study_arguments =
 
 std::string uninterrupted_run() {
   static const std::string folder = [] {
-    const std::string f = fresh_folder("faults_reference");
+    // One per process: ctest runs each test in its own process, two at once.
+    const std::string f = fresh_folder("faults_reference_" + std::to_string(::getpid()));
     const Outcome o = rbc_study(study_arguments + " --output " + f);
     EXPECT_EQ(o.exit_code, 0) << o.output;
     return f;
@@ -97,6 +100,10 @@ struct DiskCase {
   double fraction;  // of the uninterrupted run's files
 };
 
+void PrintTo(const DiskCase& c, std::ostream* out) {
+  *out << (c.injected ? "an injected full disk" : "a tmpfs") << " of " << c.fraction << " of the run's files";
+}
+
 std::string case_name(const ::testing::TestParamInfo<DiskCase>& info) {
   return std::string(info.param.injected ? "injected" : "tmpfs") + "_" +
          std::to_string(static_cast<int>(std::lround(100 * info.param.fraction))) + "_percent";
@@ -144,6 +151,29 @@ INSTANTIATE_TEST_SUITE_P(Faults, FullDisk,
                                            DiskCase{false, 1.1}, DiskCase{false, 1.2}, DiskCase{true, 0.05},
                                            DiskCase{true, 0.3}, DiskCase{true, 0.8}),
                          case_name);
+
+TEST(Faults, AFullDiskUnderATwoRankSweepEndsEveryRankWithExitCode5AndOneRankFinishesItBitwise) {
+  const std::string reference = uninterrupted_run();
+  const std::uintmax_t size = static_cast<std::uintmax_t>(0.4 * bytes_in(reference, true));
+  SmallDisk small(fresh_folder("faults_two_ranks"), size, false);
+  const std::string folder = small.folder() + "/results";
+  const Outcome full = run_command(small.environment() + "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                                   MPIEXEC_EXECUTABLE + " -np 2 --oversubscribe " + RBC_STUDY_EXECUTABLE + " " +
+                                   study_arguments + " --no-plots --output " + folder);
+  EXPECT_EQ(full.exit_code, 5) << full.output;
+  for (const std::string rank : {"0", "1"})
+    EXPECT_NE(full.output.find("rbc-study (rank " + rank + "): cannot write '" + folder + "/"), std::string::npos)
+        << full.output;
+  EXPECT_NE(full.output.find("No space left on device"), std::string::npos) << full.output;
+  EXPECT_NE(full.output.find("continue with: mpirun -np 2 rbc-study run poiseuille-convergence --restart " + folder),
+            std::string::npos)
+      << full.output;
+  EXPECT_TRUE(partial_files(small.folder()).empty()) << partial_files(small.folder()).front();
+  small.free_space();
+  const Outcome restarted = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1");
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
+  expect_same_results(reference, folder);
+}
 
 TEST(Faults, APlotThatCannotBeWrittenEndsWithExitCode6AndLeavesNoPartFile) {
   const std::string reference = uninterrupted_run();
