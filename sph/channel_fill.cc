@@ -13,6 +13,12 @@ int wall_rows_for_support(double support_radius, double spacing) {
   return static_cast<int>(std::ceil(support_radius / spacing - 1e-9));
 }
 
+double straight_channel_particles(const StraightChannel& channel, int particles_across, int wall_rows) {
+  const double dy = (channel.upper_wall_y - channel.lower_wall_y) / particles_across;
+  const double columns = std::max(1.0, std::round(channel.period / dy));
+  return columns * (double(particles_across) + 2.0 * wall_rows);
+}
+
 ChannelParticles fill_straight_channel(const StraightChannel& channel, int particles_across,
                                        int wall_rows, const FluidProperties& fluid) {
   const double width = channel.upper_wall_y - channel.lower_wall_y;
@@ -139,6 +145,13 @@ void copy_particle(const Particles& from, std::size_t i, Particles& to) {
 
 double ProfiledChannel::lower(double x) const { return interpolate(knot_x, lower_y, period, x); }
 double ProfiledChannel::upper(double x) const { return interpolate(knot_x, upper_y, period, x); }
+
+double profiled_channel_lattice_points(const ProfiledChannel& channel, double spacing, int wall_rows) {
+  const double columns = std::max(1.0, std::round(channel.period / spacing));
+  const double bottom = *std::min_element(channel.lower_y.begin(), channel.lower_y.end());
+  const double top = *std::max_element(channel.upper_y.begin(), channel.upper_y.end());
+  return columns * (std::ceil((top - bottom) / spacing) + 2.0 * wall_rows);
+}
 
 ChannelParticles fill_profiled_channel(const ProfiledChannel& channel, double spacing, int wall_rows,
                                        const FluidProperties& fluid) {

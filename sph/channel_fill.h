@@ -37,6 +37,9 @@ struct ChannelParticles {
 // at the same spacing. Throws std::invalid_argument for fewer than 1 row or column.
 ChannelParticles fill_straight_channel(const StraightChannel& channel, int particles_across,
                                        int wall_rows, const FluidProperties& fluid);
+// How many particles fill_straight_channel makes, counted without making them (as a double: a
+// size that does not fit in memory is still counted).
+double straight_channel_particles(const StraightChannel& channel, int particles_across, int wall_rows);
 
 // The number of wall rows that covers a kernel support radius at a spacing.
 int wall_rows_for_support(double support_radius, double spacing);
@@ -59,6 +62,8 @@ struct ProfiledChannel {
 // wall row, knots that do not span the period, or walls that touch.
 ChannelParticles fill_profiled_channel(const ProfiledChannel& channel, double spacing, int wall_rows,
                                        const FluidProperties& fluid);
+// At most how many particles fill_profiled_channel makes: the lattice points it visits.
+double profiled_channel_lattice_points(const ProfiledChannel& channel, double spacing, int wall_rows);
 
 // A cell in the channel (docs/physics.md section 3): membrane particles at the vertices of `membrane`
 // (counterclockwise, unwrapped, inside the channel), ring positions 0 .. N-1 in order; the fluid

@@ -12,7 +12,7 @@ add_custom_target(rbc_code_version
 # the registry, verify), the scenes and their runs, and the studies by subject, one file each.
 add_library(rbc_studies
   harness/parameters.cc harness/provenance.cc harness/check.cc harness/output_directory.cc
-  harness/hdf5_file.cc harness/checkpoint.cc harness/rank_sweep.cc harness/vtk_snapshot.cc harness/table.cc
+  harness/hdf5_file.cc harness/memory.cc harness/checkpoint.cc harness/rank_sweep.cc harness/vtk_snapshot.cc harness/table.cc
   harness/progress.cc harness/plots.cc harness/probe_points.cc harness/verify.cc harness/study_registry.cc
   scenes/sph_numerics.cc scenes/startup_scene.cc scenes/channel_parameters.cc scenes/cell_scene.cc
   scenes/cell_run.cc scenes/contraction_flow_scene.cc scenes/capsule_run.cc

@@ -18,6 +18,7 @@
 
 #include "studies/scenes/cell_scene.h"
 #include "studies/harness/input_error.h"
+#include "studies/harness/memory.h"
 #include "studies/harness/output_directory.h"
 #include "studies/harness/progress.h"
 #include "studies/scenes/startup_scene.h"
@@ -38,6 +39,9 @@ struct Measurement {
   std::vector<double> particle_steps_per_s, pair_interactions_per_s;
   std::uint64_t steps = 0, pair_interactions = 0;  // summed over the repeats
   double seconds = 0.0;
+  // The growth of the resident memory (VmRSS) while the case's simulation was made and took its
+  // first steps, per particle (the heap's free pages given back to the system before).
+  double resident_bytes_per_particle = 0.0;
   double median_particle_steps_per_s() const { return median(particle_steps_per_s); }
   double median_pair_interactions_per_s() const { return median(pair_interactions_per_s); }
   double ns_per_particle_step() const { return 1e9 / median_particle_steps_per_s(); }
@@ -183,8 +187,12 @@ class BenchStudy : public Study {
                                    : parachute_simulation(c.name == "parachute_implicit", measured_split);
       };
       omp_set_num_threads(runs.front().threads);
+      release_free_memory();  // the earlier cases' pages given back: this case's growth counts whole
+      const double resident_before = double(resident_bytes());
       sph::Simulation simulation = make_simulation(true);
       for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulation);
+      const double particles = double(simulation.particles().size());
+      const double resident_per_particle = (double(resident_bytes()) - resident_before) / particles;
       std::optional<sph::Simulation> equal_split;  // the case with equal ranges, if asked for
       if (any_equal) equal_split.emplace(make_simulation(false));
       auto simulation_of = [&](bool equal) -> sph::Simulation& { return equal ? *equal_split : simulation; };
@@ -192,10 +200,11 @@ class BenchStudy : public Study {
       for (int k = 0; k < copies; ++k) copy_simulations.push_back(make_simulation(true));
       const std::size_t first = measurements.size();
       for (const Run& run : runs)
-        measurements.push_back(
-            {c.name, simulation.particles().size(), run.threads, 0, run.equal_split, {}, {}, 0, 0, 0.0});
+        measurements.push_back({c.name, simulation.particles().size(), run.threads, 0, run.equal_split, {}, {}, 0, 0,
+                                0.0, resident_per_particle});
       if (copies > 0)
-        measurements.push_back({c.name, simulation.particles().size(), copies, copies, false, {}, {}, 0, 0, 0.0});
+        measurements.push_back({c.name, simulation.particles().size(), copies, copies, false, {}, {}, 0, 0, 0.0,
+                                resident_per_particle});
       std::uint64_t steps_per_repeat = 0;  // set by the first measurement
       sph::SimulationState start = simulation.state();
       for (int r = 0; r < repeats; ++r) {
@@ -314,6 +323,7 @@ class BenchStudy : public Study {
                                    {"median_particle_steps_per_s", m.median_particle_steps_per_s()},
                                    {"median_pair_interactions_per_s", m.median_pair_interactions_per_s()},
                                    {"ns_per_particle_step", m.ns_per_particle_step()},
+                                   {"resident_bytes_per_particle", m.resident_bytes_per_particle},
                                    {"speedup_over_fewest_threads", speedup(*base, m)},
                                    {"ratio_of_medians_over_fewest_threads",
                                     m.median_particle_steps_per_s() / base->median_particle_steps_per_s()}});
@@ -347,13 +357,16 @@ class BenchStudy : public Study {
                   {"pair_interactions", "ordered pairs within the support, momentum pass, per simulation"},
                   {"particle_steps_per_s", "1/s"},
                   {"pair_interactions_per_s", "1/s (ordered pairs within the support, momentum pass)"},
-                  {"ns_per_particle_step", "ns"}};
+                  {"ns_per_particle_step", "ns"},
+                  {"resident_bytes_per_particle",
+                   "B: the growth of the resident memory (VmRSS) while the case's simulation was made and took its first "
+                   "steps, per particle (what studies/harness/memory.h's estimate that refuses scenes is checked against)"}};
     return j;
   }
 
   static Table throughput_table(const std::vector<Measurement>& measurements) {
     Table t({"scene", "particles", "threads", "steps", "particle-steps/s", "pair interactions/s", "ns/particle-step",
-             "speedup"});
+             "speedup", "B/particle"});
     for (const Measurement& m : measurements) {
       const Measurement* base = baseline(measurements, m);
       const std::string threads =
@@ -361,7 +374,7 @@ class BenchStudy : public Study {
       t.add_row({m.scene, std::to_string(m.particles), threads, std::to_string(m.steps),
                  Table::scientific(m.median_particle_steps_per_s()), Table::scientific(m.median_pair_interactions_per_s()),
                  Table::fixed(m.ns_per_particle_step(), 1),
-                 Table::fixed(speedup(*base, m), 2)});
+                 Table::fixed(speedup(*base, m), 2), Table::fixed(m.resident_bytes_per_particle, 0)});
     }
     return t;
   }

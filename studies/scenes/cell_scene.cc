@@ -7,6 +7,7 @@
 
 #include "studies/scenes/channel_parameters.h"
 #include "studies/harness/input_error.h"
+#include "studies/harness/memory.h"
 #include "studies/scenes/sph_numerics.h"
 #include "sph/kernels.h"
 
@@ -214,6 +215,12 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
     refuse("spacing", m.str());
   }
   const sph::ProfiledChannel walls = channel.profiled_channel();
+  {
+    std::ostringstream what;
+    what << "parameter 'spacing' = " << spacing << " m: the cell's channel";
+    require_memory_for(sph::profiled_channel_lattice_points(walls, spacing, sph::wall_rows_for_support(support, spacing)),
+                       cell_bytes_per_particle, what.str());
+  }
   scene.fill = sph::fill_profiled_channel(walls, spacing, sph::wall_rows_for_support(support, spacing), {rho_p, mu_p});
 
   // The cell: the Evans-Fung section at equal arc length, long axis across the flow.

@@ -6,6 +6,7 @@
 
 #include "studies/scenes/channel_parameters.h"
 #include "studies/harness/input_error.h"
+#include "studies/harness/memory.h"
 #include "sph/kernels.h"
 #include "studies/scenes/sph_numerics.h"
 
@@ -47,6 +48,13 @@ ContractionFlowScene make_contraction_flow_scene(double spacing, const Parameter
       << " m is shorter than twice the kernel support; allowed: spacing x smoothing_ratio such that the support is <= "
       << 0.5 * scene.channel.period << " m";
     throw InputError(m.str());
+  }
+  {
+    std::ostringstream what;
+    what << "parameter 'throat_particles': the contraction's channel at the spacing " << spacing << " m";
+    require_memory_for(sph::profiled_channel_lattice_points(scene.channel.profiled_channel(), spacing,
+                                                           sph::wall_rows_for_support(support, spacing)),
+                       fluid_bytes_per_particle, what.str());
   }
   scene.fill = sph::fill_profiled_channel(scene.channel.profiled_channel(), spacing,
                                           sph::wall_rows_for_support(support, spacing), {rho0, nu * rho0});

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "studies/harness/input_error.h"
+#include "studies/harness/memory.h"
 #include "studies/scenes/sph_numerics.h"
 #include "sph/kernels.h"
 
@@ -126,9 +127,11 @@ StartupScene make_startup_scene(StartupFlowKind kind, int particles_across, cons
             << "support at " << particles_across << " particles across; allowed: >= " << 2.0 * support << " m";
     throw InputError(message.str());
   }
-  scene.fill = sph::fill_straight_channel(scene.channel.straight_channel(0.0, wall_velocity), particles_across,
-                                          sph::wall_rows_for_support(support, spacing),
-                                          {rho0, nu * rho0});
+  const sph::StraightChannel plates_channel = scene.channel.straight_channel(0.0, wall_velocity);
+  const int wall_rows = sph::wall_rows_for_support(support, spacing);
+  require_memory_for(sph::straight_channel_particles(plates_channel, particles_across, wall_rows),
+                     fluid_bytes_per_particle, "the start-up scene at " + std::to_string(particles_across) + " particles across (its resolution)");
+  scene.fill = sph::fill_straight_channel(plates_channel, particles_across, wall_rows, {rho0, nu * rho0});
   if (p.choice("particle_mass") == "number_density") {
     // The lattice's number density sigma = sum_j W_ij (the particle itself included), the same for
     // every particle of the fill's lattice, walls included; m = rho0 / sigma.

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "studies/harness/memory.h"
 #include "tests/studies/harness/rbc_study_command.h"
 
 namespace fs = std::filesystem;
@@ -37,6 +38,14 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
     if (m["threads"].get<int>() == 1) {
       EXPECT_DOUBLE_EQ(m["speedup_over_fewest_threads"].get<double>(), 1.0);
     }
+    // The estimate that refuses scenes too large for the memory holds what a simulation takes:
+    // above the particle arrays alone (36 numbers of 8 bytes per particle), below the estimate.
+    const double particles = m["particles"].get<double>();
+    const double resident = m["resident_bytes_per_particle"].get<double>() * particles;
+    EXPECT_GT(resident, 36 * 8.0 * particles) << what;
+    EXPECT_LT(resident, studies::simulation_bytes(particles, m["scene"] == "channel" ? studies::fluid_bytes_per_particle
+                                                                                     : studies::cell_bytes_per_particle))
+        << what;
   }
   // Every thread count and split of a case, and each of the two independent copies, steps the same
   // stretch of its run: the same steps, and in them the same pairs.

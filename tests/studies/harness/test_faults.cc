@@ -4,18 +4,25 @@
 // naming the file and the system's reason and the command that continues, and no half-written
 // file; once the fault is removed, --restart ends with results bitwise equal to an uninterrupted
 // run's. A plot script that cannot write its figure ends the study with exit code 6, its results
-// whole. (The damaged checkpoints are in test_checkpoint.cc.)
+// whole. A rank killed outright in a two-rank sweep leaves runs that a restart on one rank or on
+// two finishes to the bit. (The damaged checkpoints are in test_checkpoint.cc.)
 #include <gtest/gtest.h>
-#include <unistd.h>
+#include <signal.h>
 #include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <ostream>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "studies/harness/checkpoint.h"
 #include "tests/studies/harness/rbc_study_command.h"
 #include "tests/studies/harness/same_results.h"
 
@@ -173,6 +180,83 @@ TEST(Faults, AFullDiskUnderATwoRankSweepEndsEveryRankWithExitCode5AndOneRankFini
   const Outcome restarted = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1");
   ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   expect_same_results(reference, folder);
+}
+
+// The ranks (children) of the mpirun with process id `mpirun`.
+std::vector<pid_t> ranks_of(pid_t mpirun) {
+  std::vector<pid_t> ranks;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string stat = read_text(entry.path() / "stat");
+    const std::size_t end = stat.rfind(')');
+    if (end == std::string::npos) continue;
+    std::istringstream fields(stat.substr(end + 2));
+    char state = 0;
+    pid_t parent = 0;
+    fields >> state >> parent;
+    if (parent == mpirun && stat.find("(rbc-study)") != std::string::npos) ranks.push_back(std::stoi(name));
+  }
+  return ranks;
+}
+
+TEST(Faults, ARankKilledInATwoRankSweepLeavesRunsThatAnyRankCountFinishesBitwise) {
+  // Long enough (about 9 s on one thread) to be killed part-way.
+  const std::string arguments = "run poiseuille-convergence --quick --set resolutions=20,40 --set times=0.0225,1.5 "
+                                "--threads 1 --no-plots --checkpoint-interval 0.05";
+  const std::string reference = fresh_folder("faults_killed_rank_reference");
+  const Outcome uninterrupted = rbc_study(arguments + " --output " + reference);
+  ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
+
+  const std::string folder = fresh_folder("faults_killed_rank");
+  const std::string line = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 exec ") +
+                           MPIEXEC_EXECUTABLE + " -np 2 --oversubscribe " + RBC_STUDY_EXECUTABLE + " " + arguments +
+                           " --output " + folder + " > " + folder + ".log 2>&1";
+  const pid_t mpirun = fork();
+  ASSERT_GE(mpirun, 0);
+  if (mpirun == 0) {
+    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Rank 1's run (20 across, the cheaper) finished, rank 0's (40 across) part-way: rank 0 killed
+  // outright.
+  const std::string finished = folder + "/checkpoints/poiseuille_n020.h5",
+                    unfinished = folder + "/checkpoints/poiseuille_n040.h5";
+  auto has_finished = [&] {
+    try {
+      return fs::exists(finished) && studies::read_checkpoint(finished).finished;
+    } catch (const studies::CheckpointRefused&) {
+      return false;
+    }
+  };
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!has_finished() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::vector<pid_t> ranks = ranks_of(mpirun);
+  ASSERT_EQ(ranks.size(), 2u) << read_text(folder + ".log");
+  for (const pid_t rank : ranks)
+    if (read_text("/proc/" + std::to_string(rank) + "/environ").find(std::string("OMPI_COMM_WORLD_RANK=0") + '\0') !=
+        std::string::npos)
+      ::kill(rank, SIGKILL);
+  int status = 0;
+  ::waitpid(mpirun, &status, 0);
+  ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the sweep ended before the kill? "
+                                                              << read_text(folder + ".log");
+  EXPECT_FALSE(fs::exists(folder + "/results.h5"));
+  ASSERT_TRUE(fs::exists(folder + "/checkpoints/command.json"));
+  EXPECT_TRUE(studies::read_checkpoint(finished).finished) << "the other rank's finished run is kept";
+  ASSERT_TRUE(fs::exists(unfinished)) << "the killed rank's run has its last checkpoint";
+  EXPECT_FALSE(studies::read_checkpoint(unfinished).finished) << "the killed rank's run was part-way";
+
+  // Finished on one rank, and on two, from copies of what the killed sweep left.
+  for (const int count : {1, 2}) {
+    const std::string copy = fresh_folder("faults_killed_rank_restart_on_" + std::to_string(count));
+    fs::copy(folder, copy, fs::copy_options::recursive);
+    const std::string restart = "run poiseuille-convergence --restart " + copy + " --threads 1 --no-plots";
+    const Outcome o = count == 1 ? rbc_study(restart) : rbc_study_on_two_ranks(restart);
+    ASSERT_EQ(o.exit_code, 0) << o.output;
+    expect_same_results(reference, copy);
+  }
 }
 
 TEST(Faults, APlotThatCannotBeWrittenEndsWithExitCode6AndLeavesNoPartFile) {

@@ -48,6 +48,10 @@ INSTANTIATE_TEST_SUITE_P(
                  {"'channel_length'", "0.0001", "allowed: >= 0.0006"}},
         BadInput{"forced time step above the bound", run + "--set time_step=1",
                  {"time_step = 1", "above the stability bound", "allowed: <="}},
+        // 6e9 particles at 700 bytes each: 4 TiB, more than any machine this runs on.
+        BadInput{"a resolution larger than the memory", run + "--set resolutions=20,100000",
+                 {"at 100000 particles across (its resolution)", "would have about 6e+09 particles", "GiB available",
+                  "allowed: a scene of at most"}},
         BadInput{"unknown parameter", run + "--set viscosity=1e-6",
                  {"unknown parameter 'viscosity'", "kinematic_viscosity"}},
         BadInput{"unknown study", "run poiseuille-convergance", {"unknown study 'poiseuille-convergance'",

@@ -77,6 +77,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"cell wider than the channel", parachute + "--set channel_width=8e-6",
                  {"'cell_y_offset'", "does not fit the channel", "overlaps a wall"}},
         BadInput{"cell on a wall", parachute + "--set cell_y_offset=3e-6", {"overlaps a wall"}},
+        // 4e8 lattice points at 2000 bytes each: 750 GiB, more than any machine this runs on.
+        BadInput{"a scene larger than the memory", parachute + "--set spacing=1e-9",
+                 {"'spacing' = 1e-09", "would have about 4e+08 particles", "GiB available", "allowed: a scene of at most"}},
         BadInput{"fewer than 16 membrane particles", parachute + "--set membrane_particles=12",
                  {"'membrane_particles'", "12 particles", "at least 16"}},
         BadInput{"spacing too coarse for 16", parachute + "--set spacing=2e-6 --set channel_width=10e-6",
