@@ -49,7 +49,7 @@ constexpr const char* format_name = "rbc-study checkpoint 4";
 //   crc64 0123456789abcdef   CRC-64 (ECMA-182, as xz) of the bytes after the header
 constexpr std::size_t header_bytes = 512;
 
-// CRC-64/XZ, bytewise from its table: about 400 MB/s, a few ms for a checkpoint of 10^5 particles.
+// CRC-64/XZ (ECMA-182 polynomial, reflected), bytewise from its table.
 std::uint64_t crc64(std::uint64_t crc, const unsigned char* data, std::size_t size) {
   static const std::array<std::uint64_t, 256> table = [] {
     std::array<std::uint64_t, 256> t{};
