@@ -85,7 +85,7 @@ void OutputDirectory::write_file(const std::string& path, const std::string& con
 void OutputDirectory::write_temporary(const std::string& path, const std::string& content, bool durable) {
   const std::string part = temporary(path);
   const int fd = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw file_system_error("create", part, errno);
+  if (fd < 0) throw file_system_error("write", path, errno);
   std::size_t written = 0;
   int error_number = 0;
   while (written < content.size() && error_number == 0) {

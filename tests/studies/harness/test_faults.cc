@@ -1,6 +1,7 @@
 // Faults of the file system a run stands on, injected: a disk that fills up at any point of a
 // study (a small tmpfs where the test may mount one; everywhere, a full disk injected by a
-// preloaded library, tests/studies/harness/full_disk.c) ends the run with exit code 5, a message
+// preloaded library, tests/studies/harness/full_disk.c, which also gives a quota exceeded, an I/O
+// error and a permission withdrawn) ends the run with exit code 5, a message
 // naming the file and the system's reason and the command that continues, and no half-written
 // file; once the fault is removed, --restart ends with results bitwise equal to an uninterrupted
 // run's. A plot script that cannot write its figure ends the study with exit code 6, its results
@@ -70,7 +71,8 @@ std::vector<std::string> partial_files(const std::string& folder) {
 // is not allowed) the preloaded library that fails the writes under it past that many bytes.
 class SmallDisk {
  public:
-  SmallDisk(const std::string& folder, std::uintmax_t bytes, bool injected) : folder_(folder) {
+  SmallDisk(const std::string& folder, std::uintmax_t bytes, bool injected, const std::string& error = "ENOSPC")
+      : folder_(folder) {
     fs::create_directories(folder);
     folder_ = fs::canonical(folder).string();
     if (!injected) {
@@ -79,7 +81,7 @@ class SmallDisk {
     }
     if (!mounted_)
       environment_ = std::string("LD_PRELOAD=") + RBC_FULL_DISK_LIBRARY + " RBC_FULL_DISK_FOLDER=" + folder_ +
-                     " RBC_FULL_DISK_BYTES=" + std::to_string(bytes) + " ";
+                     " RBC_FULL_DISK_BYTES=" + std::to_string(bytes) + " RBC_FULL_DISK_ERROR=" + error + " ";
   }
   ~SmallDisk() {
     if (mounted_) ::umount2(folder_.c_str(), MNT_DETACH);
@@ -105,14 +107,16 @@ class SmallDisk {
 struct DiskCase {
   bool injected;
   double fraction;  // of the uninterrupted run's files
+  std::string error = "ENOSPC";  // injected: ENOSPC, EDQUOT, EIO or EACCES (tests/studies/harness/full_disk.c)
+  std::string reason = "No space left on device";  // as the message must give it
 };
 
 void PrintTo(const DiskCase& c, std::ostream* out) {
-  *out << (c.injected ? "an injected full disk" : "a tmpfs") << " of " << c.fraction << " of the run's files";
+  *out << (c.injected ? "an injected " + c.error : std::string("a tmpfs")) << " at " << c.fraction << " of the run's files";
 }
 
 std::string case_name(const ::testing::TestParamInfo<DiskCase>& info) {
-  return std::string(info.param.injected ? "injected" : "tmpfs") + "_" +
+  return (info.param.injected ? "injected_" + info.param.error : std::string("tmpfs")) + "_" +
          std::to_string(static_cast<int>(std::lround(100 * info.param.fraction))) + "_percent";
 }
 
@@ -123,7 +127,7 @@ TEST_P(FullDisk, EndsWithItsExitCodeNamingTheFileAndRestartEndsBitwise) {
   const DiskCase c = GetParam();
   const std::string name = case_name(::testing::TestParamInfo<DiskCase>(c, 0));
   const std::uintmax_t size = static_cast<std::uintmax_t>(c.fraction * bytes_in(reference, !c.injected));
-  SmallDisk small(fresh_folder("faults_" + name), size, c.injected);
+  SmallDisk small(fresh_folder("faults_" + name), size, c.injected, c.error);
   if (!c.injected && !small.mounted()) GTEST_SKIP() << "a tmpfs cannot be mounted here; the injected cases stand in";
   const std::string folder = small.folder() + "/results";
   const Outcome full = run_command(small.environment() + RBC_STUDY_EXECUTABLE + " " + study_arguments +
@@ -136,13 +140,14 @@ TEST_P(FullDisk, EndsWithItsExitCodeNamingTheFileAndRestartEndsBitwise) {
             << "\n";
   if (full.exit_code == 5) {
     EXPECT_NE(full.output.find("cannot write '" + folder + "/"), std::string::npos) << full.output;
-    EXPECT_NE(full.output.find("No space left on device"), std::string::npos) << full.output;
+    EXPECT_NE(full.output.find("': " + c.reason), std::string::npos) << full.output;
     EXPECT_NE(full.output.find("--restart " + folder), std::string::npos) << full.output;
     small.free_space();
     const Outcome restarted = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1");
     ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   } else {  // the results written, the plots not
     EXPECT_NE(full.output.find("plot: cannot write '" + folder + "/plots/"), std::string::npos) << full.output;
+    EXPECT_NE(full.output.find(c.reason), std::string::npos) << full.output;
     EXPECT_NE(full.output.find("the results and the verdict are complete"), std::string::npos) << full.output;
   }
   EXPECT_TRUE(partial_files(small.folder()).empty()) << partial_files(small.folder()).front();
@@ -152,11 +157,15 @@ TEST_P(FullDisk, EndsWithItsExitCodeNamingTheFileAndRestartEndsBitwise) {
 // Points of the run the disk fills at: the first checkpoints, the snapshots, the second
 // resolution's checkpoints, and (the two generations of checkpoints still there, so more than the
 // finished run's files) results.h5 and the tables. The injected disk counts every byte written,
-// the files rewritten too, and so fills earlier.
+// the files rewritten too, and so fills earlier; with it, a quota exceeded, an I/O error and a
+// permission withdrawn part-way (which root cannot be refused otherwise).
 INSTANTIATE_TEST_SUITE_P(Faults, FullDisk,
                          ::testing::Values(DiskCase{false, 0.15}, DiskCase{false, 0.4}, DiskCase{false, 0.7},
                                            DiskCase{false, 1.1}, DiskCase{false, 1.2}, DiskCase{true, 0.05},
-                                           DiskCase{true, 0.3}, DiskCase{true, 0.8}),
+                                           DiskCase{true, 0.3}, DiskCase{true, 0.8},
+                                           DiskCase{true, 0.3, "EDQUOT", "Disk quota exceeded"},
+                                           DiskCase{true, 0.3, "EIO", "Input/output error"},
+                                           DiskCase{true, 0.3, "EACCES", "Permission denied"}),
                          case_name);
 
 TEST(Faults, AFullDiskUnderATwoRankSweepEndsEveryRankWithExitCode5AndOneRankFinishesItBitwise) {
