@@ -58,6 +58,11 @@ void sync_to_disk(const std::string& path) {
 std::string OutputDirectory::file(const std::string& relative) const {
   const fs::path full = fs::path(root_) / relative;
   std::error_code error;
+  // A folder removed while the study runs is a fault, not a place to start again: the files
+  // written before are gone with it.
+  if (!fs::is_directory(root_, error))
+    throw std::system_error(ENOENT, std::generic_category(),
+                            "cannot write '" + full.string() + "': the output folder '" + root_ + "' is gone");
   fs::create_directories(full.parent_path(), error);
   if (error) throw std::system_error(error, "cannot create the folder '" + full.parent_path().string() + "'");
   return full.string();

@@ -16,7 +16,8 @@ class OutputDirectory {
   explicit OutputDirectory(const std::string& path);
 
   const std::string& root() const { return root_; }
-  // The full path of a file in the folder; creates its sub-folders.
+  // The full path of a file in the folder; creates its sub-folders. Throws std::system_error when
+  // the folder itself has gone since (removed while the study ran).
   std::string file(const std::string& relative) const;
   // The temporary name to write `final_path` under, and the rename that publishes it.
   static std::string temporary(const std::string& final_path);

@@ -191,6 +191,49 @@ TEST(Faults, AFullDiskUnderATwoRankSweepEndsEveryRankWithExitCode5AndOneRankFini
   expect_same_results(reference, folder);
 }
 
+// Starts a shell command line in the background; returns its process id (the command's own, by
+// exec).
+pid_t in_background(const std::string& line) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits until a checkpoint has been written in `folder` (the run is stepping).
+void wait_for_a_checkpoint(const std::string& folder) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  auto written = [&] {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(folder + "/checkpoints", error))
+      if (entry.path().extension() == ".h5") return true;
+    return false;
+  };
+  while (!written() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+}
+
+TEST(Faults, AnOutputFolderRemovedWhileTheStudyRunsEndsItWithExitCode5) {
+  const std::string folder = fresh_folder("faults_folder_removed");
+  const pid_t pid = in_background(std::string("exec ") + RBC_STUDY_EXECUTABLE +
+                                  " run poiseuille-convergence --quick --set resolutions=20,40 --set times=0.0225,1.5 "
+                                  "--threads 1 --no-plots --checkpoint-interval 0.05 --output " + folder + " > " +
+                                  folder + ".log 2>&1");
+  ASSERT_GT(pid, 0);
+  wait_for_a_checkpoint(folder);
+  fs::remove_all(folder);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const std::string log = read_text(folder + ".log");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 5) << log;
+  EXPECT_NE(log.find("cannot write '" + folder + "/"), std::string::npos) << log;
+  EXPECT_NE(log.find("No such file or directory"), std::string::npos) << log;
+  EXPECT_NE(log.find("run the study again"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(folder + "/results.h5")) << "the study went on in a folder made anew";
+}
+
 // The ranks (children) of the mpirun with process id `mpirun`.
 std::vector<pid_t> ranks_of(pid_t mpirun) {
   std::vector<pid_t> ranks;
@@ -221,12 +264,8 @@ TEST(Faults, ARankKilledInATwoRankSweepLeavesRunsThatAnyRankCountFinishesBitwise
   const std::string line = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 exec ") +
                            MPIEXEC_EXECUTABLE + " -np 2 --oversubscribe " + RBC_STUDY_EXECUTABLE + " " + arguments +
                            " --output " + folder + " > " + folder + ".log 2>&1";
-  const pid_t mpirun = fork();
-  ASSERT_GE(mpirun, 0);
-  if (mpirun == 0) {
-    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t mpirun = in_background(line);
+  ASSERT_GT(mpirun, 0);
   // Rank 1's run (20 across, the cheaper) finished, rank 0's (40 across) part-way: rank 0 killed
   // outright.
   const std::string finished = folder + "/checkpoints/poiseuille_n020.h5",
