@@ -1,6 +1,6 @@
-// Running the rbc-study binary from a test (on one or two MPI ranks) and the parameterised
-// check that a bad input exits with code 2, says why and writes nothing; shared by the
-// end-to-end suites (test_rbc_study.cc defines the check).
+// Running the rbc-study binary from a test (on one or two MPI ranks), waiting for a run to be
+// stepping, and the parameterised check that a bad input exits with code 2, says why and writes
+// nothing; shared by the end-to-end suites (test_rbc_study.cc defines the check).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -8,10 +8,12 @@
 
 #include <array>
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace rbc_study_test {
@@ -45,6 +47,21 @@ inline std::string fresh_folder(const std::string& name) {
   const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / ("rbc_study_" + name);
   std::filesystem::remove_all(path);
   return path.string();
+}
+
+// Waits until the run writing into `folder` has written its first checkpoint (it is then past its
+// start-up and stepping, its stop handlers installed), and `delay_ms` more.
+inline void wait_until_stepping(const std::string& folder, int delay_ms) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  auto has_checkpoint = [&] {
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(folder + "/checkpoints", error))
+      if (entry.path().extension() == ".h5") return true;
+    return false;
+  };
+  while (!has_checkpoint() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
 }
 
 // What a bad input is, the arguments that give it, and what the message must contain.

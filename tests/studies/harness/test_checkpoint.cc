@@ -125,21 +125,6 @@ std::string uninterrupted_run() {
   return folder;
 }
 
-// Waits until the run writing into `folder` has written its first checkpoint (it is then past its
-// start-up and stepping, its stop handlers installed), and `delay_ms` more.
-void wait_until_stepping(const std::string& folder, int delay_ms) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  auto has_checkpoint = [&] {
-    std::error_code error;
-    for (const auto& entry : fs::directory_iterator(folder + "/checkpoints", error))
-      if (entry.path().extension() == ".h5") return true;
-    return false;
-  };
-  while (!has_checkpoint() && std::chrono::steady_clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-}
-
 // Stops a run with `signal` `delay_ms` after its first checkpoint, expects exit code 128 + signal,
 // restarts it, and returns the restart's outcome.
 Outcome stop_and_restart(const std::vector<std::string>& arguments, const std::string& folder, int signal,

@@ -202,19 +202,6 @@ pid_t in_background(const std::string& line) {
   return pid;
 }
 
-// Waits until a checkpoint has been written in `folder` (the run is stepping).
-void wait_for_a_checkpoint(const std::string& folder) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  auto written = [&] {
-    std::error_code error;
-    for (const auto& entry : fs::directory_iterator(folder + "/checkpoints", error))
-      if (entry.path().extension() == ".h5") return true;
-    return false;
-  };
-  while (!written() && std::chrono::steady_clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-}
-
 TEST(Faults, AnOutputFolderRemovedWhileTheStudyRunsEndsItWithExitCode5) {
   const std::string folder = fresh_folder("faults_folder_removed");
   const pid_t pid = in_background(std::string("exec ") + RBC_STUDY_EXECUTABLE +
@@ -222,7 +209,7 @@ TEST(Faults, AnOutputFolderRemovedWhileTheStudyRunsEndsItWithExitCode5) {
                                   "--threads 1 --no-plots --checkpoint-interval 0.05 --output " + folder + " > " +
                                   folder + ".log 2>&1");
   ASSERT_GT(pid, 0);
-  wait_for_a_checkpoint(folder);
+  wait_until_stepping(folder, 0);
   fs::remove_all(folder);
   int status = 0;
   ::waitpid(pid, &status, 0);
