@@ -275,6 +275,42 @@ def contraction_transit(s):
                      "leaked", "steps"], rows)
 
 
+def stiffness_screen_points(s):
+    def ms(v):
+        return "-" if v is None else fixed(v * 1e3, 3)
+
+    rows = [[r["parameter_set"], r["model"], fixed(r["throat_width_m"] * 1e6, 2), f"{r['stiffness_factor']:g}",
+             f"{r['membrane_modulus_N_per_m']:g}", fixed(r["spacing_m"] * 1e6, 3), r["outcome"], ms(r["entry_delay_s"]),
+             ms(r["transit_time_s"]),
+             "-" if r["transit_ratio_to_first_factor"] is None else fixed(r["transit_ratio_to_first_factor"], 3),
+             sci(r["max_strain_in_throat"], 1), sci(r["max_abs_area_drift"], 1), sci(r["max_abs_perimeter_drift"], 1),
+             r["max_leaked_particles"], minutes(r["wall_time_s"])]
+            for r in s["runs"]]
+    return markdown(["set", "model", "W [um]", "factor", "E_s [N/m]", "dx [um]", "outcome", "entry delay [ms]",
+                     "transit [ms]", "/ first factor", "max strain in throat", "max abs(area drift)",
+                     "max abs(perimeter drift)", "leaked", "wall time"], rows)
+
+
+def stiffness_screen_sensitivity(s):
+    low, high = s["sensitivity_factors"]
+    rows = []
+    for x in s["sensitivity"]:
+        per = ", ".join(f"{fixed(p['spacing_m'] * 1e6, 3)} um: {fixed(p['slope'], 3)}" for p in x["per_spacing"])
+        rows.append([x["parameter_set"], fixed(x["throat_width_m"] * 1e6, 2), fixed(x["slope"], 3),
+                     fixed(x["slope_uncertainty"], 3), fixed(x["contrast"], 3), fixed(x["contrast_uncertainty"], 3),
+                     "yes" if x["passes_every_factor"] else "no", per])
+    shows = []
+    for set_name, f in s["stiffness_shows"].items():
+        w = f["widest_width_with_contrast_m"]
+        shows.append(f"{set_name}: " + ("none of the widths screened" if w is None else
+                                        f"{fixed(w * 1e6, 2)} um (contrast {fixed(f['contrast'], 3)} "
+                                        f"+- {fixed(f['contrast_uncertainty'], 3)})"))
+    return (markdown(["set", "W [um]", f"d ln t / d ln E_s ({low:g} to {high:g})", "+-", "contrast", "+-",
+                      "passes every factor", "per spacing"], rows)
+            + f"\nThe widest throat with a contrast of at least {s['screen_contrast']:g} at every spacing: "
+            + "; ".join(shows) + ".\n")
+
+
 def capsule_ladder(s):
     rows = [[r["set"], r["cells_across"], r["markers"], r["unknowns"], r["steps"], fixed(r["u_cell_m_per_s"] * 1e3, 4),
              fixed(r["velocity_ratio"], 3), fixed(r["di_extents"], 3), fixed(r["rear_dimple_m"] * 1e6, 3),
@@ -323,7 +359,8 @@ TABLES = {
     "flow_rates": contraction_flow_rates, "field_errors": contraction_flow_errors,
     "fastest": work_precision_fastest, "runs": work_precision_runs, "studies": verify_studies, "checks": checks,
     "shapes": parachute_shapes, "sweep": parachute_sweep, "transit": contraction_transit, "capsule": capsule_ladder,
-    "comparison": cell_shape_comparison, "throughput": bench_throughput,
+    "comparison": cell_shape_comparison, "throughput": bench_throughput, "points": stiffness_screen_points,
+    "sensitivity": stiffness_screen_sensitivity,
 }
 
 
@@ -399,8 +436,8 @@ def previous_machines(previous):
 def study_order(name):
     order = ["poiseuille-convergence", "couette-convergence", "startup-reference", "startup-comparison",
              "fem-convergence", "channel-reference", "contraction-reference", "parachute", "parachute-stiffness",
-             "parachute-density-ratio", "parachute-viscosity-ratio", "contraction", "contraction-flow",
-             "capsule-reference", "cell-shape", "work-precision", "stability-map", "long-run", "bench"]
+             "parachute-density-ratio", "parachute-viscosity-ratio", "contraction", "stiffness-screen",
+             "contraction-flow", "capsule-reference", "cell-shape", "work-precision", "stability-map", "long-run", "bench"]
     return order.index(name) if name in order else len(order)
 
 

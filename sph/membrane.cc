@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -286,6 +287,24 @@ double membrane_energy(const Particles& p, const std::vector<std::uint32_t>& rin
   energy += 0.5 * laws.area_modulus * da * da / membrane.rest_area;
   energy += 0.5 * laws.perimeter_modulus * dl * dl / membrane.rest_perimeter;
   return energy;
+}
+
+MembraneDeformation membrane_deformation(const Particles& p, const std::vector<std::uint32_t>& ring,
+                                         const Membrane& membrane, const Domain& domain) {
+  const std::size_t n = ring.size();
+  Edges edges;
+  current_edges(p, ring, domain, edges);
+  MembraneDeformation d;
+  d.max_strain = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < n; ++k) {
+    d.max_strain = std::max(d.max_strain, edges.length[k] / membrane.rest_length[k] - 1.0);
+    const std::size_t before = (k + n - 1) % n;
+    const double lambda = 0.5 * (membrane.rest_length[before] + membrane.rest_length[k]);
+    const double change = wrapped_angle(turning_angle(edges.ex[before], edges.ey[before], edges.ex[k], edges.ey[k]) -
+                                        membrane.rest_angle[k]);
+    d.bending_measure += 0.5 * change * change / lambda;
+  }
+  return d;
 }
 
 }  // namespace sph

@@ -88,4 +88,15 @@ double add_membrane_forces(Particles& particles, const std::vector<std::uint32_t
 double membrane_energy(const Particles& particles, const std::vector<std::uint32_t>& ring_index,
                        const Membrane& membrane, const Domain& domain);
 
+// How far the ring is from its rest state, whatever laws it carries (docs/physics.md section 3,
+// "Diagnostics"): the largest edge strain max_k (l_k / l0_k - 1), and the bending measure
+// B = 1/2 sum_k (theta_k - theta0_k)^2 / lambda_k (1/m; lambda_k the mean rest length of the two
+// edges at k), so that the bending energy is kb B.
+struct MembraneDeformation {
+  double max_strain = 0.0;
+  double bending_measure = 0.0;
+};
+MembraneDeformation membrane_deformation(const Particles& particles, const std::vector<std::uint32_t>& ring_index,
+                                         const Membrane& membrane, const Domain& domain);
+
 }  // namespace sph

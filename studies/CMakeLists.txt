@@ -19,6 +19,7 @@ add_library(rbc_studies
   startup_flows/startup_convergence.cc startup_flows/startup_reference.cc startup_flows/startup_comparison.cc
   channels/channel_reference.cc
   red_cell/parachute.cc red_cell/parachute_sweep.cc red_cell/contraction.cc
+  red_cell/stiffness_screen.cc red_cell/throat_passage.cc
   comparisons/contraction_flow.cc comparisons/capsule_reference.cc comparisons/cell_shape.cc
   comparisons/work_precision.cc
   cost/bench.cc

@@ -104,7 +104,9 @@ class ContractionStudy : public Study {
           CellScene scene = make_cell_scene(CellSceneKind::contraction, set, with(p, set, v, modulus));
           const double work = estimated_work(scene, p.real("end_time"), tag(set, v, modulus));
           CellRunOptions options = cell_run_options(p, tag(set, v, modulus));
-          options.stop_when = [exit](const CellDiagnostics& d) { return d.centroid_x >= exit; };
+          options.stop_when = [exit](const CellDiagnostics& d, const std::vector<CellDiagnostics>&) {
+            return d.centroid_x >= exit;
+          };
           plan.push_back({set, v.name, modulus});
           cell_runs.push_back({std::move(scene), std::move(options), work});
         }

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "studies/scenes/cell_run.h"
 #include "coupling/red_cell_shape.h"
@@ -63,6 +64,7 @@ CapsuleRun run_capsule(const coupling::CapsuleParameters& parameters, const Cell
     const sph::Contour& markers = capsule.contour();
     CellDiagnostics d = shape_diagnostics(markers, rest_area, rest_perimeter);
     d.time = capsule.time();
+    d.max_strain = d.bending_measure = std::numeric_limits<double>::quiet_NaN();
     constexpr int section = 200;
     std::vector<std::array<double, 2>> points;
     for (std::size_t k = 0; k < markers.size(); ++k) points.push_back({markers.x[k], markers.y[k]});

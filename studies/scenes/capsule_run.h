@@ -51,7 +51,8 @@ CapsuleRun run_capsule(const coupling::CapsuleParameters& parameters, const Cell
                        const OutputDirectory& out, Progress& progress, double work);
 
 // The diagnostics' time series as the SPH runs' (write_cell_diagnostics, at /GROUP; `leaked` is 0,
-// the capsule has no particles to leak) and /GROUP/tK/{x, y} with attribute time_s.
+// the capsule has no particles to leak; max_strain and bending_measure NaN, its markers have no rest
+// lengths of their own) and /GROUP/tK/{x, y} with attribute time_s.
 void write_capsule_run(Hdf5File& h5, const std::string& group, const CapsuleRun& run);
 
 }  // namespace studies

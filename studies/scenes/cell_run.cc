@@ -61,6 +61,10 @@ const std::vector<std::pair<const char*, double CellDiagnostics::*>>& diagnostic
       {"di_axes", &CellDiagnostics::di_axes},
       {"length_x", &CellDiagnostics::length_x},
       {"length_y", &CellDiagnostics::length_y},
+      {"rear_x", &CellDiagnostics::rear_x},
+      {"front_x", &CellDiagnostics::front_x},
+      {"max_strain", &CellDiagnostics::max_strain},
+      {"bending_measure", &CellDiagnostics::bending_measure},
       {"rear_dimple", &CellDiagnostics::rear_dimple},
       {"front_dimple", &CellDiagnostics::front_dimple},
       {"self_crossing", &CellDiagnostics::self_crossing},
@@ -267,7 +271,7 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
         if (options.snapshots) write_snapshot("t" + std::to_string(snapshot));
         ++snapshot;
       }
-      if (options.stop_when && options.stop_when(last)) {
+      if (options.stop_when && options.stop_when(last, run.history)) {
         if (!on_interval) run.history.push_back(last);
         run.stopped_early = stop < options.end_time * (1.0 - 1e-12);
         break;
@@ -345,6 +349,10 @@ void write_cell_diagnostics(Hdf5File& h5, const std::string& group, const std::v
   column("front_dimple", [](const CellDiagnostics& d) { return d.front_dimple; });
   column("leaked", [](const CellDiagnostics& d) { return double(d.leaked); });
   column("self_crossing", [](const CellDiagnostics& d) { return d.self_crossing; });
+  column("rear_x", [](const CellDiagnostics& d) { return d.rear_x; });
+  column("front_x", [](const CellDiagnostics& d) { return d.front_x; });
+  column("max_strain", [](const CellDiagnostics& d) { return d.max_strain; });
+  column("bending_measure", [](const CellDiagnostics& d) { return d.bending_measure; });
 }
 
 namespace {
@@ -470,14 +478,14 @@ const CheckDefinition steady_check{
     "the cell's own velocity a fifth of the run earlier",
     "a steady shape moves at a steady speed; 1% is the scatter of the particles' instantaneous velocities"};
 
-void declare_cell_checks(ParameterSet& p, bool quick) {
+void declare_cell_checks(ParameterSet& p, bool quick, bool perimeter) {
   for (const CheckDefinition* d : {&area_drift_check, &perimeter_drift_check, &leak_check, &self_crossing_check})
-    declare_check(p, *d, quick);
+    if (perimeter || d != &perimeter_drift_check) declare_check(p, *d, quick);
 }
 
-void check_cell_run(Verdict& verdict, const CellRunResult& run) {
+void check_cell_run(Verdict& verdict, const CellRunResult& run, bool perimeter) {
   verdict.add(area_drift_check, run.tag, run.max_area_drift);
-  verdict.add(perimeter_drift_check, run.tag, run.max_perimeter_drift);
+  if (perimeter) verdict.add(perimeter_drift_check, run.tag, run.max_perimeter_drift);
   verdict.add(leak_check, run.tag, double(run.max_leaked));
   verdict.add(self_crossing_check, run.tag, double(run.self_crossings));
 }

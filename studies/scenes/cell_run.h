@@ -25,9 +25,10 @@ struct CellRunOptions {
   double diagnostics_interval = 0.0;
   bool snapshots = true;
   std::string tag;  // names the run's files: vtk/TAG_*.vtp, results.h5 group TAG
-  // Ends the run early when it returns true for the diagnostics at a stop (the contraction:
-  // once the cell has left the throat).
-  std::function<bool(const CellDiagnostics&)> stop_when;
+  // Ends the run early when it returns true for the diagnostics at a stop and the time series
+  // recorded before it (the contraction: once the cell has left the throat; the stiffness screen
+  // also once the cell is blocked).
+  std::function<bool(const CellDiagnostics& last, const std::vector<CellDiagnostics>& history)> stop_when;
   // The study's checkpoints (studies/harness/checkpoint.h): the run writes its own and, restarting,
   // continues from it; none if null.
   Checkpoints* checkpoints = nullptr;
@@ -92,7 +93,7 @@ std::vector<CellRunResult> run_cell_scenes(std::vector<PlannedCellRun> plan, Che
 void write_cell_run(Hdf5File& h5, const CellRunResult& run);
 // A cell's diagnostics as time series, /GROUP/{time, centroid_x, centroid_y, u_cell, v_cell, u_mean,
 // velocity_ratio, area, perimeter, area_drift, perimeter_drift, di_extents, di_axes, rear_dimple,
-// front_dimple, leaked}: the SPH runs' (write_cell_run) and the capsule's (capsule_run.h).
+// front_dimple, leaked, self_crossing, rear_x, front_x, max_strain, bending_measure}: the SPH runs' (write_cell_run) and the capsule's (capsule_run.h).
 void write_cell_diagnostics(Hdf5File& h5, const std::string& group, const std::vector<CellDiagnostics>& history);
 // One row per run: the parameters and dimensionless groups; the drifts, leaks, steady state,
 // shape and cost.
@@ -105,8 +106,9 @@ nlohmann::json cell_run_json(const CellRunResult& run);
 // the wrong side of the membrane, a membrane that never crosses itself), and the velocity ratio of
 // a cell in a straight channel, U_cell / U_mean at the end, between the mean flow and the
 // centreline's.
-void declare_cell_checks(ParameterSet& parameters, bool quick);
-void check_cell_run(Verdict& verdict, const CellRunResult& run);
+// `perimeter` false leaves out the perimeter drift (a study that bounds the stretch itself).
+void declare_cell_checks(ParameterSet& parameters, bool quick, bool perimeter = true);
+void check_cell_run(Verdict& verdict, const CellRunResult& run, bool perimeter = true);
 extern const CheckDefinition velocity_ratio_check;
 // The steady parachute at the end of a run long enough to form it: the rear dimple deeper than
 // parachute_rear_dimple of the length along the flow, the front one shallower than

@@ -302,6 +302,8 @@ CellDiagnostics shape_diagnostics(const sph::Contour& c, double rest_area, doubl
     front = std::max(front, x);
   }
   const double x_min = *std::min_element(c.x.begin(), c.x.end()), x_max = *std::max_element(c.x.begin(), c.x.end());
+  d.rear_x = x_min;
+  d.front_x = x_max;
   d.rear_dimple = rear - x_min;
   d.front_dimple = x_max - front;
   return d;
@@ -313,7 +315,14 @@ CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene
   d.time = simulation.time();
   const sph::Domain& domain = simulation.domain();
   const double reference = std::isnan(previous_centroid_x) ? scene.initial_centroid_x : previous_centroid_x;
-  d.centroid_x = reference + domain.minimum_image_dx(d.centroid_x - reference);
+  const double shift = reference + domain.minimum_image_dx(d.centroid_x - reference) - d.centroid_x;
+  d.centroid_x += shift;
+  d.rear_x += shift;
+  d.front_x += shift;
+  const sph::MembraneDeformation deformation =
+      sph::membrane_deformation(simulation.particles(), simulation.membrane_ring(), simulation.membrane(), domain);
+  d.max_strain = deformation.max_strain;
+  d.bending_measure = deformation.bending_measure;
 
   const sph::Particles& p = simulation.particles();
   double cell_mass = 0.0, cell_mx = 0.0, cell_my = 0.0, volume = 0.0, flux = 0.0;

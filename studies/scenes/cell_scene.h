@@ -80,6 +80,7 @@ struct CellDiagnostics {
   double di_extents = 0.0;  // extent along the flow over extent across (Tsukada 2001, thesis eq. 3.55)
   double di_axes = 0.0;     // major over minor axis of the equivalent ellipse (second moments)
   double length_x = 0.0, length_y = 0.0;
+  double rear_x = 0.0, front_x = 0.0;  // the contour's smallest and largest x, continued with the centroid
   // Dimples on the line y = centroid_y: how far the rear (upstream) face lies ahead of the
   // rearmost point of the contour, and the front face behind the frontmost (m). The biconcave
   // rest shape across the flow has both about 0.88 um; a parachute, a deep rear one only.
@@ -87,6 +88,10 @@ struct CellDiagnostics {
   std::size_t leaked = 0;
   double self_crossing = 0.0;  // 1 where the membrane contour crosses itself, else 0
   double u_mean = 0.0;  // volume-weighted mean velocity of all the fluid (plasma, cell)
+  // The membrane's largest edge strain and its bending measure B (1/m; the bending energy kb B),
+  // from its rest state (sph::membrane_deformation); NaN where the cell has no rest lengths (the
+  // immersed-boundary capsule's markers).
+  double max_strain = 0.0, bending_measure = 0.0;
   double velocity_ratio() const { return u_mean != 0.0 ? u_cell / u_mean : 0.0; }
 };
 

@@ -187,3 +187,45 @@ TEST(MembraneRing, LeakedParticlesAreCountedOnBothSides) {
 }
 
 }  // namespace
+
+TEST(MembraneDeformation, StrainOfAStretchedRingAndBendingOfACircle) {
+  // A circle of radius R with theta0 = 0 (a straight rest line): every turning angle is 2 pi / n
+  // and every edge the chord l0 = 2 R sin(pi / n), so B = n (2 pi / n)^2 / (2 l0)
+  // = (pi / R) (pi / n) / sin(pi / n) exactly for the polygon, tending to the continuum's
+  // (1/2) int kappa^2 ds = pi / R.
+  const int n = 40;
+  const double radius = 3e-6;
+  Ring rest = ring(n, radius, radius, 20e-6, 0.0);
+  sph::MembraneLaws straight;
+  straight.bending_from_rest_shape = false;
+  const sph::Membrane flat = sph::make_membrane(sph::membrane_contour(rest.particles, rest.index, rest.domain), straight);
+  const sph::MembraneDeformation bent = sph::membrane_deformation(rest.particles, rest.index, flat, rest.domain);
+  EXPECT_NEAR(bent.max_strain, 0.0, 1e-12);
+  EXPECT_NEAR(bent.bending_measure * radius / M_PI, (M_PI / n) / std::sin(M_PI / n), 1e-12);
+
+  // The same circle as the rest shape, then 2% larger: the strain of every edge is 0.02 and the
+  // angles are unchanged (the ring is only scaled); across the periodic seam too.
+  for (double cx : {20e-6, 0.5e-6}) {
+    Ring at_rest = ring(n, radius, radius, cx, 0.0);
+    Ring larger = ring(n, 1.02 * radius, 1.02 * radius, cx, 0.0);
+    sph::MembraneLaws from_rest;
+    const sph::Membrane rounded =
+        sph::make_membrane(sph::membrane_contour(at_rest.particles, at_rest.index, at_rest.domain), from_rest);
+    const sph::MembraneDeformation d = sph::membrane_deformation(larger.particles, larger.index, rounded, larger.domain);
+    EXPECT_NEAR(d.max_strain, 0.02, 1e-12) << "centre " << cx;
+    EXPECT_NEAR(d.bending_measure, 0.0, 1e-9 / radius) << "centre " << cx;
+    // One particle pushed outwards by 10% of R: its two edges stretch, the largest strain is
+    // theirs, and the ring bends there.
+    Ring dented = ring(n, radius, radius, cx, 0.0);
+    const std::uint32_t i = dented.index[5];
+    const double phi = 2.0 * M_PI * 5 / n;
+    dented.particles.x[i] += 0.1 * radius * std::cos(phi);
+    dented.particles.y[i] += 0.1 * radius * std::sin(phi);
+    const sph::MembraneDeformation e = sph::membrane_deformation(dented.particles, dented.index, rounded, dented.domain);
+    const double l0 = 2.0 * radius * std::sin(M_PI / n);
+    const double ax = radius * (std::cos(phi - 2.0 * M_PI / n) - 1.1 * std::cos(phi)),
+                 ay = radius * (std::sin(phi - 2.0 * M_PI / n) - 1.1 * std::sin(phi));
+    EXPECT_NEAR(e.max_strain, std::hypot(ax, ay) / l0 - 1.0, 1e-9) << "centre " << cx;
+    EXPECT_GT(e.bending_measure, 0.0);
+  }
+}
