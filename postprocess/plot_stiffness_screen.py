@@ -73,8 +73,12 @@ def main(results):
                     if r["outcome"] == "blocked":
                         axis.plot(r["stiffness_factor"], 1.0, "o", mfc="none", color=line.get_color())
         axis.set_xscale("log")
+        # The thesis's figs. 4-19 and 4-20 draw the time ratio from 0 to 2.5: at least that range,
+        # so that a change is seen at the thesis's scale.
+        low, high = axis.get_ylim()
+        axis.set_ylim(min(low, 0.0), max(high, 2.5))
         axis.set_xlabel("stiffness factor (E_s over the set's)")
-        axis.set_ylabel("transit time / at the first factor")
+        axis.set_ylabel("transit time / at the first factor (thesis figs. 4-19, 4-20: 0 to 2.5)")
         axis.set_title(f"{set_name} set (reference throat {reference_width * 1e6:g} um)")
         axis.legend(fontsize=7)
     save(figure, f"{results}/plots", "stiffness_transit")

@@ -283,12 +283,13 @@ def stiffness_screen_points(s):
              f"{r['membrane_modulus_N_per_m']:g}", fixed(r["spacing_m"] * 1e6, 3), r["outcome"], ms(r["entry_delay_s"]),
              ms(r["transit_time_s"]),
              "-" if r["transit_ratio_to_first_factor"] is None else fixed(r["transit_ratio_to_first_factor"], 3),
-             sci(r["max_strain_in_throat"], 1), sci(r["max_abs_area_drift"], 1), sci(r["max_abs_perimeter_drift"], 1),
+             sci(r["max_strain_in_throat"], 1), sci(r["max_abs_perimeter_drift"], 1),
+             "yes" if r["stretched_past_lysis"] else "no", sci(r["max_abs_area_drift"], 1),
              r["max_leaked_particles"], minutes(r["wall_time_s"])]
             for r in s["runs"]]
     return markdown(["set", "model", "W [um]", "factor", "E_s [N/m]", "dx [um]", "outcome", "entry delay [ms]",
-                     "transit [ms]", "/ first factor", "max strain in throat", "max abs(area drift)",
-                     "max abs(perimeter drift)", "leaked", "wall time"], rows)
+                     "transit [ms]", "/ first factor", "max strain in throat", "max abs(perimeter drift)",
+                     "past lysis", "max abs(area drift)", "leaked", "wall time"], rows)
 
 
 def stiffness_screen_sensitivity(s):
@@ -298,7 +299,7 @@ def stiffness_screen_sensitivity(s):
         per = ", ".join(f"{fixed(p['spacing_m'] * 1e6, 3)} um: {fixed(p['slope'], 3)}" for p in x["per_spacing"])
         rows.append([x["parameter_set"], fixed(x["throat_width_m"] * 1e6, 2), fixed(x["slope"], 3),
                      fixed(x["slope_uncertainty"], 3), fixed(x["contrast"], 3), fixed(x["contrast_uncertainty"], 3),
-                     "yes" if x["passes_every_factor"] else "no", per])
+                     "yes" if x["passes_every_factor"] else "no", "yes" if x["stretched_past_lysis"] else "no", per])
     shows = []
     for set_name, f in s["stiffness_shows"].items():
         w = f["widest_width_with_contrast_m"]
@@ -306,8 +307,9 @@ def stiffness_screen_sensitivity(s):
                                         f"{fixed(w * 1e6, 2)} um (contrast {fixed(f['contrast'], 3)} "
                                         f"+- {fixed(f['contrast_uncertainty'], 3)})"))
     return (markdown(["set", "W [um]", f"d ln t / d ln E_s ({low:g} to {high:g})", "+-", "contrast", "+-",
-                      "passes every factor", "per spacing"], rows)
-            + f"\nThe widest throat with a contrast of at least {s['screen_contrast']:g} at every spacing: "
+                      "passes every factor", "past lysis", "per spacing"], rows)
+            + f"\nThe widest throat with a contrast of at least {s['screen_contrast']:g} at every spacing, no cell "
+            f"stretched past lysis: "
             + "; ".join(shows) + ".\n")
 
 

@@ -34,12 +34,11 @@ rbc_test(test_studies
           studies/harness/test_verify.cc studies/harness/test_verdicts.cc studies/harness/test_repository_text.cc
           studies/harness/test_rank_sweep.cc studies/harness/test_determinism.cc
           studies/harness/test_run_time_checks.cc studies/harness/test_faults.cc
-          studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc
+          studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc studies/scenes/test_throat_passage.cc
           studies/startup_flows/test_startup_comparison.cc studies/startup_flows/test_scheme_choices.cc
           studies/startup_flows/test_reynolds_range.cc
           studies/channels/test_fem_studies.cc
           studies/red_cell/test_cell_studies.cc studies/red_cell/test_stiffness_screen.cc
-          studies/red_cell/test_throat_passage.cc
           studies/comparisons/test_contraction_flow.cc studies/comparisons/test_capsule_reference.cc
           studies/comparisons/test_cell_shape.cc studies/comparisons/test_work_precision.cc
           studies/cost/test_bench.cc

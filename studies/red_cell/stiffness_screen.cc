@@ -21,7 +21,7 @@
 #include "studies/scenes/cell_run.h"
 #include "studies/scenes/cell_scene.h"
 #include "studies/scenes/channel_parameters.h"
-#include "studies/red_cell/throat_passage.h"
+#include "studies/scenes/throat_passage.h"
 
 namespace studies {
 
@@ -47,12 +47,6 @@ const std::vector<Model>& reference_throat_models() {
   return models;
 }
 
-const CheckDefinition stretch_check{
-    "membrane_stretch", "largest |L/L0 - 1| of the membrane over the run (the project's model)", "",
-    BoundKind::at_most, "4e-2", "4e-2", "the cell at rest (its rest perimeter L0)",
-    "the lipid bilayer ruptures at 3-4% areal strain: a cell that passes a throat only by stretching its membrane "
-    "further would lyse, so that no screen can measure it (the springs-alone models are not bound by it: their "
-    "stretch is what the thesis's transit times rest on)"};
 const CheckDefinition sensitivity_grows_check{
     "sensitivity_grows",
     "d ln(transit)/d ln(E_s) at the narrowest throat the cell passes at every stiffness, less that at the reference "
@@ -154,13 +148,17 @@ class StiffnessScreenStudy : public Study {
                    "the centroid's advance over blocked_window below which a cell in the throat is blocked (at "
                    "1.5 cm/s it travels 15 um in 1 ms)",
                    0.0, false);
+    p.declare_real("lysis_strain", "0.04", "",
+                   "the membrane's length strain |L/L0 - 1| past which it ruptures (the lipid bilayer lyses at 3-4% "
+                   "areal strain): a cell that passes only by stretching further would lyse, so no screen measures "
+                   "it; such points are marked and left out of the stated width",
+                   0.0, false);
     p.declare_real("screen_contrast", "0.2", "",
                    "the transit-time contrast a screen needs between the reference and the stiffened cell "
                    "(transit(f2) / transit(f1) - 1 of the sensitivity factors)",
                    0.0, false);
     declare_cell_checks(p, quick, false);
     declare_check(p, decided_check, quick);
-    declare_check(p, stretch_check, quick);
     declare_check(p, sensitivity_grows_check, quick);
   }
 
@@ -203,7 +201,7 @@ class StiffnessScreenStudy : public Study {
     };
     const std::vector<double> widths = p.real_list("throat_widths"), factors = p.real_list("stiffness_factors"),
                               spacings = p.real_list("spacings"), pair = p.real_list("sensitivity_factors");
-    const double reference_width = p.real("throat_width");
+    const double reference_width = p.real("throat_width"), lysis = p.real("lysis_strain");
 
     // The sensitivity at each set, width and spacing; its uncertainty the spread over the spacings.
     struct Sensitivity {
@@ -212,14 +210,16 @@ class StiffnessScreenStudy : public Study {
       std::vector<double> slope, contrast;  // per spacing
       double slope_uncertainty = nan, contrast_uncertainty = nan;
       bool passes_all = true;  // the cell passed at every factor (at the largest spacing)
+      bool lysed = false;      // stretched past lysis_strain at a sensitivity factor
     };
     std::vector<Sensitivity> sensitivities;
     for (const std::string& set : chosen_parameter_sets(p))
       for (double w : widths) {
-        Sensitivity s{set, w, {}, {}, nan, nan, true};
+        Sensitivity s{set, w, {}, {}, nan, nan, true, false};
         for (double dx : spacings) {
           const long a = find(set, project_model.name, w, pair[0], dx), b = find(set, project_model.name, w, pair[1], dx);
           const double ratio = transits[b].transit / transits[a].transit;
+          s.lysed = s.lysed || runs[a].max_perimeter_drift > lysis || runs[b].max_perimeter_drift > lysis;
           s.contrast.push_back(ratio - 1.0);
           s.slope.push_back(std::log(ratio) / std::log(pair[1] / pair[0]));
         }
@@ -242,7 +242,6 @@ class StiffnessScreenStudy : public Study {
     verdict.add(decided_check, "every run", double(unfinished));
     for (std::size_t k = 0; k < runs.size(); ++k) {
       check_cell_run(verdict, runs[k], false);
-      if (points[k].model == project_model.name) verdict.add(stretch_check, runs[k].tag, runs[k].max_perimeter_drift);
     }
     nlohmann::json finding = nlohmann::json::object();
     for (const std::string& set : chosen_parameter_sets(p)) {
@@ -267,7 +266,8 @@ class StiffnessScreenStudy : public Study {
       for (const Sensitivity& s : sensitivities) {
         if (s.set != set) continue;
         const double low = *std::min_element(s.contrast.begin(), s.contrast.end());
-        if (std::isfinite(low) && low >= p.real("screen_contrast") && (!shows || s.width > shows->width)) shows = &s;
+        if (!s.lysed && std::isfinite(low) && low >= p.real("screen_contrast") && (!shows || s.width > shows->width))
+          shows = &s;
       }
       finding[set] = {{"widest_width_with_contrast_m", shows ? nlohmann::json(shows->width) : nlohmann::json()},
                       {"contrast", shows ? number_or_null(shows->contrast[0]) : nlohmann::json()},
@@ -281,7 +281,8 @@ class StiffnessScreenStudy : public Study {
     h5.close();
 
     Table screen({"set", "model", "W [um]", "factor", "E_s [N/m]", "dx [um]", "outcome", "entry delay [ms]",
-                  "transit [ms]", "/ factor 1", "max strain", "max B R0", "max |area drift|", "leaked"});
+                  "transit [ms]", "/ factor 1", "max strain", "max B R0", "max |L/L0 - 1|", "past lysis",
+                  "max |area drift|", "leaked"});
     nlohmann::json summary = summary_head(*this, p, context);
     summary["throat"] = {{"entry_x_m", entry}, {"exit_x_m", exit}, {"reference_width_m", reference_width}};
     summary["transit_definition"] = "time between the centroid crossing the throat's entry and its exit";
@@ -296,7 +297,9 @@ class StiffnessScreenStudy : public Study {
                       Table::fixed(q.spacing * 1e6, 3), outcome_of(runs[k], t),
                       Table::fixed(t.entry_delay * 1e3, 3), Table::fixed(t.transit * 1e3, 3), Table::fixed(ratio, 3),
                       Table::scientific(t.max_strain, 2), Table::scientific(t.max_bending_measure * r0, 2),
-                      Table::scientific(runs[k].max_area_drift, 2), std::to_string(runs[k].max_leaked)});
+                      Table::scientific(runs[k].max_perimeter_drift, 2),
+                      runs[k].max_perimeter_drift > lysis ? "yes" : "no", Table::scientific(runs[k].max_area_drift, 2),
+                      std::to_string(runs[k].max_leaked)});
       nlohmann::json j = cell_run_json(runs[k]);
       j["model"] = q.model;
       j["throat_width_m"] = q.width;
@@ -307,6 +310,7 @@ class StiffnessScreenStudy : public Study {
       j["body_force_m_per_s2"] = drive.body_force;
       j["sound_speed_m_per_s"] = drive.sound_speed;
       j["outcome"] = outcome_of(runs[k], t);
+      j["stretched_past_lysis"] = runs[k].max_perimeter_drift > lysis;
       j["front_entry_time_s"] = number_or_null(t.front_in);
       j["rear_entry_time_s"] = number_or_null(t.rear_in);
       j["entry_delay_s"] = number_or_null(t.entry_delay);
@@ -320,15 +324,19 @@ class StiffnessScreenStudy : public Study {
       summary["runs"].push_back(j);
     }
     Table sensitivity({"set", "W [um]", "d ln t / d ln E_s", "uncertainty", "contrast", "uncertainty",
-                       "passes every factor", "per spacing (slope)"});
+                       "passes every factor", "past lysis", "per spacing (slope)"});
     for (const Sensitivity& s : sensitivities) {
       std::string per;
       for (std::size_t i = 0; i < s.slope.size(); ++i)
         per += (i ? ", " : "") + Table::fixed(spacings[i] * 1e6, 3) + " um: " + Table::fixed(s.slope[i], 3);
       sensitivity.add_row({s.set, Table::fixed(s.width * 1e6, 2), Table::fixed(s.slope[0], 3),
                            Table::fixed(s.slope_uncertainty, 3), Table::fixed(s.contrast[0], 3),
-                           Table::fixed(s.contrast_uncertainty, 3), s.passes_all ? "yes" : "no", per});
-      nlohmann::json j{{"parameter_set", s.set}, {"throat_width_m", s.width}, {"passes_every_factor", s.passes_all}};
+                           Table::fixed(s.contrast_uncertainty, 3), s.passes_all ? "yes" : "no",
+                           s.lysed ? "yes" : "no", per});
+      nlohmann::json j{{"parameter_set", s.set},
+                       {"throat_width_m", s.width},
+                       {"passes_every_factor", s.passes_all},
+                       {"stretched_past_lysis", s.lysed}};
       for (std::size_t i = 0; i < s.slope.size(); ++i)
         j["per_spacing"].push_back({{"spacing_m", spacings[i]},
                                     {"slope", number_or_null(s.slope[i])},
@@ -341,6 +349,7 @@ class StiffnessScreenStudy : public Study {
     }
     summary["sensitivity_factors"] = pair;
     summary["screen_contrast"] = p.real("screen_contrast");
+    summary["lysis_strain"] = lysis;
     summary["stiffness_shows"] = finding;
     summary["units"] = {{"time_s", "s"}, {"x", "m"}};
     summary["checks"] = checks_json(checks);
@@ -457,9 +466,12 @@ class StiffnessScreenStudy : public Study {
     s.set(q.set + ".body_force", text_of(drive.body_force));
     s.set("sound_speed", text_of(drive.sound_speed));
     // The membrane's repulsion is D = repulsion_strength rho c^2 dx^2: the same D at every width
-    // (the sound speed is numerical, the repulsion a force of the model).
+    // (the sound speed is numerical, the repulsion a force of the model). The area law stands,
+    // like c, for an incompressible cytoplasm: it grows with c^2, the force, so that the area
+    // gives under the throat's pressure no more than at the reference throat.
     const double c_ratio = drive.sound_speed / p.real("sound_speed");
     s.set("repulsion_strength", text_of(p.real("repulsion_strength") / (c_ratio * c_ratio)));
+    s.set(q.set + ".area_modulus", text_of(s.real(q.set + ".area_modulus") * c_ratio * c_ratio));
     return make_cell_scene(CellSceneKind::contraction, q.set, s);
   }
 

@@ -49,6 +49,9 @@ TEST(StiffnessScreen, QuickScreenPassesEveryCellWithATransitAndStatesTheSensitiv
     EXPECT_GT(run["max_strain_in_throat"].get<double>(), 0.0) << tag;
     EXPECT_GT(run["max_bending_measure_in_throat_per_m"].get<double>(), 0.0) << tag;
     EXPECT_EQ(run["max_leaked_particles"].get<int>(), 0) << tag;
+    // Through the 5 um throat without stretching past lysis (the perimeter law holds 1%).
+    EXPECT_FALSE(run["stretched_past_lysis"].get<bool>()) << tag;
+    EXPECT_LE(run["max_abs_perimeter_drift"].get<double>(), 0.01) << tag;
     // The bending modulus stiffened with E_s (stiffen_bending).
     EXPECT_NEAR(run["bending_modulus_J"].get<double>(), 2e-19 * run["stiffness_factor"].get<double>(), 1e-30) << tag;
   }

@@ -1,4 +1,4 @@
-#include "studies/red_cell/throat_passage.h"
+#include "studies/scenes/throat_passage.h"
 
 #include <algorithm>
 #include <cmath>

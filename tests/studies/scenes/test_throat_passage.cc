@@ -1,4 +1,4 @@
-// A cell's passage through a throat from its diagnostics (studies/red_cell/throat_passage.h): a
+// A cell's passage through a throat from its diagnostics (studies/scenes/throat_passage.h): a
 // cell moving at a constant speed crosses the entry and exit when the lines say, its entry delay
 // is its length over its speed, its strain is taken only while it touches the throat; a cell that
 // stops in the throat is blocked (no transit) once it has stood still for the window, not before,
@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "studies/red_cell/throat_passage.h"
+#include "studies/scenes/throat_passage.h"
 
 namespace {
 
