@@ -94,7 +94,7 @@ class StiffnessScreenStudy : public Study {
   void declare_parameters(ParameterSet& p, bool quick) const override {
     declare_cell_scene_parameters(p, CellSceneKind::contraction, quick);
     use_implicit_viscosity_by_default(p);
-    declare_cell_run_parameters(p, quick ? "0.004" : "0.012", quick ? "0.002" : "0.002", quick ? "2e-5" : "1e-5");
+    declare_cell_run_parameters(p, quick ? "0.004" : "0.03", quick ? "0.002" : "0.002", quick ? "2e-5" : "1e-5");
     p.set_default("snapshots", "false");
     // The cell starts in the taper, 7 um before the throat: it reaches the throat's entry in about
     // 1 ms at the screen's driving.
@@ -128,13 +128,19 @@ class StiffnessScreenStudy : public Study {
                         0.0, false);
     p.declare_choice("drive", "same_throat_velocity",
                      "same_throat_velocity: each width driven so that its throat's centreline velocity without the "
-                     "cell (lubrication theory) is throat_velocity; same_pressure: every width at the body force "
-                     "that drives the reference throat to it; the sound speed, sound_speed at the reference throat, "
-                     "grows as the square root of the force (the same density variation at every width)",
+                     "cell (lubrication theory) is the set's throat_velocity; same_pressure: every width at the body "
+                     "force that drives the reference throat to it; the sound speed, sound_speed for the thesis set "
+                     "at the reference throat, grows as the square root of the force (the same density variation "
+                     "for every run)",
                      {"same_throat_velocity", "same_pressure"});
-    p.declare_real("throat_velocity", "1.5e-2", "m/s",
-                   "the screen's operating point, the throat's centreline velocity without the cell, for both sets "
-                   "(the thesis set's contraction driving; microfluidic deformability screens run at cm/s)",
+    p.declare_real("thesis.throat_velocity", "1.5e-2", "m/s",
+                   "the screen's operating point, the throat's centreline velocity without the cell (the thesis set's "
+                   "contraction driving; Ca 4e-3) [thesis set]",
+                   0.0, false);
+    p.declare_real("physiological.throat_velocity", "3e-3", "m/s",
+                   "the screen's operating point, the throat's centreline velocity without the cell (the "
+                   "physiological set's contraction driving, Ca 0.7; at 1.5 cm/s, Ca 3.6, plasma passes between its "
+                   "membrane particles at 0.5 um) [physiological set]",
                    0.0, false);
     p.declare_text("reference_throat_models", quick ? "none" : "springs_alone,thesis_numerics",
                    "membrane models run at the reference throat beside the project's, thesis set, every stiffness "
@@ -146,7 +152,7 @@ class StiffnessScreenStudy : public Study {
                    0.0, false);
     p.declare_real("blocked_distance", "0.5e-6", "m",
                    "the centroid's advance over blocked_window below which a cell in the throat is blocked (at "
-                   "1.5 cm/s it travels 15 um in 1 ms)",
+                   "the physiological set's 3 mm/s it travels 3 um in 1 ms)",
                    0.0, false);
     p.declare_real("lysis_strain", "0.04", "",
                    "the membrane's length strain |L/L0 - 1| past which it ruptures (the lipid bilayer lyses at 3-4% "
@@ -431,23 +437,24 @@ class StiffnessScreenStudy : public Study {
   // The driving: the body force that gives the throat (this one, or the reference one) the
   // screen's centreline velocity, by lubrication theory (linear in the force). The pressure the
   // force builds against the throat, about rho F times the period, grows with it; the sound speed
-  // grows as its square root, so that every width keeps the reference throat's density variation
-  // Delta p / (rho c^2) (Morris 1997's condition; docs/physics.md section 3, "Stiffness screen"),
-  // the membrane's repulsion D kept at the reference throat's.
+  // grows as its square root from sound_speed for the thesis set at the reference throat, so that
+  // every run keeps that density variation Delta p / (rho c^2) (Morris 1997's condition;
+  // docs/physics.md section 3, "Stiffness screen"), the membrane's repulsion D kept at its value.
   struct Drive {
     double body_force = 0.0, sound_speed = 0.0;
   };
   static Drive drive_of(const ParameterSet& p, const Point& q) {
-    const double nu = p.real(q.set + ".plasma_viscosity") / p.real(q.set + ".plasma_density");
-    auto force_for = [&](double width) {
+    auto force_for = [&](const std::string& set, double width) {
       ParameterSet at = p;
       at.set("throat_width", text_of(width));
       const coupling::ChannelGeometry channel = contraction_geometry(at);
-      return p.real("throat_velocity") * channel.narrowest_width() / (1.5 * channel.lubrication_flow_rate(1.0, nu));
+      const double nu = p.real(set + ".plasma_viscosity") / p.real(set + ".plasma_density");
+      return p.real(set + ".throat_velocity") * channel.narrowest_width() /
+             (1.5 * channel.lubrication_flow_rate(1.0, nu));
     };
-    const double reference_force = force_for(p.real("throat_width"));
-    const double force = p.choice("drive") == "same_pressure" ? reference_force : force_for(q.width);
-    return {force, p.real("sound_speed") * std::sqrt(force / reference_force)};
+    const double reference_force = force_for(q.set, p.real("throat_width"));
+    const double force = p.choice("drive") == "same_pressure" ? reference_force : force_for(q.set, q.width);
+    return {force, p.real("sound_speed") * std::sqrt(force / force_for("thesis", p.real("throat_width")))};
   }
 
   // The scene of one point: its width, spacing, stiffness, model and driving.
