@@ -247,7 +247,9 @@ class StiffnessScreenStudy : public Study {
     for (std::size_t k = 0; k < runs.size(); ++k) unfinished += outcome_of(runs[k], transits[k]) == "unfinished";
     verdict.add(decided_check, "every run", double(unfinished));
     for (std::size_t k = 0; k < runs.size(); ++k) {
-      check_cell_run(verdict, runs[k], false);
+      // The springs-alone models have no area law: their area drift is reported, a finding about
+      // the thesis's model, and not bound by the area law's check.
+      check_cell_run(verdict, runs[k], false, points[k].model == project_model.name);
     }
     nlohmann::json finding = nlohmann::json::object();
     for (const std::string& set : chosen_parameter_sets(p)) {

@@ -483,8 +483,8 @@ void declare_cell_checks(ParameterSet& p, bool quick, bool perimeter) {
     if (perimeter || d != &perimeter_drift_check) declare_check(p, *d, quick);
 }
 
-void check_cell_run(Verdict& verdict, const CellRunResult& run, bool perimeter) {
-  verdict.add(area_drift_check, run.tag, run.max_area_drift);
+void check_cell_run(Verdict& verdict, const CellRunResult& run, bool perimeter, bool area) {
+  if (area) verdict.add(area_drift_check, run.tag, run.max_area_drift);
   if (perimeter) verdict.add(perimeter_drift_check, run.tag, run.max_perimeter_drift);
   verdict.add(leak_check, run.tag, double(run.max_leaked));
   verdict.add(self_crossing_check, run.tag, double(run.self_crossings));

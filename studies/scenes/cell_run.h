@@ -106,9 +106,10 @@ nlohmann::json cell_run_json(const CellRunResult& run);
 // the wrong side of the membrane, a membrane that never crosses itself), and the velocity ratio of
 // a cell in a straight channel, U_cell / U_mean at the end, between the mean flow and the
 // centreline's.
-// `perimeter` false leaves out the perimeter drift (a study that bounds the stretch itself).
+// `perimeter` false leaves out the perimeter drift (a study that reports the stretch itself);
+// `area` false the area drift, for a membrane without the area law (the thesis's springs alone).
 void declare_cell_checks(ParameterSet& parameters, bool quick, bool perimeter = true);
-void check_cell_run(Verdict& verdict, const CellRunResult& run, bool perimeter = true);
+void check_cell_run(Verdict& verdict, const CellRunResult& run, bool perimeter = true, bool area = true);
 extern const CheckDefinition velocity_ratio_check;
 // The steady parachute at the end of a run long enough to form it: the rear dimple deeper than
 // parachute_rear_dimple of the length along the flow, the front one shallower than
