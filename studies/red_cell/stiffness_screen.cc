@@ -268,8 +268,8 @@ class StiffnessScreenStudy : public Study {
                         " um",
                     narrowest->slope[0] - reference->slope[0] - u);
       }
-      // The widest throat at which the contrast, less its resolution uncertainty, reaches the
-      // screen's contrast: below it stiffness shows.
+      // The widest throat at which the contrast at every spacing reaches the screen's contrast, no
+      // cell stretched past lysis: there stiffness shows.
       const Sensitivity* shows = nullptr;
       for (const Sensitivity& s : sensitivities) {
         if (s.set != set) continue;
@@ -289,7 +289,7 @@ class StiffnessScreenStudy : public Study {
     h5.close();
 
     Table screen({"set", "model", "W [um]", "factor", "E_s [N/m]", "dx [um]", "outcome", "entry delay [ms]",
-                  "transit [ms]", "/ factor 1", "max strain", "max B R0", "max |L/L0 - 1|", "past lysis",
+                  "transit [ms]", "/ first factor", "max strain", "max B R0", "max |L/L0 - 1|", "past lysis",
                   "max |area drift|", "leaked"});
     nlohmann::json summary = summary_head(*this, p, context);
     summary["throat"] = {{"entry_x_m", entry}, {"exit_x_m", exit}, {"reference_width_m", reference_width}};

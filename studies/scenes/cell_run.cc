@@ -14,13 +14,17 @@
 
 namespace studies {
 
-double crossing_time(const std::vector<CellDiagnostics>& history, double x) {
+double crossing_time(const std::vector<CellDiagnostics>& history, double CellDiagnostics::*field, double x) {
   for (std::size_t k = 1; k < history.size(); ++k)
-    if (history[k - 1].centroid_x < x && history[k].centroid_x >= x) {
+    if (history[k - 1].*field < x && history[k].*field >= x) {
       const CellDiagnostics &a = history[k - 1], &b = history[k];
-      return a.time + (x - a.centroid_x) / (b.centroid_x - a.centroid_x) * (b.time - a.time);
+      return a.time + (x - a.*field) / (b.*field - a.*field) * (b.time - a.time);
     }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+double crossing_time(const std::vector<CellDiagnostics>& history, double x) {
+  return crossing_time(history, &CellDiagnostics::centroid_x, x);
 }
 
 double estimated_work(const CellScene& scene, double end_time, const std::string& where) {

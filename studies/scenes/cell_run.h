@@ -57,8 +57,10 @@ struct CellRunResult {
   double particle_steps_per_second() const { return double(particles) * double(steps) / wall_time; }
 };
 
-// The time the centroid first crosses x (linear between diagnostics); NaN if it never does.
+// The time the centroid first crosses x upwards (linear between diagnostics); NaN if it never does.
 double crossing_time(const std::vector<CellDiagnostics>& history, double x);
+// The same of another of the diagnostics (the cell's front_x or rear_x, say).
+double crossing_time(const std::vector<CellDiagnostics>& history, double CellDiagnostics::*field, double x);
 
 // The times a cell run stops at, in order: every diagnostics interval, every snapshot time and the
 // end time (times within 1e-12 of the end time of each other once).
@@ -93,7 +95,8 @@ std::vector<CellRunResult> run_cell_scenes(std::vector<PlannedCellRun> plan, Che
 void write_cell_run(Hdf5File& h5, const CellRunResult& run);
 // A cell's diagnostics as time series, /GROUP/{time, centroid_x, centroid_y, u_cell, v_cell, u_mean,
 // velocity_ratio, area, perimeter, area_drift, perimeter_drift, di_extents, di_axes, rear_dimple,
-// front_dimple, leaked, self_crossing, rear_x, front_x, max_strain, bending_measure}: the SPH runs' (write_cell_run) and the capsule's (capsule_run.h).
+// front_dimple, leaked, self_crossing, rear_x, front_x, max_strain, bending_measure}: the SPH
+// runs' (write_cell_run) and the capsule's (capsule_run.h).
 void write_cell_diagnostics(Hdf5File& h5, const std::string& group, const std::vector<CellDiagnostics>& history);
 // One row per run: the parameters and dimensionless groups; the drifts, leaks, steady state,
 // shape and cost.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "studies/scenes/cell_run.h"
+
 namespace studies {
 
 namespace {
@@ -12,23 +14,14 @@ const double not_a_number = std::numeric_limits<double>::quiet_NaN();
 double larger(double a, double b) { return std::isnan(a) ? b : std::max(a, b); }
 }  // namespace
 
-double upward_crossing_time(const std::vector<CellDiagnostics>& history, double CellDiagnostics::*field, double x) {
-  for (std::size_t k = 1; k < history.size(); ++k)
-    if (history[k - 1].*field < x && history[k].*field >= x) {
-      const CellDiagnostics &a = history[k - 1], &b = history[k];
-      return a.time + (x - a.*field) / (b.*field - a.*field) * (b.time - a.time);
-    }
-  return not_a_number;
-}
-
 ThroatPassage throat_passage(const std::vector<CellDiagnostics>& history, double entry, double exit) {
   ThroatPassage t;
   t.passed = !history.empty() && history.back().centroid_x >= exit;
-  t.front_in = upward_crossing_time(history, &CellDiagnostics::front_x, entry);
-  t.rear_in = upward_crossing_time(history, &CellDiagnostics::rear_x, entry);
+  t.front_in = crossing_time(history, &CellDiagnostics::front_x, entry);
+  t.rear_in = crossing_time(history, &CellDiagnostics::rear_x, entry);
   t.entry_delay = t.rear_in - t.front_in;
-  t.centroid_in = upward_crossing_time(history, &CellDiagnostics::centroid_x, entry);
-  t.centroid_out = upward_crossing_time(history, &CellDiagnostics::centroid_x, exit);
+  t.centroid_in = crossing_time(history, &CellDiagnostics::centroid_x, entry);
+  t.centroid_out = crossing_time(history, &CellDiagnostics::centroid_x, exit);
   t.transit = t.passed ? t.centroid_out - t.centroid_in : not_a_number;
   t.max_strain = t.max_bending_measure = not_a_number;
   for (const CellDiagnostics& d : history)

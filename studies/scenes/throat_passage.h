@@ -22,9 +22,6 @@ struct ThroatPassage {
   double max_strain = 0.0, max_bending_measure = 0.0;
 };
 
-// The first time a diagnostic crosses x upwards, linear between diagnostics; NaN if it never does.
-double upward_crossing_time(const std::vector<CellDiagnostics>& history, double CellDiagnostics::*field, double x);
-
 ThroatPassage throat_passage(const std::vector<CellDiagnostics>& history, double entry, double exit);
 
 // A cell blocked in the throat: its front past the entry at `last` and at the diagnostics `window`
