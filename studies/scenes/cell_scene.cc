@@ -315,10 +315,10 @@ CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene
   d.time = simulation.time();
   const sph::Domain& domain = simulation.domain();
   const double reference = std::isnan(previous_centroid_x) ? scene.initial_centroid_x : previous_centroid_x;
-  const double shift = reference + domain.minimum_image_dx(d.centroid_x - reference) - d.centroid_x;
-  d.centroid_x += shift;
-  d.rear_x += shift;
-  d.front_x += shift;
+  const double continued = reference + domain.minimum_image_dx(d.centroid_x - reference);
+  d.rear_x += continued - d.centroid_x;
+  d.front_x += continued - d.centroid_x;
+  d.centroid_x = continued;
   const sph::MembraneDeformation deformation =
       sph::membrane_deformation(simulation.particles(), simulation.membrane_ring(), simulation.membrane(), domain);
   d.max_strain = deformation.max_strain;
