@@ -173,7 +173,6 @@ class ContractionStudy : public Study {
       nlohmann::json j = cell_run_json(r);
       j["variant"] = plan[k].variant;
       j["membrane_modulus_N_per_m"] = plan[k].modulus;
-      auto number_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
       j["entry_time_s"] = number_or_null(t_in);
       j["exit_time_s"] = number_or_null(t_out);
       j["transit_time_s"] = number_or_null(transit[k]);

@@ -66,13 +66,17 @@ std::string outcome_of(const CellRunResult& run, const ThroatPassage& passage) {
   return passage.passed ? "passed" : run.stopped_early ? "blocked" : "unfinished";
 }
 
+// The driving of a point (StiffnessScreenStudy::drive_of).
+struct Drive {
+  double body_force = 0.0, sound_speed = 0.0;
+};
+
 struct Point {
   std::string set, model;
   double width = 0.0, factor = 0.0, spacing = 0.0, modulus = 0.0, bending_modulus = 0.0;
   std::string tag;
+  Drive drive;
 };
-
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 std::string text_of(double v) {
   std::ostringstream s;
@@ -314,9 +318,8 @@ class StiffnessScreenStudy : public Study {
       j["stiffness_factor"] = q.factor;
       j["spacing_m"] = q.spacing;
       j["bending_modulus_J"] = q.bending_modulus;
-      const Drive drive = drive_of(p, q);
-      j["body_force_m_per_s2"] = drive.body_force;
-      j["sound_speed_m_per_s"] = drive.sound_speed;
+      j["body_force_m_per_s2"] = q.drive.body_force;
+      j["sound_speed_m_per_s"] = q.drive.sound_speed;
       j["outcome"] = outcome_of(runs[k], t);
       j["stretched_past_lysis"] = runs[k].max_perimeter_drift > lysis;
       j["front_entry_time_s"] = number_or_null(t.front_in);
@@ -416,12 +419,13 @@ class StiffnessScreenStudy : public Study {
     }
     std::vector<Point> points;
     auto add = [&](const std::string& set, const std::string& model, double w, double f, double dx) {
-      Point q{set, model, w, f, dx, f * p.real(set + ".membrane_modulus"), 0.0, ""};
+      Point q{set, model, w, f, dx, f * p.real(set + ".membrane_modulus"), 0.0, "", {}};
       q.bending_modulus = (p.flag("stiffen_bending") ? f : 1.0) * p.real(set + ".bending_modulus");
       if (model != project_model.name) q.bending_modulus = 0.0;
       std::ostringstream t;
       t << set << "_" << model << "_W" << w * 1e6 << "um_x" << f << "_dx" << dx * 1e6 << "um";
       q.tag = t.str();
+      q.drive = drive_of(p, q);
       points.push_back(q);
     };
     const std::vector<std::string> sets = chosen_parameter_sets(p);
@@ -442,9 +446,6 @@ class StiffnessScreenStudy : public Study {
   // grows as its square root from sound_speed for the thesis set at the reference throat, so that
   // every run keeps that density variation Delta p / (rho c^2) (Morris 1997's condition;
   // docs/physics.md section 3, "Stiffness screen"), the membrane's repulsion D kept at its value.
-  struct Drive {
-    double body_force = 0.0, sound_speed = 0.0;
-  };
   static Drive drive_of(const ParameterSet& p, const Point& q) {
     auto force_for = [&](const std::string& set, double width) {
       ParameterSet at = p;
@@ -471,14 +472,13 @@ class StiffnessScreenStudy : public Study {
     if (it != models.end())
       for (const auto& [name, value] : it->overrides)
         s.set(name.rfind("set.", 0) == 0 ? q.set + name.substr(3) : name, value);
-    const Drive drive = drive_of(p, q);
-    s.set(q.set + ".body_force", text_of(drive.body_force));
-    s.set("sound_speed", text_of(drive.sound_speed));
+    s.set(q.set + ".body_force", text_of(q.drive.body_force));
+    s.set("sound_speed", text_of(q.drive.sound_speed));
     // The membrane's repulsion is D = repulsion_strength rho c^2 dx^2: the same D at every width
     // (the sound speed is numerical, the repulsion a force of the model). The area law stands,
     // like c, for an incompressible cytoplasm: it grows with c^2, the force, so that the area
     // gives under the throat's pressure no more than at the reference throat.
-    const double c_ratio = drive.sound_speed / p.real("sound_speed");
+    const double c_ratio = q.drive.sound_speed / p.real("sound_speed");
     s.set("repulsion_strength", text_of(p.real("repulsion_strength") / (c_ratio * c_ratio)));
     s.set(q.set + ".area_modulus", text_of(s.real(q.set + ".area_modulus") * c_ratio * c_ratio));
     return make_cell_scene(CellSceneKind::contraction, q.set, s);

@@ -385,6 +385,10 @@ void write_cell_run(Hdf5File& h5, const CellRunResult& run) {
   }
 }
 
+nlohmann::json number_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
+
 nlohmann::json cell_run_json(const CellRunResult& run) {
   nlohmann::json j;
   j["tag"] = run.tag;

@@ -104,6 +104,8 @@ class Table;
 Table cell_groups_table(const std::vector<CellRunResult>& runs);
 Table cell_outcome_table(const std::vector<CellRunResult>& runs);
 nlohmann::json cell_run_json(const CellRunResult& run);
+// A value for summary.json: the number, or null where it is not one (a crossing that did not happen).
+nlohmann::json number_or_null(double value);
 
 // The checks every cell run makes (the cell model's own: area and perimeter held, no particle on
 // the wrong side of the membrane, a membrane that never crosses itself), and the velocity ratio of
