@@ -44,10 +44,18 @@ def markdown(headers, rows):
     return "\n".join(lines) + "\n"
 
 
+def wall_time(p):
+    """The study's wall time, with the number of invocations when a restart continued it."""
+    wall = p.get("wall_time_s")
+    if wall is None:
+        return "-"
+    n = len(p.get("invocation_wall_times_s", []))
+    return minutes(wall) + (f" in {n} invocations" if n > 1 else "")
+
+
 def provenance(summary):
     p = summary.get("provenance", {})
-    wall = p.get("wall_time_s")
-    time = "" if wall is None else f", {minutes(wall)}"
+    time = "" if p.get("wall_time_s") is None else f", {wall_time(p)}"
     return (f"`{p.get('command', 'rbc-study run ' + summary['study'])}`{time} · code {p.get('code_version', '?')}"
             f" · {p.get('machine', '?')}\n")
 
@@ -408,8 +416,7 @@ def overview(results, previous):
             n = f"{len(checks)} check" + ("" if len(checks) == 1 else "s")
             verdict = "no checks" if not checks else f"PASS ({n})" if failed == 0 else f"FAIL ({failed} of {n})"
             p = s.get("provenance", {})
-            wall = p.get("wall_time_s")
-            cells += [verdict, minutes(wall) if wall is not None else "-", p.get("code_version", "?"),
+            cells += [verdict, wall_time(p), p.get("code_version", "?"),
                       f"`{p.get('command', '?')}`"]
             machines.add(p.get("machine", "?"))
         elif old:

@@ -403,14 +403,23 @@ void Checkpoints::remove_all() const {
   fs::remove_all(fs::path(out_.root()) / "checkpoints", error);
 }
 
-void begin_checkpointed_run(const OutputDirectory& out, const CheckpointedCommand& command) {
-  std::error_code error;
-  fs::remove_all(fs::path(out.root()) / "checkpoints", error);  // another run's checkpoints
+namespace {
+
+void write_checkpointed_command(const OutputDirectory& out, const CheckpointedCommand& command) {
   nlohmann::json j;
   j["study"] = command.study;
   j["quick"] = command.quick;
   j["parameters"] = command.parameters;
+  j["stopped_wall_times_s"] = command.stopped_wall_times;
   out.write_text("checkpoints/command.json", j.dump(2) + "\n", true);
+}
+
+}  // namespace
+
+void begin_checkpointed_run(const OutputDirectory& out, const CheckpointedCommand& command) {
+  std::error_code error;
+  fs::remove_all(fs::path(out.root()) / "checkpoints", error);  // another run's checkpoints
+  write_checkpointed_command(out, command);
 }
 
 CheckpointedCommand read_checkpointed_command(const std::string& directory) {
@@ -425,10 +434,17 @@ CheckpointedCommand read_checkpointed_command(const std::string& directory) {
     c.study = j.at("study").get<std::string>();
     c.quick = j.at("quick").get<bool>();
     c.parameters = j.at("parameters").get<std::map<std::string, std::string>>();
+    c.stopped_wall_times = j.value("stopped_wall_times_s", std::vector<double>{});
   } catch (const nlohmann::json::exception& e) {
     throw InputError("--restart '" + directory + "': " + file.string() + " cannot be read: " + e.what());
   }
   return c;
+}
+
+void record_stopped_invocation(const std::string& directory, double wall_time) {
+  CheckpointedCommand command = read_checkpointed_command(directory);
+  command.stopped_wall_times.push_back(wall_time);
+  write_checkpointed_command(OutputDirectory(directory), command);
 }
 
 void require_same_parameters(const ParameterSet& parameters, const CheckpointedCommand& command,

@@ -118,10 +118,15 @@ struct CheckpointedCommand {
   std::string study;
   bool quick = false;
   std::map<std::string, std::string> parameters;
+  // The wall-clock seconds of each invocation a signal stopped, oldest first: a restarted study's
+  // wall time is theirs and its own (its summary's provenance).
+  std::vector<double> stopped_wall_times;
 };
 void begin_checkpointed_run(const OutputDirectory& out, const CheckpointedCommand& command);
 // Throws InputError when `directory` holds no checkpointed command.
 CheckpointedCommand read_checkpointed_command(const std::string& directory);
+// Adds the wall time of an invocation stopped by a signal to the checkpointed command.
+void record_stopped_invocation(const std::string& directory, double wall_time);
 // Throws InputError naming the first parameter whose value differs from the checkpointed run's.
 void require_same_parameters(const ParameterSet& parameters, const CheckpointedCommand& command,
                              const std::string& directory);

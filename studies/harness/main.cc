@@ -11,6 +11,7 @@
 // 128 + the signal when stopped by SIGINT or SIGTERM (after writing a checkpoint); 1 anything else.
 #include <omp.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -215,6 +216,7 @@ int run(const Command& c) {
   context.quick = quick;
   context.checkpoints.interval = c.checkpoint_interval;
   context.checkpoints.restart = !c.restart.empty();
+  context.earlier_wall_times = stopped.stopped_wall_times;
   context.checkpoints.study = study.name();
   studies::check_output_directory_writable(context.output_directory);
   try {
@@ -266,10 +268,14 @@ int run_study(const Command& c, const studies::Study& study, const studies::Para
   try {
     checks = study.run(parameters, context);
   } catch (const studies::Interrupted& e) {
-    if (context.rank == 0)
+    if (context.rank == 0) {
+      studies::record_stopped_invocation(
+          context.output_directory,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count());
       std::cerr << "\nrbc-study: " << e.what() << "\n"
                 << "rbc-study: continue with: "
                 << restart_command(c, study, context) << "\n";
+    }
     return 128 + e.signal();
   }
   if (context.rank != 0) return 0;

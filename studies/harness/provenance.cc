@@ -52,6 +52,11 @@ nlohmann::json parameters_json(const ParameterSet& p) {
 }
 
 nlohmann::json summary_head(const Study& study, const ParameterSet& p, const RunContext& context) {
+  // A restarted study's wall time is that of every invocation that ran it, each listed.
+  std::vector<double> invocations = context.earlier_wall_times;
+  invocations.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count());
+  double wall_time = 0.0;
+  for (double t : invocations) wall_time += t;
   return {{"study", study.name()},
           {"quick", context.quick},
           {"threads", omp_get_max_threads()},
@@ -61,7 +66,8 @@ nlohmann::json summary_head(const Study& study, const ParameterSet& p, const Run
            {{"command", context.command},
             {"code_version", code_version()},
             {"machine", machine_description()},
-            {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count()}}}};
+            {"wall_time_s", wall_time},
+            {"invocation_wall_times_s", invocations}}}};
 }
 
 Hdf5File results_file(const OutputDirectory& out, const Study& study, const ParameterSet& p, const RunContext& context) {

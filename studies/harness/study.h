@@ -16,6 +16,8 @@ namespace studies {
 struct RunContext {
   std::string command;  // the command line that ran the study (its results' provenance)
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();  // when it began
+  // A restart: the wall-clock seconds of the invocations a signal stopped before, oldest first.
+  std::vector<double> earlier_wall_times;
   std::string output_directory;
   int threads = 0;  // 0: OpenMP's default
   bool quick = false;

@@ -2,7 +2,8 @@
 // a run stopped by SIGTERM writes its checkpoint and exits with 143, and `--restart` ends it with
 // results bitwise equal to an uninterrupted run's; a run killed with SIGKILL twenty times at random
 // moments never leaves a half-written file behind, and restarted after each kill still ends
-// bitwise equal; the bad uses of --restart are refused.
+// bitwise equal; a restarted study's wall time is that of every invocation; the bad uses of
+// --restart are refused.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -40,7 +41,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rbc_study_test;
 
-// Long enough (about 2 s on one thread after the 1 s start-up) to be stopped part-way.
 // Long enough (about 9 s on one thread) that the random kills below, 0.3-3 s after a start, land
 // mostly while it runs, on the machine's faster days too.
 const std::vector<std::string> study_arguments = {"run", "poiseuille-convergence", "--quick", "--set",
@@ -333,6 +333,31 @@ TEST(Checkpoint, SigtermStopsWithACheckpointAndRestartEndsBitwiseAsTheUninterrup
   EXPECT_NE(read_text(folder + ".log").find("stopped by SIGTERM"), std::string::npos);
   ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   expect_same_results(reference, folder);
+}
+
+TEST(Checkpoint, ARestartedStudysWallTimeIsThatOfEveryInvocation) {
+  using clock = std::chrono::steady_clock;
+  const auto seconds_since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  const clock::time_point before_stop = clock::now();
+  const std::string folder = stopped_run("checkpoint_wall_time");
+  const double stopped_lifetime = seconds_since(before_stop);
+  const std::vector<double> stopped =
+      nlohmann::json::parse(read_text(folder + "/checkpoints/command.json")).at("stopped_wall_times_s");
+  ASSERT_EQ(stopped.size(), 1u) << "the stopped invocation's wall time is kept with its command";
+  EXPECT_GT(stopped[0], 0.0);
+  EXPECT_LT(stopped[0], stopped_lifetime) << "within the process's lifetime";
+
+  const clock::time_point before_restart = clock::now();
+  const Outcome o = rbc_study("run poiseuille-convergence --restart " + folder + " --threads 1 --no-plots");
+  const double restart_lifetime = seconds_since(before_restart);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const nlohmann::json provenance = nlohmann::json::parse(read_text(folder + "/summary.json")).at("provenance");
+  const std::vector<double> invocations = provenance.at("invocation_wall_times_s");
+  ASSERT_EQ(invocations.size(), 2u);
+  EXPECT_EQ(invocations[0], stopped[0]);
+  EXPECT_GT(invocations[1], 0.0);
+  EXPECT_LT(invocations[1], restart_lifetime);
+  EXPECT_DOUBLE_EQ(provenance.at("wall_time_s").get<double>(), invocations[0] + invocations[1]);
 }
 
 TEST(Checkpoint, CellRunStoppedByInterruptAndRestartedEndsBitwiseAsTheUninterruptedRun) {
