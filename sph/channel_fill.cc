@@ -139,6 +139,7 @@ void copy_particle(const Particles& from, std::size_t i, Particles& to) {
   to.wall_ny[k] = from.wall_ny[i];
   to.wall_depth[k] = from.wall_depth[i];
   to.ring[k] = from.ring[i];
+  to.cell[k] = from.cell[i];
 }
 
 }  // namespace
@@ -239,22 +240,40 @@ void add_cell(ChannelParticles& fill, const ProfiledChannel& channel, const Cont
 
   const double clearance = std::max(0.5 * spacing, phases.clearance);
   const Particles& old = fill.particles;
+  // The new cell's index: one more than the last cell already in the channel.
+  std::int32_t cell = 0;
+  for (std::size_t i = 0; i < old.size(); ++i)
+    if (old.kind[i] == Kind::membrane) cell = std::max(cell, old.cell[i] + 1);
   Particles p;
   const double area = fill.spacing_x * fill.spacing_y;
   for (std::size_t i = 0; i < old.size(); ++i) {
-    if (old.kind[i] != Kind::fluid) {
+    const bool of_a_cell = old.kind[i] == Kind::membrane || old.kind[i] == Kind::cytoplasm;
+    if (old.kind[i] != Kind::fluid && !of_a_cell) {
       copy_particle(old, i, p);
       continue;
     }
     const double x = x_mid + std::remainder(old.x[i] - x_mid, channel.period), y = old.y[i];
     double cx, cy;
-    if (nearest_point(ring_x, ring_y, 0.0, x, y, cx, cy) < clearance * clearance) continue;
+    const bool near = nearest_point(ring_x, ring_y, 0.0, x, y, cx, cy) < clearance * clearance;
+    if (of_a_cell) {  // another cell's particle: outside the new membrane and clear of it
+      if (near || membrane.contains(x, y)) {
+        std::ostringstream message;
+        message << "the cell overlaps cell " << old.cell[i] << ": that cell's particle at (x, y) = (" << old.x[i]
+                << ", " << old.y[i] << ") m is " << (near ? "closer than the clearance to" : "inside")
+                << " the new membrane; allowed: cells apart by at least the clearance (" << clearance << " m)";
+        throw std::invalid_argument(message.str());
+      }
+      copy_particle(old, i, p);
+      continue;
+    }
+    if (near) continue;
     if (!membrane.contains(x, y)) {
       copy_particle(old, i, p);
       continue;
     }
     const FluidProperties& c = phases.cytoplasm;
-    p.add(Kind::cytoplasm, old.x[i], old.y[i], c.density * area, c.density, c.dynamic_viscosity);
+    const std::size_t index = p.add(Kind::cytoplasm, old.x[i], old.y[i], c.density * area, c.density, c.dynamic_viscosity);
+    p.cell[index] = cell;
   }
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t before = (k + n - 1) % n, after = (k + 1) % n;
@@ -265,6 +284,7 @@ void add_cell(ChannelParticles& fill, const ProfiledChannel& channel, const Cont
     const std::size_t index = p.add(Kind::membrane, x, membrane.y[k], m.density * l * fill.spacing_x, m.density,
                                     m.dynamic_viscosity);
     p.ring[index] = static_cast<std::int32_t>(k);
+    p.cell[index] = cell;
   }
   for (std::size_t k = 0; k < p.size(); ++k) p.id[k] = static_cast<std::int64_t>(k);
   fill.particles = std::move(p);

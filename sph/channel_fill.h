@@ -69,7 +69,9 @@ double profiled_channel_lattice_points(const ProfiledChannel& channel, double sp
 // (counterclockwise, unwrapped, inside the channel), ring positions 0 .. N-1 in order; the fluid
 // particles closer than `clearance` (at least half a spacing) to the membrane removed, those
 // inside become cytoplasm. A clearance of the membrane repulsion's range makes the rest state an
-// equilibrium. Throws std::invalid_argument if the membrane comes closer than one spacing to a wall.
+// equilibrium. Called again, it adds the next cell (Particles::cell one more than the last).
+// Throws std::invalid_argument if the membrane comes closer than one spacing to a wall, or closer
+// than the clearance to a cell already there (or holds one).
 struct CellPhases {
   FluidProperties cytoplasm, membrane;
   double clearance = 0.0;  // m

@@ -120,15 +120,16 @@ Membrane make_membrane(const Contour& contour, const MembraneLaws& laws) {
   return m;
 }
 
-void ring_particles(const Particles& particles, std::size_t expected_size, std::vector<std::uint32_t>& index) {
+void ring_particles(const Particles& particles, std::size_t expected_size, std::vector<std::uint32_t>& index,
+                    std::int32_t cell) {
   index.assign(expected_size, UINT32_MAX);
   std::size_t found = 0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const std::int32_t k = particles.ring[i];
-    if (k < 0) continue;
+    if (k < 0 || particles.cell[i] != cell) continue;
     if (static_cast<std::size_t>(k) >= expected_size || index[k] != UINT32_MAX) {
       std::ostringstream message;
-      message << "membrane ring position " << k << " of particle id " << particles.id[i]
+      message << "membrane ring position " << k << " of particle id " << particles.id[i] << " of cell " << cell
               << " is out of range or repeated (ring of " << expected_size << ")";
       throw std::invalid_argument(message.str());
     }
@@ -137,7 +138,8 @@ void ring_particles(const Particles& particles, std::size_t expected_size, std::
   }
   if (found != expected_size) {
     std::ostringstream message;
-    message << "the membrane has " << expected_size << " rest lengths but " << found << " ring particles";
+    message << "the membrane of cell " << cell << " has " << expected_size << " rest lengths but " << found
+            << " ring particles";
     throw std::invalid_argument(message.str());
   }
 }
@@ -157,22 +159,24 @@ Contour membrane_contour(const Particles& p, const std::vector<std::uint32_t>& r
   return c;
 }
 
-LeakCount leaked_particles(const Particles& p, const Contour& membrane, const Domain& domain) {
+LeakCount leaked_particles(const Particles& p, const Contour& membrane, const Domain& domain, std::int32_t cell) {
   LeakCount leaks;
   const auto [x_lo, x_hi] = std::minmax_element(membrane.x.begin(), membrane.x.end());
   const auto [y_lo, y_hi] = std::minmax_element(membrane.y.begin(), membrane.y.end());
   const double x_mid = 0.5 * (*x_lo + *x_hi);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid && p.kind[i] != Kind::cytoplasm) continue;
+    const bool own = p.cell[i] == cell;  // this cell's cytoplasm and membrane
+    if (is_wall(p.kind[i]) || (p.kind[i] == Kind::membrane && own)) continue;
     const double x = x_mid + domain.minimum_image_dx(p.x[i] - x_mid), y = p.y[i];
     const bool inside = x >= *x_lo && x <= *x_hi && y >= *y_lo && y <= *y_hi && membrane.contains(x, y);
-    if (inside != (p.kind[i] == Kind::cytoplasm)) {
+    if (inside != (p.kind[i] == Kind::cytoplasm && own)) {
       if (leaks.count == 0) {
         leaks.first_id = p.id[i];
         leaks.first_x = p.x[i];
         leaks.first_y = p.y[i];
       }
       ++leaks.count;
+      if (p.cell[i] >= 0 && !own) ++leaks.of_other_cells;
     }
   }
   return leaks;

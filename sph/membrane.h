@@ -59,23 +59,29 @@ struct Membrane {
 // std::invalid_argument for fewer than 3 vertices or a clockwise contour.
 Membrane make_membrane(const Contour& contour, const MembraneLaws& laws);
 
-// The particle index of every ring position, from Particles::ring; throws std::invalid_argument
-// unless positions 0 .. expected_size - 1 appear exactly once.
-void ring_particles(const Particles& particles, std::size_t expected_size, std::vector<std::uint32_t>& index);
+// The particle index of every ring position of cell `cell`'s membrane, from Particles::ring and
+// Particles::cell; throws std::invalid_argument unless positions 0 .. expected_size - 1 appear
+// exactly once.
+void ring_particles(const Particles& particles, std::size_t expected_size, std::vector<std::uint32_t>& index,
+                    std::int32_t cell = 0);
 
 // The membrane as a contour: ring positions in order, unwrapped across the periodic seam by
 // minimum-image edges from ring position 0.
 Contour membrane_contour(const Particles& particles, const std::vector<std::uint32_t>& ring_index,
                          const Domain& domain);
 
-// Leaked particles (docs/physics.md section 3): plasma (Kind::fluid) inside the membrane contour and
-// cytoplasm outside it, each particle tested at its periodic image nearest the contour.
+// Leaked particles (docs/physics.md section 3) of cell `cell`, whose membrane is the contour: plasma
+// (Kind::fluid) inside the contour, the cell's cytoplasm outside it, and another cell's cytoplasm
+// or membrane inside it (cells that overlap), each particle tested at its periodic image nearest
+// the contour.
 struct LeakCount {
   std::size_t count = 0;
-  std::int64_t first_id = -1;  // of the first leaked particle found, -1 if none
+  std::size_t of_other_cells = 0;  // of them, the particles of other cells (the cells overlap)
+  std::int64_t first_id = -1;      // of the first leaked particle found, -1 if none
   double first_x = 0.0, first_y = 0.0;
 };
-LeakCount leaked_particles(const Particles& particles, const Contour& membrane, const Domain& domain);
+LeakCount leaked_particles(const Particles& particles, const Contour& membrane, const Domain& domain,
+                           std::int32_t cell = 0);
 
 // Adds the membrane-law forces, divided by the particle masses, to ax, ay of the ring particles.
 // Returns an upper estimate of the ring's stiffness (N/m^2): the largest eigenvalue of the

@@ -52,7 +52,8 @@ void Simulation::strain_rate_pass() {
 //           / (r^2 + eta^2) v_ij], p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j),
 // mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
 // pressure exerts no force across a density jump. Membrane particles also repel every particle
-// within r0 that is not their ring neighbour (membrane.h). riemann_dissipation = full adds the
+// within r0 that is not their ring neighbour on their own cell's membrane (membrane.h), the
+// particles of other cells too. riemann_dissipation = full adds the
 // Riemann solver's dissipative pressure to each pair's (physics.h). With dual time stepping the viscous
 // part goes to prior_ax, held over the advection step; ViscousTerm::none leaves it out.
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
@@ -67,8 +68,9 @@ void Simulation::momentum_pass() {
   const bool per_unit_volume = physics_.body_force.per_unit_volume;
   const double rho0 = physics_.reference_density;
   const bool harmonic = physics_.interface_viscosity == InterfaceViscosity::harmonic;
-  const double repulsion = membrane_.laws.repulsion_strength, r0 = membrane_.laws.repulsion_range;
-  const std::int32_t ring_size = static_cast<std::int32_t>(membrane_.size());
+  const double repulsion = has_cell() ? membranes_[0].laws.repulsion_strength : 0.0;
+  const double r0 = has_cell() ? membranes_[0].laws.repulsion_range : 0.0;
+  const std::int32_t* ring_sizes = ring_sizes_.data();
   const std::size_t n = p.size();
   constexpr bool implicit = viscous == ViscousTerm::implicit_morris;
   constexpr bool viscous_in_sum = viscous == ViscousTerm::morris || viscous == ViscousTerm::strain_rate;
@@ -113,9 +115,9 @@ void Simulation::momentum_pass() {
         // Membrane repulsion, F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 (thesis eq. 3.53).
         if ((membrane_i || p.kind[j] == Kind::membrane) && r < r0) {
           bool neighbours_on_ring = false;
-          if (membrane_i && p.kind[j] == Kind::membrane) {
+          if (membrane_i && p.kind[j] == Kind::membrane && p.cell[i] == p.cell[j]) {
             const std::int32_t d = std::abs(p.ring[i] - p.ring[j]);
-            neighbours_on_ring = d == 1 || d == ring_size - 1;
+            neighbours_on_ring = d == 1 || d == ring_sizes[p.cell[i]] - 1;
           }
           if (!neighbours_on_ring) {
             const double s2 = r0 * r0 / r2, s4 = s2 * s2;

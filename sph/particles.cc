@@ -37,6 +37,7 @@ std::size_t Particles::add(Kind k, double px, double py, double mass, double den
   kind.push_back(k);
   id.push_back(static_cast<std::int64_t>(index));
   ring.push_back(-1);
+  cell.push_back(k == Kind::membrane || k == Kind::cytoplasm ? 0 : -1);
   return index;
 }
 
@@ -44,7 +45,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order, Scratch& scratc
   for_each_double_array(*this, [&](std::vector<double>& a) { permute_array(a, order, scratch.real); });
   permute_array(kind, order, scratch.kind);
   permute_array(id, order, scratch.id);
-  permute_array(ring, order, scratch.ring);
+  permute_array(ring, order, scratch.int32);
+  permute_array(cell, order, scratch.int32);
 }
 
 std::size_t Particles::count(Kind k) const {

@@ -42,14 +42,17 @@ struct Particles {
   std::vector<double> correction_xx, correction_xy, correction_yy;
   std::vector<Kind> kind;
   std::vector<std::int64_t> id;
-  // Membrane particles: the position on the membrane ring (0 .. N-1, counterclockwise); -1 for
-  // every other particle.
+  // Membrane particles: the position on their cell's membrane ring (0 .. N-1, counterclockwise);
+  // -1 for every other particle.
   std::vector<std::int32_t> ring;
+  // Membrane and cytoplasm particles: the cell they belong to (0, 1, ...; a scene of one cell has
+  // only cell 0); -1 for plasma and walls.
+  std::vector<std::int32_t> cell;
 
   std::size_t size() const { return x.size(); }
 
-  // Appends a particle at rest with the wall fields zeroed, its rest density `density` and no
-  // ring position; returns its index.
+  // Appends a particle at rest with the wall fields zeroed, its rest density `density`, no ring
+  // position, and cell 0 if it is membrane or cytoplasm (-1 otherwise); returns its index.
   std::size_t add(Kind kind, double x, double y, double mass, double density, double viscosity);
   // Reorders every array so that new index k holds the particle that was at order[k]. The scratch
   // arrays keep their capacity between calls, so a reorder inside the time loop allocates nothing.
@@ -57,7 +60,7 @@ struct Particles {
     std::vector<double> real;
     std::vector<Kind> kind;
     std::vector<std::int64_t> id;
-    std::vector<std::int32_t> ring;
+    std::vector<std::int32_t> int32;  // ring and cell
   };
   void permute(const std::vector<std::uint32_t>& order, Scratch& scratch);
   std::size_t count(Kind kind) const;

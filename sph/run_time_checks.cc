@@ -69,27 +69,35 @@ void Simulation::check_stability() const {
   throw InstabilityError("unstable: " + check.str() + where.str());
 }
 
-// The membrane checks (docs/physics.md section 3; exit code 3): the ring must not cross itself and no
-// particle may be on the wrong side of it.
+// The membrane checks (docs/physics.md section 3; exit code 3): no ring may cross itself and no
+// particle may be on the wrong side of a membrane (plasma or another cell inside a cell, a cell's
+// cytoplasm outside it).
 void Simulation::check_membrane() const {
-  const Contour contour = membrane_contour();
   std::ostringstream where;
   where << " at t = " << time_ << " s (step " << steps_ << ")";
-  std::size_t a = 0, b = 0;
-  if (contour.self_intersects(&a, &b)) {
-    std::ostringstream message;
-    message << "unstable: the membrane crosses itself (edges from ring positions " << a << " and " << b
-            << ", near (x, y) = (" << particles_.x[ring_[a]] << ", " << particles_.y[ring_[a]] << ") m)"
-            << where.str();
-    throw InstabilityError(message.str());
-  }
-  const LeakCount leaks = leaked_particles(particles_, contour, domain_);
-  if (leaks.count > 0) {
-    std::ostringstream message;
-    message << "unstable: " << leaks.count << " particle(s) leaked through the membrane, the first id "
-            << leaks.first_id << " at (x, y) = (" << leaks.first_x << ", " << leaks.first_y << ") m"
-            << where.str();
-    throw InstabilityError(message.str());
+  const auto of_cell = [&](std::size_t c) {
+    return membranes_.size() > 1 ? " of cell " + std::to_string(c) : std::string();
+  };
+  for (std::size_t c = 0; c < membranes_.size(); ++c) {
+    const Contour contour = membrane_contour(c);
+    const std::vector<std::uint32_t>& ring = rings_[c];
+    std::size_t a = 0, b = 0;
+    if (contour.self_intersects(&a, &b)) {
+      std::ostringstream message;
+      message << "unstable: the membrane" << of_cell(c) << " crosses itself (edges from ring positions " << a
+              << " and " << b << ", near (x, y) = (" << particles_.x[ring[a]] << ", " << particles_.y[ring[a]]
+              << ") m)" << where.str();
+      throw InstabilityError(message.str());
+    }
+    const LeakCount leaks = leaked_particles(particles_, contour, domain_, static_cast<std::int32_t>(c));
+    if (leaks.count > 0) {
+      std::ostringstream message;
+      message << "unstable: " << leaks.count << " particle(s) leaked through the membrane" << of_cell(c);
+      if (leaks.of_other_cells > 0) message << " (" << leaks.of_other_cells << " of other cells: the cells overlap)";
+      message << ", the first id " << leaks.first_id << " at (x, y) = (" << leaks.first_x << ", " << leaks.first_y
+              << ") m" << where.str();
+      throw InstabilityError(message.str());
+    }
   }
 }
 

@@ -39,12 +39,16 @@ double particle_spacing(const Particles& p, const Physics& physics) {
 }  // namespace
 
 Simulation::Simulation(Particles particles, const Physics& physics, const Domain& domain, Membrane membrane)
+    : Simulation(std::move(particles), physics, domain,
+                 membrane.empty() ? std::vector<Membrane>{} : std::vector<Membrane>{std::move(membrane)}) {}
+
+Simulation::Simulation(Particles particles, const Physics& physics, const Domain& domain, std::vector<Membrane> membranes)
     : particles_(std::move(particles)),
       physics_(physics),
       domain_(domain),
       neighbours_(domain, checked_support_radius(physics), physics.neighbour_skin * checked_support_radius(physics)),
       row_order_(domain, particle_spacing(particles_, physics)),
-      membrane_(std::move(membrane)),
+      membranes_(std::move(membranes)),
       partitions_(physics.measured_thread_split) {
   require_positive("sound_speed", physics.sound_speed);
   require_positive("reference_density", physics.reference_density);
@@ -76,7 +80,7 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
             << " is not allowed; allowed: 0 <= coefficient <= 2 (0: off)";
     throw std::invalid_argument(message.str());
   }
-  if (physics.shifting_coefficient > 0.0 && !membrane_.empty())
+  if (physics.shifting_coefficient > 0.0 && has_cell())
     throw std::invalid_argument("particle shifting is not allowed in a scene with a cell (it would move fluid "
                                 "across the membrane); allowed: shifting_coefficient = 0");
   for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -94,7 +98,7 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (!is_wall(particles_.kind[i])) lightest = std::min(lightest, particles_.rho0[i]);
   max_sound_speed_ = physics.sound_speed * std::sqrt(physics.reference_density / lightest);
-  multiphase_ = !membrane_.empty();
+  multiphase_ = has_cell();
   {
     std::size_t first = particles_.size();
     for (std::size_t i = 0; i < particles_.size() && !multiphase_; ++i) {
@@ -104,9 +108,25 @@ Simulation::Simulation(Particles particles, const Physics& physics, const Domain
     }
   }
   if (has_cell()) {
-    ring_particles(particles_, membrane_.size(), ring_);
-    membrane_mass_ = particles_.m[ring_[0]];
-    for (std::uint32_t i : ring_) membrane_mass_ = std::min(membrane_mass_, particles_.m[i]);
+    std::size_t ring_total = 0;
+    for (const Membrane& m : membranes_) {
+      ring_total += m.size();
+      ring_sizes_.push_back(static_cast<std::int32_t>(m.size()));
+      // The repulsion acts in the pair loop between any two membranes: one law for all.
+      if (m.laws.repulsion_strength != membranes_[0].laws.repulsion_strength ||
+          m.laws.repulsion_range != membranes_[0].laws.repulsion_range)
+        throw std::invalid_argument("the cells' membranes have different repulsions; allowed: one strength and range");
+    }
+    if (particles_.count(Kind::membrane) != ring_total) {
+      std::ostringstream message;
+      message << "the particles include " << particles_.count(Kind::membrane) << " membrane particles but the "
+              << membranes_.size() << " membranes have " << ring_total << " ring positions";
+      throw std::invalid_argument(message.str());
+    }
+    find_rings();
+    membrane_mass_ = particles_.m[rings_[0][0]];
+    for (const auto& ring : rings_)
+      for (std::uint32_t i : ring) membrane_mass_ = std::min(membrane_mass_, particles_.m[i]);
   } else if (particles_.count(Kind::membrane) > 0) {
     throw std::invalid_argument("the particles include membrane particles but no membrane was given");
   }
@@ -176,7 +196,7 @@ void Simulation::restore(const SimulationState& s) {
                         &q.strain_xy, &q.strain_yy, &q.prior_ax, &q.prior_ay, &q.shift_x, &q.shift_y, &q.shift_vx, &q.shift_vy,
                         &q.correction_xx, &q.correction_xy, &q.correction_yy})
     if (a->size() != n) refuse("its particle arrays have different lengths");
-  if (q.kind.size() != n || q.id.size() != n || q.ring.size() != n || s.built_x.size() != n || s.built_y.size() != n)
+  if (q.kind.size() != n || q.id.size() != n || q.ring.size() != n || q.cell.size() != n || s.built_x.size() != n || s.built_y.size() != n)
     refuse("its particle arrays have different lengths");
   // The same particles: every id once, of the kind it has in the scene.
   std::vector<Kind> kind_of(n);
@@ -203,7 +223,7 @@ void Simulation::restore(const SimulationState& s) {
   steps_ = s.steps;
   pair_interactions_ = s.pair_interactions;
   neighbours_.restore(s.built_x, s.built_y, s.neighbour_builds);
-  if (has_cell()) ring_particles(particles_, membrane_.size(), ring_);
+  if (has_cell()) find_rings();
   if (implicit_viscosity_) {
     if (s.viscous_operator.weight.size() != neighbours_.entries() || s.viscous_operator.wall_diagonal.size() != n)
       refuse("its viscous operator does not fit the neighbour lists");

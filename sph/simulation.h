@@ -73,11 +73,14 @@ struct SimulationState {
 
 class Simulation {
  public:
-  // Takes the particles of a scene and, for a scene with a cell, its membrane (the ring positions
-  // in Particles::ring); computes the initial density, pressure and accelerations. Throws
-  // std::invalid_argument for inconsistent physics (a forced time step above the bound, a
-  // periodic length below twice the support, a non-positive h, c or rho0, a ring that does not
-  // match the membrane).
+  // Takes the particles of a scene and, for a scene with cells, their membranes, membranes[c] that
+  // of cell c (its ring positions in Particles::ring of the particles of Particles::cell c);
+  // computes the initial density, pressure and accelerations. Throws std::invalid_argument for
+  // inconsistent physics (a forced time step above the bound, a periodic length below twice the
+  // support, a non-positive h, c or rho0, a ring that does not match its membrane, membranes
+  // with different repulsions).
+  Simulation(Particles particles, const Physics& physics, const Domain& domain, std::vector<Membrane> membranes);
+  // A scene with one cell (or none: an empty membrane).
   Simulation(Particles particles, const Physics& physics, const Domain& domain, Membrane membrane = {});
 
   // Steps until time() == t_end exactly (the last step is shortened). Calls after_step after every
@@ -105,15 +108,16 @@ class Simulation {
   const Particles& particles() const { return particles_; }
   const Physics& physics() const { return physics_; }
   const Domain& domain() const { return domain_; }
-  bool has_cell() const { return !membrane_.empty(); }
+  bool has_cell() const { return !membranes_.empty(); }
+  std::size_t cells() const { return membranes_.size(); }
   // Whether the particles that are not walls have more than one rest density or viscosity (or a
   // cell): what selects the multiphase momentum equation.
   bool multiphase() const { return multiphase_; }
-  const Membrane& membrane() const { return membrane_; }
-  // The membrane as a contour, unwrapped from ring position 0 (empty without a cell), and the
-  // particle index of each ring position.
-  Contour membrane_contour() const;
-  const std::vector<std::uint32_t>& membrane_ring() const { return ring_; }
+  // Cell `cell`'s membrane; its contour, unwrapped from ring position 0 (empty without a cell);
+  // and the particle index of each of its ring positions.
+  const Membrane& membrane(std::size_t cell = 0) const { return membranes_.at(cell); }
+  Contour membrane_contour(std::size_t cell = 0) const;
+  const std::vector<std::uint32_t>& membrane_ring(std::size_t cell = 0) const { return rings_.at(cell); }
   // The bounds at the current state, and the step the next step takes (before shortening).
   TimeStepBounds time_step_bounds_now() const;
   double next_time_step() const;
@@ -153,6 +157,7 @@ class Simulation {
   void scan_stability(std::size_t i, std::size_t& first_nonfinite, std::size_t& first_outside, std::size_t& first_fast,
                       std::size_t& first_dense) const;
   void check_membrane() const;
+  void find_rings();  // rings_ from the particles' ring positions and cells
 
   using StepFunction = void (Simulation::*)(double);
   using RatesFunction = void (Simulation::*)(double);
@@ -164,10 +169,11 @@ class Simulation {
   NeighbourList neighbours_;
   RowOrder row_order_;  // the memory order of the particles, restored every few neighbour searches
   Particles::Scratch scratch_;
-  Membrane membrane_;
+  std::vector<Membrane> membranes_;  // of each cell
   std::unique_ptr<ImplicitViscosity> implicit_viscosity_;  // null with explicit viscosity
   ViscousOperator viscous_operator_;
-  std::vector<std::uint32_t> ring_;  // particle index of each ring position
+  std::vector<std::vector<std::uint32_t>> rings_;  // of each cell: particle index of each ring position
+  std::vector<std::int32_t> ring_sizes_;           // of each cell
   double membrane_stiffness_ = 0.0, membrane_mass_ = 0.0;
   double max_sound_speed_ = 0.0;  // of the lightest phase
   bool multiphase_ = false;

@@ -285,7 +285,7 @@ void Simulation::update_neighbours(bool due) {
   if (physics_.reorder_interval > 0 && neighbours_.builds() % physics_.reorder_interval == 0) {
     particles_.permute(row_order_.order(particles_.x, particles_.y), scratch_);
     neighbours_.bin(particles_.x, particles_.y);
-    if (has_cell()) ring_particles(particles_, membrane_.size(), ring_);
+    if (has_cell()) find_rings();
   }
   neighbours_.build(particles_.x, particles_.y);
 }

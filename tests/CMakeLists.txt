@@ -19,7 +19,7 @@ rbc_test(test_sph
           sph/test_contour.cc sph/test_membrane.cc sph/test_channel_fill.cc
           sph/test_implicit_viscosity.cc sph/test_simulation_state.cc sph/test_advection_step.cc
           sph/test_physics.cc sph/test_particle_order.cc sph/test_work_partition.cc sph/test_wall_models.cc
-          sph/test_decaying_flows.cc sph/test_layered_channel.cc
+          sph/test_decaying_flows.cc sph/test_layered_channel.cc sph/test_cells.cc
   LIBRARIES rbc_sph)
 rbc_test(test_reference_fem
   SOURCES reference_fem/test_startup_flow.cc reference_fem/test_startup_integration.cc

@@ -209,6 +209,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   h5.write("state/particles", "kind", as_long(s.particles.kind));
   h5.write("state/particles", "id", as_long(s.particles.id));
   h5.write("state/particles", "ring", as_long(s.particles.ring));
+  h5.write("state/particles", "cell", as_long(s.particles.cell));
   h5.attribute("state", "time", s.time);
   h5.attribute("state", "time_error", s.time_error);
   h5.attribute("state", "rates_time", s.rates_time);
@@ -278,6 +279,12 @@ Checkpoint read_checkpoint_contents(const std::string& path) {
   for (long k : h5.integers("state/particles/kind")) s.particles.kind.push_back(static_cast<sph::Kind>(k));
   for (long k : h5.integers("state/particles/id")) s.particles.id.push_back(k);
   for (long k : h5.integers("state/particles/ring")) s.particles.ring.push_back(static_cast<std::int32_t>(k));
+  if (h5.exists("state/particles/cell")) {
+    for (long k : h5.integers("state/particles/cell")) s.particles.cell.push_back(static_cast<std::int32_t>(k));
+  } else {  // a checkpoint without the cell array holds one cell at most: cell 0
+    for (sph::Kind k : s.particles.kind)
+      s.particles.cell.push_back(k == sph::Kind::membrane || k == sph::Kind::cytoplasm ? 0 : -1);
+  }
   s.time = h5.real_attribute("state", "time");
   s.time_error = h5.real_attribute("state", "time_error");
   s.rates_time = h5.real_attribute("state", "rates_time");

@@ -257,7 +257,7 @@ int run_study(const Command& c, const studies::Study& study, const studies::Para
   if (context.rank == 0) {
     studies::remove_partial_files(context.output_directory);
     if (study.restartable() && c.restart.empty()) {
-      studies::CheckpointedCommand command{study.name(), quick, {}};
+      studies::CheckpointedCommand command{study.name(), quick, {}, {}};
       for (const auto& p : parameters.all()) command.parameters[p.name] = p.value;
       studies::begin_checkpointed_run(studies::OutputDirectory(context.output_directory), command);
     }

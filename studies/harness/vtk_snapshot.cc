@@ -4,6 +4,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -11,6 +12,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -79,6 +81,14 @@ void write_particle_snapshot(const std::string& path, const sph::Particles& part
   data->GetPointData()->AddArray(pressure);
   data->GetPointData()->AddArray(kind);
   data->GetPointData()->AddArray(id);
+  // With several cells, the cell each membrane and cytoplasm particle belongs to (-1: none).
+  if (std::any_of(particles.cell.begin(), particles.cell.end(), [](std::int32_t c) { return c > 0; })) {
+    vtkNew<vtkIntArray> cell;
+    cell->SetName("cell");
+    cell->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) cell->SetValue(i, particles.cell[i]);
+    data->GetPointData()->AddArray(cell);
+  }
   for (const PointArray& a : extra) {
     if (a.components < 1 || a.values.size() != std::size_t(a.components) * particles.size())
       throw std::invalid_argument("VTK: point array '" + a.name + "' does not have " + std::to_string(a.components) +
