@@ -16,6 +16,7 @@ add_library(rbc_studies
   harness/progress.cc harness/plots.cc harness/probe_points.cc harness/verify.cc harness/study_registry.cc
   scenes/sph_numerics.cc scenes/startup_scene.cc scenes/channel_parameters.cc scenes/cell_scene.cc
   scenes/cell_run.cc scenes/throat_passage.cc scenes/contraction_flow_scene.cc scenes/capsule_run.cc
+  scenes/cell_placement.cc scenes/suspension_scene.cc
   startup_flows/startup_convergence.cc startup_flows/startup_reference.cc startup_flows/startup_comparison.cc
   channels/channel_reference.cc
   red_cell/parachute.cc red_cell/parachute_sweep.cc red_cell/contraction.cc

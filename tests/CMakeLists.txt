@@ -35,6 +35,7 @@ rbc_test(test_studies
           studies/harness/test_rank_sweep.cc studies/harness/test_determinism.cc
           studies/harness/test_run_time_checks.cc studies/harness/test_faults.cc
           studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc studies/scenes/test_throat_passage.cc
+          studies/scenes/test_cell_placement.cc studies/scenes/test_suspension_scene.cc
           studies/startup_flows/test_startup_comparison.cc studies/startup_flows/test_scheme_choices.cc
           studies/startup_flows/test_reynolds_range.cc
           studies/channels/test_fem_studies.cc

@@ -13,7 +13,14 @@
 
 namespace studies {
 
-std::string to_string(CellSceneKind kind) { return kind == CellSceneKind::parachute ? "parachute" : "contraction"; }
+std::string to_string(CellSceneKind kind) {
+  switch (kind) {
+    case CellSceneKind::parachute: return "parachute";
+    case CellSceneKind::contraction: return "contraction";
+    case CellSceneKind::suspension: return "suspension";
+  }
+  return "?";
+}
 
 const std::vector<std::string>& cell_parameter_sets() {
   static const std::vector<std::string> sets{"thesis", "physiological"};
@@ -67,21 +74,33 @@ void use_implicit_viscosity_by_default(ParameterSet& p) {
 }
 
 void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool quick) {
-  const bool parachute = kind == CellSceneKind::parachute;
+  const bool straight = kind != CellSceneKind::contraction, one_cell = kind != CellSceneKind::suspension;
   p.declare_text("parameter_sets", "thesis,physiological",
                  "which parameter sets to run, comma-separated: thesis, physiological");
   // Geometry (docs/physics.md section 3; um in the thesis).
-  if (parachute) {
-    p.declare_real("channel_width", "10e-6", "m", "width W of the straight channel", 0.0, false);
-    p.declare_real("channel_length", "40e-6", "m", "periodic length L of the channel", 0.0, false);
-    p.declare_real("cell_x", "5e-6", "m", "initial centroid's distance from the inlet x = 0", 0.0, true);
+  if (straight) {
+    p.declare_real("channel_width", one_cell ? "10e-6" : "20e-6", "m", "width W of the straight channel", 0.0, false);
+    p.declare_real("channel_length", one_cell ? "40e-6" : "100e-6", "m", "periodic length L of the channel", 0.0,
+                   false);
   } else {
     declare_contraction_lengths(p);
-    p.declare_real("cell_x", "2.5e-6", "m", "initial centroid's distance from the inlet x = 0", 0.0, true);
   }
-  p.declare_real_unbounded("cell_y_offset", "0", "m", "initial centroid's offset from the channel's centreline");
-  p.declare_real("cell_angle", "90", "deg", "angle of the cell's long axis from the flow direction", -180.0, true,
-                 180.0, true);
+  if (one_cell) {
+    p.declare_real("cell_x", straight ? "5e-6" : "2.5e-6", "m", "initial centroid's distance from the inlet x = 0",
+                   0.0, true);
+    p.declare_real_unbounded("cell_y_offset", "0", "m", "initial centroid's offset from the channel's centreline");
+    p.declare_real("cell_angle", "90", "deg", "angle of the cell's long axis from the flow direction", -180.0, true,
+                   180.0, true);
+  } else {
+    p.declare_real("hematocrit", "0.3", "",
+                   "the cells' area over the channel's (2D hematocrit); the whole number of cells nearest it", 0.0,
+                   false, 1.0, false);
+    p.declare_integer("seed", "1", "seed of the cells' random slots, turns and places", 0, 2147483647);
+    p.declare_real("wall_gap", "1", "", "least distance of a membrane to a wall at the start, in spacings", 1.0,
+                   true, 10.0, true);
+    p.declare_real("cell_gap", "1", "", "least distance between two membranes at the start, in spacings", 0.7,
+                   true, 10.0, true);
+  }
   // Discretisation and numerics.
   p.declare_real("spacing", quick ? "1e-6" : "0.5e-6", "m", "particle spacing dx (thesis: 0.5 um)", 0.0, false);
   p.declare_integer("membrane_particles", "0",
@@ -142,7 +161,7 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
                  "same acceleration (gravity-like, as the thesis) [thesis set]");
   p.declare_flag("physiological.force_per_unit_volume", true,
                  "body force as a pressure gradient, the same force per unit volume for every phase [physiological set]");
-  if (!parachute) {
+  if (!straight) {
     // Driven harder than the parachute (the thesis again gives no value): about 1.5 cm/s (thesis)
     // and 3 mm/s (physiological, Ca about 1) on the throat's centreline without the cell, so that
     // the cell crosses the throat within a few milliseconds, as in thesis fig. 4-18.
@@ -159,7 +178,105 @@ void declare_cell_scene_parameters(ParameterSet& p, CellSceneKind kind, bool qui
   }
 }
 
+sph::Physics cell_physics(const std::string& set, const ParameterSet& p) {
+  sph::Physics physics;
+  read_sph_numerics(p, p.real("spacing"), physics);
+  physics.interface_viscosity = sph::interface_viscosity_from_string(p.choice("interface_viscosity"));
+  physics.reference_density = p.real(set_name(set, "plasma_density"));
+  physics.membrane_check_interval = static_cast<int>(p.integer("membrane_check_interval"));
+  physics.membrane_time_step_factor = p.real("membrane_time_step_factor");
+  if (physics.membrane_time_step_factor > 1.0 && physics.viscous_integration == sph::ViscousIntegration::explicit_step)
+    throw InputError("parameter 'membrane_time_step_factor' = '" + p.text("membrane_time_step_factor") +
+                     "' needs implicit viscosity (viscous_integration = crank_nicolson or backward_euler); allowed "
+                     "with explicit viscosity: <= 1");
+  if (physics.shifting_coefficient > 0.0)
+    throw InputError("parameter 'shifting_coefficient' = '" + p.text("shifting_coefficient") +
+                     "' is not allowed in a scene with a cell (shifting would move fluid across the membrane); "
+                     "allowed: 0");
+  physics.body_force.x = p.real(set_name(set, "body_force"));
+  physics.body_force.per_unit_volume = p.flag(set_name(set, "force_per_unit_volume"));
+  return physics;
+}
+
+sph::CellPhases cell_phases(const std::string& set, const ParameterSet& p) {
+  auto real = [&](const std::string& name) { return p.real(set_name(set, name)); };
+  const double rho_p = real("plasma_density"), mu_p = real("plasma_viscosity");
+  const double rho_c = rho_p * real("density_ratio"), mu_c = mu_p * real("viscosity_ratio");
+  return {{rho_c, mu_c}, {0.5 * (rho_p + rho_c), 0.5 * (mu_p + mu_c)}, p.real("repulsion_range") * p.real("spacing")};
+}
+
+sph::MembraneLaws cell_membrane_laws(const std::string& set, const ParameterSet& p, double rest_edge,
+                                     const sph::Physics& physics) {
+  auto real = [&](const std::string& name) { return p.real(set_name(set, name)); };
+  const double spacing = p.real("spacing"), rho_p = real("plasma_density");
+  sph::MembraneLaws laws;
+  laws.spring = sph::spring_law_from_string(p.choice(set_name(set, "spring_law")));
+  laws.spring_constant = real("membrane_modulus") / rest_edge;
+  laws.bending_modulus = real("bending_modulus");
+  laws.area_modulus = real("area_modulus");
+  laws.perimeter_modulus = real("perimeter_modulus");
+  laws.repulsion_strength = p.real("repulsion_strength") * rho_p * physics.sound_speed * physics.sound_speed * spacing * spacing;
+  laws.repulsion_range = p.real("repulsion_range") * spacing;
+  return laws;
+}
+
+int cell_membrane_particles(const ParameterSet& p) {
+  const coupling::EvansFungShape shape;
+  const double spacing = p.real("spacing");
+  long n = p.integer("membrane_particles");
+  if (n == 0) n = shape.particles_for_spacing(spacing);
+  if (n < 16) {
+    std::ostringstream m;
+    m << "the membrane would have " << n << " particles (perimeter " << shape.perimeter() << " m at spacing "
+      << spacing << " m); allowed: at least 16 (a smaller spacing, or membrane_particles >= 16)";
+    refuse(p.integer("membrane_particles") == 0 ? "spacing" : "membrane_particles", m.str());
+  }
+  return static_cast<int>(n);
+}
+
+sph::ChannelParticles fill_cell_channel(const coupling::ChannelGeometry& channel, const sph::Physics& physics,
+                                        const std::string& set, const ParameterSet& p) {
+  const double spacing = p.real("spacing");
+  const double support = sph::support_factor(physics.kernel) * physics.smoothing_length;
+  if (channel.period < 2.0 * support * (1.0 - 1e-9)) {
+    std::ostringstream m;
+    m << "the period " << channel.period << " m is shorter than twice the kernel support; allowed: spacing x "
+      << "smoothing_ratio such that the support is <= " << 0.5 * channel.period << " m";
+    refuse("spacing", m.str());
+  }
+  const sph::ProfiledChannel walls = channel.profiled_channel();
+  {
+    std::ostringstream what;
+    what << "parameter 'spacing' = " << spacing << " m: the cell's channel";
+    require_memory_for(sph::profiled_channel_lattice_points(walls, spacing, sph::wall_rows_for_support(support, spacing)),
+                       cell_bytes_per_particle, what.str());
+  }
+  return sph::fill_profiled_channel(walls, spacing, sph::wall_rows_for_support(support, spacing),
+                                    {p.real(set_name(set, "plasma_density")), p.real(set_name(set, "plasma_viscosity"))});
+}
+
+DimensionlessGroups cell_groups(const std::string& set, const ParameterSet& p, const sph::Membrane& membrane,
+                                double velocity, double width) {
+  auto real = [&](const std::string& name) { return p.real(set_name(set, name)); };
+  const double rho_p = real("plasma_density"), mu_p = real("plasma_viscosity");
+  const double rho_c = rho_p * real("density_ratio"), mu_c = mu_p * real("viscosity_ratio");
+  const double modulus = real("membrane_modulus");
+  DimensionlessGroups g;
+  const double r0 = membrane.rest_perimeter / (2.0 * M_PI);
+  g.capillary_number = mu_p * velocity / modulus;
+  g.confinement = 2.0 * r0 / width;
+  g.viscosity_ratio = mu_c / mu_p;
+  g.density_ratio = rho_c / rho_p;
+  g.reduced_area = 4.0 * M_PI * membrane.rest_area / (membrane.rest_perimeter * membrane.rest_perimeter);
+  g.reynolds_number = rho_p * velocity * width / mu_p;
+  g.bending_number = membrane.laws.bending_modulus / (modulus * r0 * r0);
+  g.perimeter_number = membrane.laws.perimeter_modulus / modulus;
+  return g;
+}
+
 CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const ParameterSet& p) {
+  if (kind == CellSceneKind::suspension)
+    throw std::invalid_argument("make_cell_scene: a suspension is made by make_suspension_scene");
   auto real = [&](const std::string& name) { return p.real(set_name(set, name)); };
   CellScene scene;
   scene.kind = kind;
@@ -187,57 +304,19 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   require_spacing_fits(channel, spacing, "spacing");
 
   // Phases.
-  const double rho_p = real("plasma_density"), mu_p = real("plasma_viscosity");
-  const double rho_c = rho_p * real("density_ratio"), mu_c = mu_p * real("viscosity_ratio");
-  scene.plasma_density = rho_p;
-  scene.plasma_viscosity = mu_p;
+  scene.plasma_density = real("plasma_density");
+  scene.plasma_viscosity = real("plasma_viscosity");
+  scene.physics = cell_physics(set, p);
   sph::Physics& physics = scene.physics;
-  read_sph_numerics(p, spacing, physics);
-  physics.interface_viscosity = sph::interface_viscosity_from_string(p.choice("interface_viscosity"));
-  physics.reference_density = rho_p;
-  physics.membrane_check_interval = static_cast<int>(p.integer("membrane_check_interval"));
-  physics.membrane_time_step_factor = p.real("membrane_time_step_factor");
-  if (physics.membrane_time_step_factor > 1.0 && physics.viscous_integration == sph::ViscousIntegration::explicit_step)
-    throw InputError("parameter 'membrane_time_step_factor' = '" + p.text("membrane_time_step_factor") +
-                     "' needs implicit viscosity (viscous_integration = crank_nicolson or backward_euler); allowed "
-                     "with explicit viscosity: <= 1");
-  if (physics.shifting_coefficient > 0.0)
-    throw InputError("parameter 'shifting_coefficient' = '" + p.text("shifting_coefficient") +
-                     "' is not allowed in a scene with a cell (shifting would move fluid across the membrane); "
-                     "allowed: 0");
-  physics.body_force.x = real("body_force");
-  physics.body_force.per_unit_volume = p.flag(set_name(set, "force_per_unit_volume"));
-  const double support = sph::support_factor(physics.kernel) * physics.smoothing_length;
-  if (channel.period < 2.0 * support * (1.0 - 1e-9)) {
-    std::ostringstream m;
-    m << "the period " << channel.period << " m is shorter than twice the kernel support; allowed: spacing x "
-      << "smoothing_ratio such that the support is <= " << 0.5 * channel.period << " m";
-    refuse("spacing", m.str());
-  }
-  const sph::ProfiledChannel walls = channel.profiled_channel();
-  {
-    std::ostringstream what;
-    what << "parameter 'spacing' = " << spacing << " m: the cell's channel";
-    require_memory_for(sph::profiled_channel_lattice_points(walls, spacing, sph::wall_rows_for_support(support, spacing)),
-                       cell_bytes_per_particle, what.str());
-  }
-  scene.fill = sph::fill_profiled_channel(walls, spacing, sph::wall_rows_for_support(support, spacing), {rho_p, mu_p});
+  scene.fill = fill_cell_channel(channel, physics, set, p);
 
   // The cell: the Evans-Fung section at equal arc length, long axis across the flow.
   const coupling::EvansFungShape shape;
-  long n = p.integer("membrane_particles");
-  if (n == 0) n = shape.particles_for_spacing(spacing);
-  if (n < 16) {
-    std::ostringstream m;
-    m << "the membrane would have " << n << " particles (perimeter " << shape.perimeter() << " m at spacing "
-      << spacing << " m); allowed: at least 16 (a smaller spacing, or membrane_particles >= 16)";
-    refuse(p.integer("membrane_particles") == 0 ? "spacing" : "membrane_particles", m.str());
-  }
+  const int n = cell_membrane_particles(p);
   const double cell_y = channel.centre_y + p.real("cell_y_offset");
-  const sph::Contour contour = shape.contour(static_cast<int>(n), cell_x, cell_y, p.real("cell_angle") * M_PI / 180.0);
+  const sph::Contour contour = shape.contour(n, cell_x, cell_y, p.real("cell_angle") * M_PI / 180.0);
   try {
-    sph::add_cell(scene.fill, walls, contour,
-                  {{rho_c, mu_c}, {0.5 * (rho_p + rho_c), 0.5 * (mu_p + mu_c)}, p.real("repulsion_range") * spacing});
+    sph::add_cell(scene.fill, channel.profiled_channel(), contour, cell_phases(set, p));
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("parameters 'cell_x', 'cell_y_offset', 'cell_angle' and the channel's widths: the "
                                  "cell does not fit the channel: ") + e.what());
@@ -247,33 +326,17 @@ CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const Para
   contour.centroid(scene.initial_centroid_x, scene.initial_centroid_y);
 
   // The membrane laws, in physical units (membrane.h).
-  sph::MembraneLaws laws;
-  laws.spring = sph::spring_law_from_string(p.choice(set_name(set, "spring_law")));
   scene.membrane_modulus = real("membrane_modulus");
-  const double l0 = contour.perimeter() / double(n);
-  scene.spring_constant = scene.membrane_modulus / l0;
-  laws.spring_constant = scene.spring_constant;
-  laws.bending_modulus = real("bending_modulus");
-  laws.area_modulus = real("area_modulus");
-  laws.perimeter_modulus = real("perimeter_modulus");
-  laws.repulsion_strength = p.real("repulsion_strength") * rho_p * physics.sound_speed * physics.sound_speed * spacing * spacing;
-  laws.repulsion_range = p.real("repulsion_range") * spacing;
+  const sph::MembraneLaws laws = cell_membrane_laws(set, p, contour.perimeter() / double(n), physics);
+  scene.spring_constant = laws.spring_constant;
   scene.membrane = sph::make_membrane(contour, laws);
 
   // Dimensionless groups (docs/physics.md section 3), with the centreline velocity at the narrowest
   // section by lubrication theory, U = 1.5 Q / W_min (exact for the straight channel, F W^2/(8 nu)).
-  scene.channel_velocity = 1.5 * channel.lubrication_flow_rate(physics.body_force.x, mu_p / rho_p) / narrowest;
+  scene.channel_velocity =
+      1.5 * channel.lubrication_flow_rate(physics.body_force.x, scene.plasma_viscosity / scene.plasma_density) / narrowest;
   physics.speed_limit = 20.0 * scene.channel_velocity;
-  DimensionlessGroups& g = scene.groups;
-  const double r0 = scene.membrane.rest_perimeter / (2.0 * M_PI);
-  g.capillary_number = mu_p * scene.channel_velocity / scene.membrane_modulus;
-  g.confinement = 2.0 * r0 / narrowest;
-  g.viscosity_ratio = mu_c / mu_p;
-  g.density_ratio = rho_c / rho_p;
-  g.reduced_area = 4.0 * M_PI * scene.membrane.rest_area / (scene.membrane.rest_perimeter * scene.membrane.rest_perimeter);
-  g.reynolds_number = rho_p * scene.channel_velocity * narrowest / mu_p;
-  g.bending_number = laws.bending_modulus / (scene.membrane_modulus * r0 * r0);
-  g.perimeter_number = laws.perimeter_modulus / scene.membrane_modulus;
+  scene.groups = cell_groups(set, p, scene.membrane, scene.channel_velocity, narrowest);
   return scene;
 }
 

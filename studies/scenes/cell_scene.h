@@ -1,6 +1,7 @@
 // The scenes with a red blood cell (docs/physics.md section 3; thesis section 4.2): `parachute`, the
 // cell in pressure-driven flow in a straight 10 um channel, and `contraction`, the cell entering
-// the 15 -> 5 um contraction. Each has two parameter sets, the thesis's and a physiological one,
+// the 15 -> 5 um contraction (and the parameters of `suspension`, many cells in a straight
+// channel: studies/scenes/suspension_scene.h). Each has two parameter sets, the thesis's and a physiological one,
 // declared side by side as `thesis.NAME` and `physiological.NAME`; numerics and geometry are
 // shared. The cell's diagnostics (docs/physics.md section 3, "Diagnostics") are computed here too.
 #pragma once
@@ -18,7 +19,7 @@
 
 namespace studies {
 
-enum class CellSceneKind { parachute, contraction };
+enum class CellSceneKind { parachute, contraction, suspension };
 std::string to_string(CellSceneKind);
 
 // The two parameter sets (docs/physics.md section 3).
@@ -65,10 +66,25 @@ struct CellScene {
   double initial_centroid_x = 0.0, initial_centroid_y = 0.0;
 };
 
-// Builds the scene of one parameter set. Throws InputError naming the parameter for a cell that
-// does not fit the channel or overlaps a wall, too few membrane particles, a cell outside the
-// period, or a period too short for the kernel.
+// Builds the scene of one parameter set (parachute or contraction). Throws InputError naming the
+// parameter for a cell that does not fit the channel or overlaps a wall, too few membrane
+// particles, a cell outside the period, or a period too short for the kernel.
 CellScene make_cell_scene(CellSceneKind kind, const std::string& set, const ParameterSet& parameters);
+
+// The pieces every scene with cells is built from, one description each (docs/physics.md
+// section 3): the SPH physics of a parameter set; its channel filled with plasma; the phases of a
+// cell (cytoplasm, membrane, the fluid's clearance); the membrane particles of a cell and the
+// membrane laws for its rest edge length; the dimensionless groups at a velocity and width.
+// Throw InputError naming the parameter.
+sph::Physics cell_physics(const std::string& set, const ParameterSet& parameters);
+sph::ChannelParticles fill_cell_channel(const coupling::ChannelGeometry& channel, const sph::Physics& physics,
+                                        const std::string& set, const ParameterSet& parameters);
+sph::CellPhases cell_phases(const std::string& set, const ParameterSet& parameters);
+int cell_membrane_particles(const ParameterSet& parameters);
+sph::MembraneLaws cell_membrane_laws(const std::string& set, const ParameterSet& parameters, double rest_edge,
+                                     const sph::Physics& physics);
+DimensionlessGroups cell_groups(const std::string& set, const ParameterSet& parameters, const sph::Membrane& membrane,
+                                double velocity, double width);
 
 // The cell's state at one time (docs/physics.md section 3, "Diagnostics").
 struct CellDiagnostics {

@@ -172,6 +172,7 @@ TEST(Checkpoint, FileReadsBackToTheBit) {
   EXPECT_EQ(a.particles.id, b.particles.id);
   EXPECT_EQ(a.particles.kind, b.particles.kind);
   EXPECT_EQ(a.particles.ring, b.particles.ring);
+  EXPECT_EQ(a.particles.cell, b.particles.cell);
   EXPECT_EQ(a.time, b.time);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.built_x, b.built_x);
