@@ -1,5 +1,8 @@
 #include "studies/scenes/suspension_scene.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -68,6 +71,77 @@ SuspensionScene make_suspension_scene(const std::string& set, const ParameterSet
   physics.speed_limit = 20.0 * scene.plasma_velocity;
   scene.groups = cell_groups(set, p, scene.membranes.front(), scene.plasma_velocity, width);
   return scene;
+}
+
+CellFreeLayer cell_free_layer(const std::vector<sph::Contour>& contours, double lower_wall, double upper_wall,
+                              double period, int samples) {
+  double lower_sum = 0.0, upper_sum = 0.0;
+  int crossed = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double x = (k + 0.5) * period / samples;
+    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+    for (const sph::Contour& c : contours) {
+      const std::size_t n = c.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = (i + 1) % n;
+        // The edge's periodic image that spans the line, if one does.
+        const double x0 = c.x[i], x1 = c.x[j];
+        const double shift = period * std::ceil((std::min(x0, x1) - x) / period);
+        const double a = x0 - shift, b = x1 - shift;  // min(a, b) in (x - period, x]
+        if (std::max(a, b) < x || a == b) continue;
+        const double y = c.y[i] + (x - a) / (b - a) * (c.y[j] - c.y[i]);
+        lowest = std::min(lowest, y);
+        highest = std::max(highest, y);
+      }
+    }
+    if (lowest > highest) continue;  // no cell crosses this line
+    lower_sum += lowest - lower_wall;
+    upper_sum += upper_wall - highest;
+    ++crossed;
+  }
+  if (crossed == 0) return {std::nan(""), std::nan("")};
+  return {lower_sum / crossed, upper_sum / crossed};
+}
+
+SuspensionDiagnostics diagnose_suspension(const sph::Simulation& simulation, const SuspensionScene& scene) {
+  SuspensionDiagnostics d;
+  d.time = simulation.time();
+  const sph::Particles& p = simulation.particles();
+  const std::size_t cells = simulation.cells();
+  std::vector<double> cell_mass(cells, 0.0), cell_momentum(cells, 0.0);
+  double volume = 0.0, flux = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == sph::Kind::wall) continue;
+    const double v = p.m[i] / p.rho[i];
+    volume += v;
+    flux += v * p.vx[i];
+    if (p.cell[i] >= 0) {
+      cell_mass[p.cell[i]] += p.m[i];
+      cell_momentum[p.cell[i]] += p.m[i] * p.vx[i];
+    }
+  }
+  const double width = scene.channel.narrowest_width(), period = scene.channel.period;
+  d.flow_rate = width * flux / volume;
+  d.relative_viscosity = scene.plasma_flow_rate / d.flow_rate;
+  std::vector<sph::Contour> contours;
+  double area = 0.0, cell_flux = 0.0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    contours.push_back(simulation.membrane_contour(c));
+    const double a = contours.back().area(), l = contours.back().perimeter();
+    area += a;
+    cell_flux += a * cell_momentum[c] / cell_mass[c];
+    d.max_area_drift = std::max(d.max_area_drift, std::abs(a / scene.membranes[c].rest_area - 1.0));
+    d.max_perimeter_drift = std::max(d.max_perimeter_drift, std::abs(l / scene.membranes[c].rest_perimeter - 1.0));
+  }
+  d.tube_hematocrit = area / (width * period);
+  d.discharge_hematocrit = cell_flux / period / d.flow_rate;
+  const double lower = scene.channel.centre_y - 0.5 * width;
+  const CellFreeLayer layer =
+      cell_free_layer(contours, lower, lower + width, period, static_cast<int>(std::lround(period / scene.fill.spacing_x)));
+  d.cell_free_layer_lower = layer.lower;
+  d.cell_free_layer_upper = layer.upper;
+  d.cell_free_layer = 0.5 * (layer.lower + layer.upper);
+  return d;
 }
 
 }  // namespace studies

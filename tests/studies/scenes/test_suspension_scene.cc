@@ -1,7 +1,9 @@
 // Many cells in a straight channel (studies/scenes/suspension_scene.h): the placement's cells,
 // each a membrane and cytoplasm of its own; the suspension in flow keeps every cell whole (no
 // leak, no overlap: the run-time checks) and every cell's area; a hematocrit the channel cannot
-// hold is refused naming the parameter and the largest it can.
+// hold is refused naming the parameter and the largest it can. Its diagnostics: in plug flow the
+// discharge hematocrit is the tube's and the flow rate W U; the cell-free layer of cells of known
+// edges, across the periodic seam too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,6 +72,45 @@ TEST(SuspensionScene, AHematocritTheChannelCannotHoldIsRefusedNamingIt) {
     EXPECT_NE(m.find("parameter 'hematocrit' = 0.6"), std::string::npos) << m;
     EXPECT_NE(m.find("allowed: hematocrit <= "), std::string::npos) << m;
   }
+}
+
+sph::Contour rectangle(double x0, double x1, double y0, double y1) {
+  return {{x0, x1, x1, x0}, {y0, y0, y1, y1}};
+}
+
+TEST(SuspensionScene, TheCellFreeLayerIsTheMeanDistanceFromEachWallToTheCellsOuterEdge) {
+  // Lines at x = 0.5, 1.5, ..., 19.5 um; a low cell over 2-6 um, a high one over 4-10 um: at 2.5
+  // and 3.5 the low one alone, at 4.5 and 5.5 both, at 6.5 .. 9.5 the high one alone.
+  const double um = 1e-6;
+  const std::vector<sph::Contour> cells = {rectangle(2 * um, 6 * um, 1 * um, 3 * um),
+                                           rectangle(4 * um, 10 * um, 5 * um, 8 * um)};
+  const CellFreeLayer layer = cell_free_layer(cells, 0.0, 10 * um, 20 * um, 20);
+  EXPECT_NEAR(layer.lower, (2 * 1 + 2 * 1 + 4 * 5) / 8.0 * um, 1e-12 * um);
+  EXPECT_NEAR(layer.upper, (2 * 7 + 2 * 2 + 4 * 2) / 8.0 * um, 1e-12 * um);
+  // A cell across the seam (unwrapped from 18 to 22 um) crosses the lines at 18.5, 19.5, 0.5, 1.5.
+  const CellFreeLayer seam = cell_free_layer({rectangle(18 * um, 22 * um, 2 * um, 4 * um),
+                                              rectangle(7 * um, 9 * um, 3 * um, 7 * um)},
+                                             0.0, 10 * um, 20 * um, 20);
+  EXPECT_NEAR(seam.lower, (4 * 2 + 2 * 3) / 6.0 * um, 1e-12 * um);
+  EXPECT_NEAR(seam.upper, (4 * 6 + 2 * 3) / 6.0 * um, 1e-12 * um);
+  EXPECT_TRUE(std::isnan(cell_free_layer({}, 0.0, 10 * um, 20 * um, 20).lower));
+}
+
+TEST(SuspensionScene, InPlugFlowTheDischargeHematocritIsTheTubesAndTheFlowRateWU) {
+  const ParameterSet p = quick_parameters();
+  SuspensionScene s = make_suspension_scene("thesis", p);
+  const double u = 1e-3;
+  for (std::size_t i = 0; i < s.fill.particles.size(); ++i)
+    if (s.fill.particles.kind[i] != sph::Kind::wall) s.fill.particles.vx[i] = u;
+  const sph::Simulation simulation(s.fill.particles, s.physics, s.fill.domain, s.membranes);
+  const SuspensionDiagnostics d = diagnose_suspension(simulation, s);
+  EXPECT_NEAR(d.flow_rate, 20e-6 * u, 1e-12 * 20e-6 * u);
+  EXPECT_NEAR(d.relative_viscosity, s.plasma_flow_rate / (20e-6 * u), 1e-9 * d.relative_viscosity);
+  EXPECT_NEAR(d.tube_hematocrit, s.placement.hematocrit, 1e-9 * s.placement.hematocrit);
+  EXPECT_NEAR(d.tube_over_discharge(), 1.0, 1e-12);
+  EXPECT_LT(d.max_area_drift, 1e-9) << "the cells start at their rest shapes";
+  EXPECT_GT(d.cell_free_layer, 0.0);
+  EXPECT_LT(d.cell_free_layer, 10e-6);
 }
 
 }  // namespace
