@@ -53,10 +53,17 @@ def wall_time(p):
     return minutes(wall) + (f" in {n} invocations" if n > 1 else "")
 
 
+def command(summary):
+    """The command that made the summary, with the MPI ranks it ran on."""
+    line = summary.get("provenance", {}).get("command", "rbc-study run " + summary.get("study", "?"))
+    ranks = summary.get("ranks", 1)
+    return line if ranks <= 1 or line.startswith("mpirun") else f"mpirun -np {ranks} {line}"
+
+
 def provenance(summary):
     p = summary.get("provenance", {})
     time = "" if p.get("wall_time_s") is None else f", {wall_time(p)}"
-    return (f"`{p.get('command', 'rbc-study run ' + summary['study'])}`{time} · code {p.get('code_version', '?')}"
+    return (f"`{command(summary)}`{time} · code {p.get('code_version', '?')}"
             f" · {p.get('machine', '?')}\n")
 
 
@@ -417,7 +424,7 @@ def overview(results, previous):
             verdict = "no checks" if not checks else f"PASS ({n})" if failed == 0 else f"FAIL ({failed} of {n})"
             p = s.get("provenance", {})
             cells += [verdict, wall_time(p), p.get("code_version", "?"),
-                      f"`{p.get('command', '?')}`"]
+                      f"`{command(s)}`"]
             machines.add(p.get("machine", "?"))
         elif old:
             cells += old[2:]

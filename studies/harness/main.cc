@@ -210,7 +210,7 @@ int run(const Command& c) {
   studies::RunContext context;
   context.rank = reference_fem::MpiSession::rank();
   context.ranks = reference_fem::MpiSession::size();
-  context.command = c.line;
+  context.command = (context.ranks > 1 ? "mpirun -np " + std::to_string(context.ranks) + " " : std::string()) + c.line;
   context.output_directory = !c.restart.empty() ? c.restart : c.output.empty() ? "results/" + study.name() : c.output;
   context.threads = c.threads;
   context.quick = quick;

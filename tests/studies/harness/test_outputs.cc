@@ -21,6 +21,7 @@
 #include <limits>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "studies/harness/hdf5_file.h"
 #include "studies/harness/vtk_snapshot.h"
@@ -71,6 +72,26 @@ TEST(ParticleSnapshot, ReadsBackWithVtkWithTheContractArrays) {
     ASSERT_NE(time, nullptr) << name;
     EXPECT_DOUBLE_EQ(time->GetComponent(0, 0), 0.0225) << name;
   }
+}
+
+TEST(ParticleSnapshot, WithSeveralCellsCarriesEachParticlesCell) {
+  const std::string path = ::testing::TempDir() + "/cells.vtp";
+  auto cell_array = [&](const sph::Particles& p) -> std::vector<double> {
+    fs::remove(path);
+    studies::write_particle_snapshot(path, p, 0.5);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkDataArray* cell = reader->GetOutput()->GetPointData()->GetArray("cell");
+    std::vector<double> values;
+    for (vtkIdType i = 0; cell && i < cell->GetNumberOfTuples(); ++i) values.push_back(cell->GetComponent(i, 0));
+    return values;
+  };
+  sph::Particles p = three_particles();
+  EXPECT_TRUE(cell_array(p).empty()) << "one cell: no cell array";
+  const std::size_t i = p.add(sph::Kind::membrane, 6e-6, 4e-6, 1e-9, 1000.0, 1e-3);
+  p.cell[i] = 1;
+  EXPECT_EQ(cell_array(p), (std::vector<double>{-1.0, -1.0, 0.0, 1.0}));
 }
 
 // VTK's XML readers (and ParaView's, built on them) take a file's time from its field data

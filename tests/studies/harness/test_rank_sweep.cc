@@ -123,7 +123,11 @@ void expect_two_ranks_write_what_one_writes(const std::string& study, const std:
   ASSERT_EQ(b.exit_code, 0) << b.output;
 
   std::ifstream in(two + "/summary.json");
-  EXPECT_EQ(nlohmann::json::parse(in)["ranks"].get<int>(), 2);
+  const nlohmann::json summary_two = nlohmann::json::parse(in);
+  EXPECT_EQ(summary_two["ranks"].get<int>(), 2);
+  // The command that repeats the run, with its ranks.
+  EXPECT_EQ(summary_two["provenance"]["command"].get<std::string>().rfind("mpirun -np 2 rbc-study run " + study, 0), 0u)
+      << summary_two["provenance"]["command"];
   EXPECT_EQ(comparable_summary(one), comparable_summary(two));
   const auto h5_one = all_datasets(one + "/results.h5"), h5_two = all_datasets(two + "/results.h5");
   EXPECT_FALSE(h5_one.empty());
