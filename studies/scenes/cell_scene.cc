@@ -372,6 +372,30 @@ CellDiagnostics shape_diagnostics(const sph::Contour& c, double rest_area, doubl
   return d;
 }
 
+FlowMeans flow_means(const sph::Particles& p, std::size_t cells) {
+  std::vector<double> mass(cells, 0.0), mx(cells, 0.0), my(cells, 0.0);
+  double volume = 0.0, flux = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == sph::Kind::wall) continue;
+    const double v = p.m[i] / p.rho[i];
+    volume += v;
+    flux += v * p.vx[i];
+    if (p.cell[i] >= 0) {
+      const std::size_t c = static_cast<std::size_t>(p.cell[i]);
+      mass[c] += p.m[i];
+      mx[c] += p.m[i] * p.vx[i];
+      my[c] += p.m[i] * p.vy[i];
+    }
+  }
+  FlowMeans means;
+  means.u_mean = flux / volume;
+  for (std::size_t c = 0; c < cells; ++c) {
+    means.u_cell.push_back(mx[c] / mass[c]);
+    means.v_cell.push_back(my[c] / mass[c]);
+  }
+  return means;
+}
+
 CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene& scene, double previous_centroid_x) {
   const sph::Contour c = simulation.membrane_contour();
   CellDiagnostics d = shape_diagnostics(c, scene.membrane.rest_area, scene.membrane.rest_perimeter);
@@ -388,21 +412,10 @@ CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene
   d.bending_measure = deformation.bending_measure;
 
   const sph::Particles& p = simulation.particles();
-  double cell_mass = 0.0, cell_mx = 0.0, cell_my = 0.0, volume = 0.0, flux = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == sph::Kind::wall) continue;
-    const double v = p.m[i] / p.rho[i];
-    volume += v;
-    flux += v * p.vx[i];
-    if (p.kind[i] == sph::Kind::membrane || p.kind[i] == sph::Kind::cytoplasm) {
-      cell_mass += p.m[i];
-      cell_mx += p.m[i] * p.vx[i];
-      cell_my += p.m[i] * p.vy[i];
-    }
-  }
-  d.u_cell = cell_mx / cell_mass;
-  d.v_cell = cell_my / cell_mass;
-  d.u_mean = flux / volume;
+  const FlowMeans means = flow_means(p, 1);
+  d.u_cell = means.u_cell[0];
+  d.v_cell = means.v_cell[0];
+  d.u_mean = means.u_mean;
   d.leaked = sph::leaked_particles(p, c, domain).count;
   d.self_crossing = c.self_intersects() ? 1.0 : 0.0;
   return d;

@@ -115,6 +115,15 @@ struct CellDiagnostics {
 // centroid (of the contour as it is), extents, both deformation indices, dimples.
 CellDiagnostics shape_diagnostics(const sph::Contour& contour, double rest_area, double rest_perimeter);
 
+// The mean velocities of a scene with cells: U_mean, the volume-weighted mean x velocity of all the
+// fluid (plasma and cells, V_i = m_i / rho_i, walls left out), and each cell's mass-weighted mean
+// velocity over its membrane and cytoplasm (Particles::cell).
+struct FlowMeans {
+  double u_mean = 0.0;
+  std::vector<double> u_cell, v_cell;  // of cell 0, 1, ...
+};
+FlowMeans flow_means(const sph::Particles& particles, std::size_t cells);
+
 // `previous_centroid_x` continues the centroid across the periodic seam (NaN for the first).
 CellDiagnostics diagnose_cell(const sph::Simulation& simulation, const CellScene& scene,
                               double previous_centroid_x);

@@ -106,22 +106,10 @@ CellFreeLayer cell_free_layer(const std::vector<sph::Contour>& contours, double 
 SuspensionDiagnostics diagnose_suspension(const sph::Simulation& simulation, const SuspensionScene& scene) {
   SuspensionDiagnostics d;
   d.time = simulation.time();
-  const sph::Particles& p = simulation.particles();
   const std::size_t cells = simulation.cells();
-  std::vector<double> cell_mass(cells, 0.0), cell_momentum(cells, 0.0);
-  double volume = 0.0, flux = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == sph::Kind::wall) continue;
-    const double v = p.m[i] / p.rho[i];
-    volume += v;
-    flux += v * p.vx[i];
-    if (p.cell[i] >= 0) {
-      cell_mass[p.cell[i]] += p.m[i];
-      cell_momentum[p.cell[i]] += p.m[i] * p.vx[i];
-    }
-  }
+  const FlowMeans means = flow_means(simulation.particles(), cells);
   const double width = scene.channel.narrowest_width(), period = scene.channel.period;
-  d.flow_rate = width * flux / volume;
+  d.flow_rate = width * means.u_mean;
   d.relative_viscosity = scene.plasma_flow_rate / d.flow_rate;
   std::vector<sph::Contour> contours;
   double area = 0.0, cell_flux = 0.0;
@@ -129,7 +117,7 @@ SuspensionDiagnostics diagnose_suspension(const sph::Simulation& simulation, con
     contours.push_back(simulation.membrane_contour(c));
     const double a = contours.back().area(), l = contours.back().perimeter();
     area += a;
-    cell_flux += a * cell_momentum[c] / cell_mass[c];
+    cell_flux += a * means.u_cell[c];
     d.max_area_drift = std::max(d.max_area_drift, std::abs(a / scene.membranes[c].rest_area - 1.0));
     d.max_perimeter_drift = std::max(d.max_perimeter_drift, std::abs(l / scene.membranes[c].rest_perimeter - 1.0));
   }
