@@ -328,6 +328,29 @@ def stiffness_screen_sensitivity(s):
             + "; ".join(shows) + ".\n")
 
 
+def suspension_laws(s):
+    rows = []
+    for r in s["runs"]:
+        st, v = r["steady"], r["in_vitro"]
+        rows.append([r["parameter_set"], fixed(r["width_m"] * 1e6, 1), r["cells"], fixed(r["hematocrit"], 3),
+                     fixed(st["discharge_hematocrit"]["mean"], 3), fixed(st["relative_viscosity"]["mean"], 3),
+                     fixed(st["relative_viscosity"]["spread"], 3), fixed(v["relative_viscosity_pries_1992"], 3),
+                     fixed(v["relative_viscosity_ratio"], 3), fixed(st["tube_over_discharge"]["mean"], 3),
+                     fixed(v["tube_over_discharge_pries_1990"], 3), fixed(v["tube_over_discharge_ratio"], 3),
+                     fixed(st["cell_free_layer"]["mean"] * 1e6, 2), minutes(r["wall_time_s"])])
+    return markdown(["set", "W [um]", "cells", "H_T placed", "H_D", "mu_rel", "spread", "in vitro (Pries 1992)",
+                     "ratio", "H_T/H_D", "in vitro (Pries 1990)", "ratio", "cell-free layer [um]", "wall time"], rows)
+
+
+def suspension_steady(s):
+    rows = []
+    for r in s["runs"]:
+        for name, a in r["steady"].items():
+            rows.append([r["parameter_set"], name, sci(a["mean"], 4), fixed(a["spread"], 4), fixed(a["change"], 4),
+                         ", ".join(sci(m, 4) for m in a["window_means"])])
+    return markdown(["set", "quantity (SI units)", "mean", "spread", "change", "window means"], rows)
+
+
 def capsule_ladder(s):
     rows = [[r["set"], r["cells_across"], r["markers"], r["unknowns"], r["steps"], fixed(r["u_cell_m_per_s"] * 1e3, 4),
              fixed(r["velocity_ratio"], 3), fixed(r["di_extents"], 3), fixed(r["rear_dimple_m"] * 1e6, 3),
@@ -377,7 +400,7 @@ TABLES = {
     "fastest": work_precision_fastest, "runs": work_precision_runs, "studies": verify_studies, "checks": checks,
     "shapes": parachute_shapes, "sweep": parachute_sweep, "transit": contraction_transit, "capsule": capsule_ladder,
     "comparison": cell_shape_comparison, "throughput": bench_throughput, "points": stiffness_screen_points,
-    "sensitivity": stiffness_screen_sensitivity,
+    "sensitivity": stiffness_screen_sensitivity, "laws": suspension_laws, "steady": suspension_steady,
 }
 
 
@@ -453,7 +476,7 @@ def study_order(name):
     order = ["poiseuille-convergence", "couette-convergence", "startup-reference", "startup-comparison",
              "fem-convergence", "channel-reference", "contraction-reference", "parachute", "parachute-stiffness",
              "parachute-density-ratio", "parachute-viscosity-ratio", "contraction", "stiffness-screen",
-             "contraction-flow", "capsule-reference", "cell-shape", "work-precision", "stability-map", "long-run", "bench"]
+             "suspension", "contraction-flow", "capsule-reference", "cell-shape", "work-precision", "stability-map", "long-run", "bench"]
     return order.index(name) if name in order else len(order)
 
 

@@ -15,12 +15,14 @@ std::string to_string(SpringLaw law) {
     case SpringLaw::none: return "none";
     case SpringLaw::linear: return "linear";
     case SpringLaw::worm_like_chain: return "worm_like_chain";
+    case SpringLaw::worm_like_chain_power: return "worm_like_chain_power";
   }
   return "unknown";
 }
 
 namespace {
-constexpr SpringLaw spring_laws[] = {SpringLaw::none, SpringLaw::linear, SpringLaw::worm_like_chain};
+constexpr SpringLaw spring_laws[] = {SpringLaw::none, SpringLaw::linear, SpringLaw::worm_like_chain,
+                                     SpringLaw::worm_like_chain_power};
 }
 
 SpringLaw spring_law_from_string(const std::string& name) { return value_named(name, spring_laws); }
@@ -60,6 +62,16 @@ EdgeLaw edge_law(const MembraneLaws& laws, double l, double l0) {
     e.tension = k_wlc * (wlc_f(x) - wlc_f(x0));
     e.stiffness = k_wlc * wlc_df(x) / l_max;
     e.energy = k_wlc * (l_max * (wlc_g(x) - wlc_g(x0)) - wlc_f(x0) * (l - l0));
+  } else if (laws.spring == SpringLaw::worm_like_chain_power) {
+    // The chain's tension at l0 balanced by a power law k_p / l^2 (Fedosov 2010's WLC-POW,
+    // k_p = k_wlc f(x0) l0^2) instead of a constant: F = k_wlc [f(x) - f(x0) (l0 / l)^2].
+    const double l_max = laws.wlc_max_stretch * l0;
+    const double x0 = l0 / l_max, x = std::min(l / l_max, wlc_x_cap);
+    const double k_wlc = k / (wlc_df(x0) / l_max + 2.0 * wlc_f(x0) / l0);
+    const double r = l0 / l;
+    e.tension = k_wlc * (wlc_f(x) - wlc_f(x0) * r * r);
+    e.stiffness = k_wlc * (wlc_df(x) / l_max + 2.0 * wlc_f(x0) * r * r / l);
+    e.energy = k_wlc * (l_max * (wlc_g(x) - wlc_g(x0)) + wlc_f(x0) * l0 * (r - 1.0));
   }
   return e;
 }

@@ -7,6 +7,9 @@
 //   worm-like chain (Marko-Siggia, Fedosov 2010)  F = k_wlc [f(l/l_max) - f(l0/l_max)],
 //                                   f(x) = 1/(4 (1 - x)^2) - 1/4 + x, stress-free at l0, with
 //                                   k_wlc such that dF/dl = k at l0, diverging at l_max
+//   worm-like chain with a power law (Fedosov 2010's WLC-POW)  F = k_wlc [f(l/l_max) -
+//                                   f(l0/l_max) (l0/l)^2], the same but diverging at l -> 0 too:
+//                                   an edge resists collapse as it resists stretch
 //   bending                          E_b = kb/2 sum (theta_k - theta0_k)^2 / l0_k (turning angles)
 //   area penalty                     E_A = kA (A - A0)^2 / (2 A0)
 //   perimeter penalty                E_L = kL (L - L0)^2 / (2 L0)
@@ -28,7 +31,7 @@
 
 namespace sph {
 
-enum class SpringLaw { none, linear, worm_like_chain };
+enum class SpringLaw { none, linear, worm_like_chain, worm_like_chain_power };
 std::string to_string(SpringLaw);
 SpringLaw spring_law_from_string(const std::string&);  // throws std::invalid_argument
 std::vector<std::string> spring_law_names();           // every law's name, in the parameter files' order

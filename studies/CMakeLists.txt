@@ -16,11 +16,12 @@ add_library(rbc_studies
   harness/progress.cc harness/plots.cc harness/probe_points.cc harness/verify.cc harness/study_registry.cc
   scenes/sph_numerics.cc scenes/startup_scene.cc scenes/channel_parameters.cc scenes/cell_scene.cc
   scenes/cell_run.cc scenes/throat_passage.cc scenes/contraction_flow_scene.cc scenes/capsule_run.cc
-  scenes/cell_placement.cc scenes/suspension_scene.cc
+  scenes/cell_placement.cc scenes/suspension_scene.cc scenes/suspension_run.cc
   startup_flows/startup_convergence.cc startup_flows/startup_reference.cc startup_flows/startup_comparison.cc
   channels/channel_reference.cc
   red_cell/parachute.cc red_cell/parachute_sweep.cc red_cell/contraction.cc
   red_cell/stiffness_screen.cc
+  blood/blood_laws.cc blood/suspension.cc
   comparisons/contraction_flow.cc comparisons/capsule_reference.cc comparisons/cell_shape.cc
   comparisons/work_precision.cc
   cost/bench.cc

@@ -40,6 +40,7 @@ rbc_test(test_studies
           studies/startup_flows/test_reynolds_range.cc
           studies/channels/test_fem_studies.cc
           studies/red_cell/test_cell_studies.cc studies/red_cell/test_stiffness_screen.cc
+          studies/blood/test_suspension.cc
           studies/comparisons/test_contraction_flow.cc studies/comparisons/test_capsule_reference.cc
           studies/comparisons/test_cell_shape.cc studies/comparisons/test_work_precision.cc
           studies/cost/test_bench.cc

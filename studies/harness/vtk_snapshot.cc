@@ -1,6 +1,7 @@
 #include "studies/harness/vtk_snapshot.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -106,46 +107,70 @@ void write_particle_snapshot(const std::string& path, const sph::Particles& part
 
 
 void write_membrane_snapshot(const std::string& path, const MembraneSnapshot& membrane, double time) {
-  const sph::Contour& contour = membrane.contour;
-  const std::size_t size = contour.size();
-  if (membrane.velocity.size() != size || membrane.rest_length.size() != size || membrane.id.size() != size)
-    throw std::invalid_argument("VTK: the membrane snapshot has " + std::to_string(size) + " points but " +
-                                std::to_string(membrane.velocity.size()) + " velocities, " +
-                                std::to_string(membrane.rest_length.size()) + " rest lengths and " +
-                                std::to_string(membrane.id.size()) + " ids");
-  const vtkIdType n = static_cast<vtkIdType>(size);
+  write_membrane_snapshot(path, std::vector<MembraneSnapshot>{membrane}, time);
+}
+
+void write_membrane_snapshot(const std::string& path, const std::vector<MembraneSnapshot>& membranes, double time) {
+  vtkIdType total = 0;
+  for (const MembraneSnapshot& membrane : membranes) {
+    const std::size_t size = membrane.contour.size();
+    if (membrane.velocity.size() != size || membrane.rest_length.size() != size || membrane.id.size() != size)
+      throw std::invalid_argument("VTK: the membrane snapshot has " + std::to_string(size) + " points but " +
+                                  std::to_string(membrane.velocity.size()) + " velocities, " +
+                                  std::to_string(membrane.rest_length.size()) + " rest lengths and " +
+                                  std::to_string(membrane.id.size()) + " ids");
+    total += static_cast<vtkIdType>(size);
+  }
+  const bool several = membranes.size() > 1;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
+  points->SetNumberOfPoints(total);
   vtkNew<vtkDoubleArray> velocity, strain;
   velocity->SetName("velocity");
   velocity->SetNumberOfComponents(3);
-  velocity->SetNumberOfTuples(n);
+  velocity->SetNumberOfTuples(total);
   strain->SetName("strain");
-  strain->SetNumberOfTuples(n);
-  vtkNew<vtkIdTypeArray> id;
+  strain->SetNumberOfTuples(total);
+  vtkNew<vtkIdTypeArray> id, point_cell, line_cell;
   id->SetName("id");
-  id->SetNumberOfTuples(n);
-  auto edge_strain = [&](std::size_t k) {  // edge k: point k to k + 1
-    const std::size_t next = (k + 1) % size;
-    return std::hypot(contour.x[next] - contour.x[k], contour.y[next] - contour.y[k]) / membrane.rest_length[k] - 1.0;
-  };
-  for (std::size_t k = 0; k < size; ++k) {
-    const vtkIdType i = static_cast<vtkIdType>(k);
-    points->SetPoint(i, contour.x[k], contour.y[k], 0.0);
-    velocity->SetTuple3(i, membrane.velocity[k][0], membrane.velocity[k][1], 0.0);
-    strain->SetValue(i, 0.5 * (edge_strain((k + size - 1) % size) + edge_strain(k)));
-    id->SetValue(i, membrane.id[k]);
-  }
+  id->SetNumberOfTuples(total);
+  point_cell->SetName("cell");
+  line_cell->SetName("cell");
   vtkNew<vtkCellArray> lines;
-  lines->InsertNextCell(n + 1);
-  for (vtkIdType i = 0; i <= n; ++i) lines->InsertCellPoint(i % n);  // closed: back to the first point
+  vtkIdType first = 0;
+  for (std::size_t c = 0; c < membranes.size(); ++c) {
+    const MembraneSnapshot& membrane = membranes[c];
+    const sph::Contour& contour = membrane.contour;
+    const std::size_t size = contour.size();
+    auto edge_strain = [&](std::size_t k) {  // edge k: point k to k + 1
+      const std::size_t next = (k + 1) % size;
+      return std::hypot(contour.x[next] - contour.x[k], contour.y[next] - contour.y[k]) / membrane.rest_length[k] -
+             1.0;
+    };
+    for (std::size_t k = 0; k < size; ++k) {
+      const vtkIdType i = first + static_cast<vtkIdType>(k);
+      points->SetPoint(i, contour.x[k], contour.y[k], 0.0);
+      velocity->SetTuple3(i, membrane.velocity[k][0], membrane.velocity[k][1], 0.0);
+      strain->SetValue(i, 0.5 * (edge_strain((k + size - 1) % size) + edge_strain(k)));
+      id->SetValue(i, membrane.id[k]);
+      if (several) point_cell->InsertNextValue(static_cast<vtkIdType>(c));
+    }
+    const vtkIdType n = static_cast<vtkIdType>(size);
+    lines->InsertNextCell(n + 1);
+    for (vtkIdType i = 0; i <= n; ++i) lines->InsertCellPoint(first + i % n);  // closed: back to the first point
+    if (several) line_cell->InsertNextValue(static_cast<vtkIdType>(c));
+    first += n;
+  }
   vtkNew<vtkPolyData> data;
   data->SetPoints(points);
   data->SetLines(lines);
   data->GetPointData()->AddArray(velocity);
   data->GetPointData()->AddArray(strain);
   data->GetPointData()->AddArray(id);
+  if (several) {
+    data->GetPointData()->AddArray(point_cell);
+    data->GetCellData()->AddArray(line_cell);
+  }
   write_poly_data(path, data, time);
 }
 

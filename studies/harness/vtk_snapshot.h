@@ -36,6 +36,9 @@ struct MembraneSnapshot {
 // The membrane as one closed polyline (VTK XML PolyData) with point data `velocity` (3
 // components), `strain` (l/l0 - 1 of the two edges at the point, averaged) and `id`.
 void write_membrane_snapshot(const std::string& path, const MembraneSnapshot& membrane, double time);
+// Several cells' membranes in one file: one closed polyline each, in order, with the point data of
+// one membrane and, with more than one, `cell` (the membrane's index) as point and cell data.
+void write_membrane_snapshot(const std::string& path, const std::vector<MembraneSnapshot>& membranes, double time);
 
 // A ParaView data collection (.pvd) of (time, file relative to the .pvd). The file is rewritten at
 // every add(), so that a run stopped part-way (unstable, killed) leaves a collection of every

@@ -103,13 +103,27 @@ class StiffnessScreenStudy : public Study {
     // The cell starts in the taper, 7 um before the throat: it reaches the throat's entry in about
     // 1 ms at the screen's driving.
     p.set_default("cell_x", "8e-6");
+    // A throat 10 um long (the contraction's is 20 um): the cell is wholly in it at once, and the
+    // transit takes half the time.
+    p.set_default("period", "40e-6");
     // The quick variant screens the reference throat alone, with the project's model, at 1 um: the
     // narrower throats would be four particles across or fewer, where the cell's area drifts beyond
     // its bound, and without its area law the cell's 13 cytoplasm particles do not hold its area.
-    if (quick) {
-      p.set_default("parameter_sets", "thesis");
-      p.set_default("period", "40e-6");  // a 10 um throat: the quick transit within 4 ms
-    }
+    if (quick) p.set_default("parameter_sets", "thesis");
+    // The soft physiological membrane at narrow throats (docs/physics.md section 3, "Stiffness
+    // screen"): its particles slide along it, stretching edges at the cell's sides and bunching at
+    // its rear.
+    p.declare_integer("thesis.membrane_refinement", "1",
+                      "membrane particles over those of the rest perimeter at the particle spacing, with "
+                      "membrane_particles = 0 [thesis set]",
+                      1, 4);
+    p.declare_integer("physiological.membrane_refinement", "2",
+                      "membrane particles over those of the rest perimeter at the particle spacing, with "
+                      "membrane_particles = 0: at 2 a gap between two of them stays within 1.1 spacings up to "
+                      "the worm-like chain's full extension 2.2 l0 (at 1, entering a 3 um throat, edges at the "
+                      "cell's sides stretch to 1.46 l0 and let plasma through) [physiological set]",
+                      1, 4);
+    p.set_default("physiological.spring_law", "worm_like_chain_power");
     p.declare_real_list("throat_widths", quick ? "5e-6" : "2e-6,3e-6,4e-6,5e-6", "m",
                         "throat widths of the screen (every spacing must divide each; the reference throat, "
                         "throat_width, among them)",
@@ -467,6 +481,9 @@ class StiffnessScreenStudy : public Study {
     s.set("spacing", text_of(q.spacing));
     s.set(q.set + ".membrane_modulus", text_of(q.modulus));
     s.set(q.set + ".bending_modulus", text_of(q.bending_modulus));
+    if (p.integer("membrane_particles") == 0)
+      s.set("membrane_particles",
+            std::to_string(p.integer(q.set + ".membrane_refinement") * cell_membrane_particles(s)));
     const auto& models = reference_throat_models();
     const auto it = std::find_if(models.begin(), models.end(), [&](const Model& m) { return m.name == q.model; });
     if (it != models.end())

@@ -442,23 +442,23 @@ nlohmann::json cell_run_json(const CellRunResult& run) {
 }
 
 namespace {
-const std::string cell_model = "the cell at rest (its rest area A0 and perimeter L0, the membrane a simple ring)";
+const std::string cell_model = "each cell at rest (its rest area A0 and perimeter L0, the membrane a simple ring)";
 const CheckDefinition area_drift_check{
-    "area_drift", "max |A/A0 - 1| of the cell over the run", "", BoundKind::at_most, "5e-3", "5e-3", cell_model,
+    "area_drift", "max |A/A0 - 1| of each cell over the run", "", BoundKind::at_most, "5e-3", "5e-3", cell_model,
     "the cytoplasm is incompressible and the area penalty holds A0; five times the weakly compressible density "
     "variation (Mach^2 ~ 1e-3) the SPH cytoplasm may show"};
 const CheckDefinition perimeter_drift_check{
-    "perimeter_drift", "max |L/L0 - 1| of the membrane over the run", "", BoundKind::at_most, "1e-2", "1e-2",
+    "perimeter_drift", "max |L/L0 - 1| of each membrane over the run", "", BoundKind::at_most, "1e-2", "1e-2",
     cell_model,
     "the red cell's membrane is all but inextensible (the bilayer ruptures at 3-4% areal strain); 1% is what the "
     "springs and the perimeter penalty must hold"};
 const CheckDefinition leak_check{
-    "leaks", "largest number of particles on the wrong side of the membrane at a diagnostics time", "",
+    "leaks", "largest number of particles on the wrong side of a membrane at a diagnostics time", "",
     BoundKind::at_most, "0", "0", cell_model,
-    "no plasma crosses a membrane, nor cytoplasm (a winding-number test of every particle; with "
-    "membrane_check_interval = 0 the run is not stopped at the first)"};
+    "no plasma crosses a membrane, nor cytoplasm, nor one cell into another (a winding-number test of every "
+    "particle; with membrane_check_interval = 0 the run is not stopped at the first)"};
 const CheckDefinition self_crossing_check{
-    "self_crossing", "diagnostics times at which the membrane crossed itself", "", BoundKind::at_most, "0", "0",
+    "self_crossing", "diagnostics times at which a membrane crossed itself", "", BoundKind::at_most, "0", "0",
     cell_model, "a membrane is a simple closed curve; a crossing ring is a broken model"};
 }  // namespace
 
@@ -491,11 +491,17 @@ void declare_cell_checks(ParameterSet& p, bool quick, bool perimeter) {
     if (perimeter || d != &perimeter_drift_check) declare_check(p, *d, quick);
 }
 
+void check_cell_model(Verdict& verdict, const std::string& where, double max_area_drift, double max_perimeter_drift,
+                      std::size_t max_leaked, std::size_t self_crossings, bool perimeter, bool area) {
+  if (area) verdict.add(area_drift_check, where, max_area_drift);
+  if (perimeter) verdict.add(perimeter_drift_check, where, max_perimeter_drift);
+  verdict.add(leak_check, where, double(max_leaked));
+  verdict.add(self_crossing_check, where, double(self_crossings));
+}
+
 void check_cell_run(Verdict& verdict, const CellRunResult& run, bool perimeter, bool area) {
-  if (area) verdict.add(area_drift_check, run.tag, run.max_area_drift);
-  if (perimeter) verdict.add(perimeter_drift_check, run.tag, run.max_perimeter_drift);
-  verdict.add(leak_check, run.tag, double(run.max_leaked));
-  verdict.add(self_crossing_check, run.tag, double(run.self_crossings));
+  check_cell_model(verdict, run.tag, run.max_area_drift, run.max_perimeter_drift, run.max_leaked, run.self_crossings,
+                   perimeter, area);
 }
 
 void declare_cell_run_parameters(ParameterSet& p, const std::string& end_time, const std::string& snapshot_times,

@@ -115,6 +115,10 @@ nlohmann::json number_or_null(double value);
 // `area` false the area drift, for a membrane without the area law (the thesis's springs alone).
 void declare_cell_checks(ParameterSet& parameters, bool quick, bool perimeter = true);
 void check_cell_run(Verdict& verdict, const CellRunResult& run, bool perimeter = true, bool area = true);
+// The same checks of any run of cells (a suspension's: the largest drifts of any cell, leaks into
+// and out of every cell).
+void check_cell_model(Verdict& verdict, const std::string& where, double max_area_drift, double max_perimeter_drift,
+                      std::size_t max_leaked, std::size_t self_crossings, bool perimeter = true, bool area = true);
 extern const CheckDefinition velocity_ratio_check;
 // The steady parachute at the end of a run long enough to form it: the rear dimple deeper than
 // parachute_rear_dimple of the length along the flow, the front one shallower than

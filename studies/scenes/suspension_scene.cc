@@ -120,6 +120,9 @@ SuspensionDiagnostics diagnose_suspension(const sph::Simulation& simulation, con
     cell_flux += a * means.u_cell[c];
     d.max_area_drift = std::max(d.max_area_drift, std::abs(a / scene.membranes[c].rest_area - 1.0));
     d.max_perimeter_drift = std::max(d.max_perimeter_drift, std::abs(l / scene.membranes[c].rest_perimeter - 1.0));
+    d.leaked += sph::leaked_particles(simulation.particles(), contours.back(), simulation.domain(),
+                                      static_cast<std::int32_t>(c)).count;
+    d.self_crossings += contours.back().self_intersects() ? 1 : 0;
   }
   d.tube_hematocrit = area / (width * period);
   d.discharge_hematocrit = cell_flux / period / d.flow_rate;

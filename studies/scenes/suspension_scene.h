@@ -52,6 +52,9 @@ struct SuspensionDiagnostics {
   double cell_free_layer_lower = 0.0, cell_free_layer_upper = 0.0, cell_free_layer = 0.0;
   // The largest |A/A0 - 1| and |L/L0 - 1| over the cells.
   double max_area_drift = 0.0, max_perimeter_drift = 0.0;
+  // Particles on the wrong side of a membrane, summed over the cells (a cell's particle inside
+  // another cell among them: sph::leaked_particles), and the cells whose membrane crosses itself.
+  std::size_t leaked = 0, self_crossings = 0;
   double tube_over_discharge() const { return discharge_hematocrit > 0.0 ? tube_hematocrit / discharge_hematocrit : 0.0; }
 };
 

@@ -1,7 +1,8 @@
 // The membrane laws (sph/membrane.h): each force is the negative gradient of its energy (central
 // differences), the internal forces sum to zero and exert no torque (momentum and angular
 // momentum), the rest shape is force-free, the worm-like chain is stress-free at rest with the
-// linear spring's small-strain stiffness, a ring across the periodic seam feels the same forces,
+// linear spring's small-strain stiffness (with its power law too, which alone resists an edge's
+// collapse without bound), a ring across the periodic seam feels the same forces,
 // leaked particles are counted on both sides of the membrane.
 #include <gtest/gtest.h>
 
@@ -130,7 +131,8 @@ TEST_P(MembraneLawsTest, RingAcrossThePeriodicSeamFeelsTheSameForces) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SpringLaws, MembraneLawsTest,
-                         ::testing::Values(sph::SpringLaw::linear, sph::SpringLaw::worm_like_chain),
+                         ::testing::Values(sph::SpringLaw::linear, sph::SpringLaw::worm_like_chain,
+                                           sph::SpringLaw::worm_like_chain_power),
                          [](const auto& info) { return sph::to_string(info.param); });
 
 TEST(MembraneLaws, WormLikeChainHasTheLinearSmallStrainStiffnessAndStiffens) {
@@ -150,6 +152,36 @@ TEST(MembraneLaws, WormLikeChainHasTheLinearSmallStrainStiffnessAndStiffens) {
   EXPECT_NEAR(radial_force(small, mw) / radial_force(small, ml), 1.0, 1e-5);
   EXPECT_GT(radial_force(1.5, mw) / radial_force(1.5, ml), 1.5);  // stiffens towards l_max = 2.2 l0
   EXPECT_LT(radial_force(small, ml), 0.0);
+}
+
+TEST(MembraneLaws, WormLikeChainWithPowerLawResistsCollapseWithoutBound) {
+  // A regular polygon shrunk uniformly: every edge compressed alike, the force on ring position 0
+  // radial; springs alone, so that the spring law is all that acts.
+  Ring rest = ring(32, 3e-6, 3e-6, 20e-6, 0.0);
+  sph::MembraneLaws linear;
+  linear.spring_constant = 8e3;
+  sph::MembraneLaws wlc = linear, power = linear;
+  wlc.spring = sph::SpringLaw::worm_like_chain;
+  power.spring = sph::SpringLaw::worm_like_chain_power;
+  const sph::Contour c0 = sph::membrane_contour(rest.particles, rest.index, rest.domain);
+  const sph::Membrane ml = sph::make_membrane(c0, linear), mw = sph::make_membrane(c0, wlc),
+                      mp = sph::make_membrane(c0, power);
+  auto outward_force = [&](double stretch, const sph::Membrane& m) {
+    Ring r = ring(32, 3e-6 * stretch, 3e-6 * stretch, 20e-6, 0.0);
+    return forces(r, m)[0];
+  };
+  // The same small-strain stiffness as the linear spring, either side of rest.
+  for (double strain : {1e-6, -1e-6}) EXPECT_NEAR(outward_force(1.0 + strain, mp) / outward_force(1.0 + strain, ml), 1.0, 1e-5);
+  // Compressed to a tenth, the chain's push is bounded (k_wlc f(x0), less than k l0) while the
+  // power law's grows as (l0 / l)^2, a hundredfold; stretched, it stiffens towards l_max = 2.2 l0
+  // as the chain does (about 28 times the linear tension at 2.1 l0).
+  const double linear_push = outward_force(0.1, ml), chain_push = outward_force(0.1, mw), power_push = outward_force(0.1, mp);
+  EXPECT_GT(linear_push, 0.0);
+  EXPECT_LT(chain_push, linear_push);
+  EXPECT_GT(power_push, 20.0 * linear_push);
+  EXPECT_GT(outward_force(0.01, mp), 50.0 * power_push);
+  EXPECT_GT(outward_force(1.5, mp) / outward_force(1.5, ml), 1.0);
+  EXPECT_GT(outward_force(2.1, mp) / outward_force(2.1, ml), 10.0);
 }
 
 TEST(MembraneLaws, StiffnessBoundGrowsWithTheModuli) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,7 +27,11 @@ inline void expect_same_results(const std::string& reference, const std::string&
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, values] : a) {
     ASSERT_TRUE(b.count(name)) << name;
-    EXPECT_TRUE(values == b.at(name)) << name << " differs from the uninterrupted run's";
+    // To the bit: a NaN (a hematocrit of no flow at rest) equals the same NaN.
+    const std::vector<double>& other = b.at(name);
+    EXPECT_TRUE(values.size() == other.size() &&
+                std::memcmp(values.data(), other.data(), values.size() * sizeof(double)) == 0)
+        << name << " differs from the uninterrupted run's";
   }
   std::size_t snapshots = 0;
   for (const auto& entry : std::filesystem::directory_iterator(reference + "/vtk")) {

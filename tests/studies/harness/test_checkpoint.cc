@@ -2,8 +2,8 @@
 // a run stopped by SIGTERM writes its checkpoint and exits with 143, and `--restart` ends it with
 // results bitwise equal to an uninterrupted run's; a run killed with SIGKILL twenty times at random
 // moments never leaves a half-written file behind, and restarted after each kill still ends
-// bitwise equal; a restarted study's wall time is that of every invocation; the bad uses of
-// --restart are refused.
+// bitwise equal; a cell run and a suspension stopped and restarted end bitwise too; a restarted
+// study's wall time is that of every invocation; the bad uses of --restart are refused.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -372,6 +372,19 @@ TEST(Checkpoint, CellRunStoppedByInterruptAndRestartedEndsBitwiseAsTheUninterrup
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
   const std::string folder = fresh_folder("checkpoint_cell");
   const Outcome restarted = stop_and_restart(arguments, folder, SIGINT, 1500, "parachute");
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
+  expect_same_results(reference, folder);
+}
+
+TEST(Checkpoint, SuspensionStoppedByInterruptAndRestartedEndsBitwiseAsTheUninterruptedRun) {
+  // Every cell's membrane and the suspension's time series in the record.
+  const std::vector<std::string> arguments = {"run", "suspension", "--quick", "--threads", "1", "--no-plots",
+                                              "--checkpoint-interval", "0.05"};
+  const std::string reference = fresh_folder("checkpoint_suspension_reference");
+  const Outcome uninterrupted = rbc_study(joined(arguments) + " --output " + reference);
+  ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
+  const std::string folder = fresh_folder("checkpoint_suspension");
+  const Outcome restarted = stop_and_restart(arguments, folder, SIGINT, 1500, "suspension");
   ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   expect_same_results(reference, folder);
 }
