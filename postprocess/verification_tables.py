@@ -476,7 +476,7 @@ def study_order(name):
     order = ["poiseuille-convergence", "couette-convergence", "startup-reference", "startup-comparison",
              "fem-convergence", "channel-reference", "contraction-reference", "parachute", "parachute-stiffness",
              "parachute-density-ratio", "parachute-viscosity-ratio", "contraction", "stiffness-screen",
-             "suspension", "contraction-flow", "capsule-reference", "cell-shape", "work-precision", "stability-map", "long-run", "bench"]
+             "suspension", "apparent-viscosity", "contraction-flow", "capsule-reference", "cell-shape", "work-precision", "stability-map", "long-run", "bench"]
     return order.index(name) if name in order else len(order)
 
 

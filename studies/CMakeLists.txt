@@ -21,7 +21,7 @@ add_library(rbc_studies
   channels/channel_reference.cc
   red_cell/parachute.cc red_cell/parachute_sweep.cc red_cell/contraction.cc
   red_cell/stiffness_screen.cc
-  blood/blood_laws.cc blood/suspension.cc
+  blood/blood_laws.cc blood/steady_suspension.cc blood/suspension.cc blood/apparent_viscosity.cc
   comparisons/contraction_flow.cc comparisons/capsule_reference.cc comparisons/cell_shape.cc
   comparisons/work_precision.cc
   cost/bench.cc

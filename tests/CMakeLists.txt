@@ -36,11 +36,12 @@ rbc_test(test_studies
           studies/harness/test_run_time_checks.cc studies/harness/test_faults.cc
           studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc studies/scenes/test_throat_passage.cc
           studies/scenes/test_cell_placement.cc studies/scenes/test_suspension_scene.cc
+          studies/scenes/test_suspension_run.cc
           studies/startup_flows/test_startup_comparison.cc studies/startup_flows/test_scheme_choices.cc
           studies/startup_flows/test_reynolds_range.cc
           studies/channels/test_fem_studies.cc
           studies/red_cell/test_cell_studies.cc studies/red_cell/test_stiffness_screen.cc
-          studies/blood/test_suspension.cc
+          studies/blood/test_blood_laws.cc studies/blood/test_suspension.cc studies/blood/test_apparent_viscosity.cc
           studies/comparisons/test_contraction_flow.cc studies/comparisons/test_capsule_reference.cc
           studies/comparisons/test_cell_shape.cc studies/comparisons/test_work_precision.cc
           studies/cost/test_bench.cc

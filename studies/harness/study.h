@@ -65,6 +65,7 @@ std::unique_ptr<Study> make_parachute_viscosity_ratio_study();
 std::unique_ptr<Study> make_contraction_study();
 std::unique_ptr<Study> make_stiffness_screen_study();
 std::unique_ptr<Study> make_suspension_study();
+std::unique_ptr<Study> make_apparent_viscosity_study();
 std::unique_ptr<Study> make_contraction_flow_study();
 std::unique_ptr<Study> make_capsule_reference_study();
 std::unique_ptr<Study> make_cell_shape_study();

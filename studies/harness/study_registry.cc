@@ -27,6 +27,7 @@ const std::vector<std::unique_ptr<Study>>& all_studies() {
     list.push_back(make_contraction_study());
     list.push_back(make_stiffness_screen_study());
     list.push_back(make_suspension_study());
+    list.push_back(make_apparent_viscosity_study());
     list.push_back(make_contraction_flow_study());
     list.push_back(make_capsule_reference_study());
     list.push_back(make_cell_shape_study());

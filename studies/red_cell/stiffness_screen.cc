@@ -164,13 +164,14 @@ class StiffnessScreenStudy : public Study {
                    "membrane models run at the reference throat beside the project's, thesis set, every stiffness "
                    "factor, largest spacing: springs_alone (no bending, area or perimeter law, as the thesis), "
                    "thesis_numerics (springs alone with the thesis's cubic spline at h = 2 dx); none: the project's alone");
-    p.declare_real("blocked_window", "1e-3", "s",
-                   "a cell whose front is in the throat and whose centroid advanced less than blocked_distance over "
+    p.declare_real("blocked_window", "2e-3", "s",
+                   "a cell whose front is in the throat and whose centroid moved slower than blocked_speed over "
                    "this time is blocked: its run stops",
                    0.0, false);
-    p.declare_real("blocked_distance", "0.5e-6", "m",
-                   "the centroid's advance over blocked_window below which a cell in the throat is blocked (at "
-                   "the physiological set's 3 mm/s it travels 3 um in 1 ms)",
+    p.declare_real("blocked_speed", "0.02", "",
+                   "the centroid's mean speed over blocked_window, over the set's throat_velocity, below which a "
+                   "cell in the throat is blocked (relative to the set's velocity: a cell entering slowly, at a "
+                   "fraction of it, is not taken for blocked)",
                    0.0, false);
     p.declare_real("lysis_strain", "0.04", "",
                    "the membrane's length strain |L/L0 - 1| past which it ruptures (the lipid bilayer lyses at 3-4% "
@@ -196,14 +197,16 @@ class StiffnessScreenStudy : public Study {
     const std::vector<Point> points = plan(p);
     const double entry = p.real("wide_length") + p.real("taper_length");
     const double exit = p.real("period") - entry;
-    const double window = p.real("blocked_window"), distance = p.real("blocked_distance");
+    const double window = p.real("blocked_window");
     std::vector<PlannedCellRun> cell_runs;
     for (const Point& point : points) {
+      const double distance = p.real("blocked_speed") * p.real(point.set + ".throat_velocity") * window;
       CellScene scene = scene_of(p, point);
       const double work = estimated_work(scene, p.real("end_time"), point.tag);
       CellRunOptions options = cell_run_options(p, point.tag);
       // Stops once the cell has left the throat, or once it is blocked in it: its front past the
-      // entry and its centroid advanced less than `distance` over the last `window`.
+      // entry and its centroid advanced less than `distance` over the last `window`, blocked_speed
+      // times the set's throat velocity times the window.
       options.stop_when = [exit, entry, window, distance](const CellDiagnostics& d,
                                                            const std::vector<CellDiagnostics>& history) {
         return d.centroid_x >= exit || blocked_in_throat(d, history, entry, window, distance);

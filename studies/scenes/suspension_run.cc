@@ -148,6 +148,17 @@ std::vector<MembraneSnapshot> membrane_snapshots(const sph::Simulation& simulati
 
 }  // namespace
 
+SuspensionRunOptions suspension_run_options(const ParameterSet& p, const std::string& tag) {
+  const CellRunOptions cell = cell_run_options(p, tag);
+  SuspensionRunOptions o;
+  o.end_time = cell.end_time;
+  o.snapshot_times = cell.snapshot_times;
+  o.diagnostics_interval = cell.diagnostics_interval;
+  o.snapshots = cell.snapshots;
+  o.tag = tag;
+  return o;
+}
+
 double estimated_work(const SuspensionScene& scene, double end_time, const std::string& where) {
   try {
     const sph::Simulation probe(scene.fill.particles, scene.physics, scene.fill.domain, scene.membranes);

@@ -44,6 +44,10 @@ struct SuspensionRunResult {
   double wall_time = 0.0, first_time_step = 0.0;
 };
 
+// end_time, snapshot_times, diagnostics_interval and snapshots (declare_cell_run_parameters,
+// studies/scenes/cell_run.h), refusing snapshot times after the end time; tag filled in.
+SuspensionRunOptions suspension_run_options(const ParameterSet& parameters, const std::string& tag);
+
 // Work of a run in particle-steps (for the progress bar), estimated from its first time step;
 // throws InputError ending in " (WHERE)" for what the solver refuses.
 double estimated_work(const SuspensionScene& scene, double end_time, const std::string& where);

@@ -107,11 +107,11 @@ TEST(StiffnessScreen, EveryThroatIsDrivenAlikeAndARunWithoutAnAnswerFailsItsChec
 }
 
 TEST(StiffnessScreen, ABlockedCellIsReportedAsBlockedWithoutATransit) {
-  // A blocking distance of 1 m holds every cell whose front has been in the throat for the
-  // window to be blocked: none reaches the exit, none has a transit or a sensitivity, and none
-  // is unfinished (blocked is an answer).
+  // A blocking speed of 1e6 throat velocities holds every cell whose front has been in the throat
+  // for the window to be blocked: none reaches the exit, none has a transit or a sensitivity, and
+  // none is unfinished (blocked is an answer).
   const std::string output = fresh_folder("stiffness_screen_blocked");
-  const Outcome o = rbc_study(quick + "--set blocked_distance=1 --set blocked_window=2e-4 --output " + output);
+  const Outcome o = rbc_study(quick + "--set blocked_speed=1e6 --set blocked_window=2e-4 --output " + output);
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const nlohmann::json s = summary_of(output);
   for (const auto& run : s["runs"]) {
