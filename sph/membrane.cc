@@ -68,7 +68,7 @@ EdgeLaw edge_law(const MembraneLaws& laws, double l, double l0) {
     const double l_max = laws.wlc_max_stretch * l0;
     const double x0 = l0 / l_max, x = std::min(l / l_max, wlc_x_cap);
     const double k_wlc = k / (wlc_df(x0) / l_max + 2.0 * wlc_f(x0) / l0);
-    const double r = l0 / l;
+    const double r = l0 / std::max(l, 1e-3 * l0);  // as wlc_x_cap: an edge this short has gone wrong
     e.tension = k_wlc * (wlc_f(x) - wlc_f(x0) * r * r);
     e.stiffness = k_wlc * (wlc_df(x) / l_max + 2.0 * wlc_f(x0) * r * r / l);
     e.energy = k_wlc * (l_max * (wlc_g(x) - wlc_g(x0)) + wlc_f(x0) * l0 * (r - 1.0));

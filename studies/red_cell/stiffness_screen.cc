@@ -103,8 +103,8 @@ class StiffnessScreenStudy : public Study {
     // The cell starts in the taper, 7 um before the throat: it reaches the throat's entry in about
     // 1 ms at the screen's driving.
     p.set_default("cell_x", "8e-6");
-    // A throat 10 um long (the contraction's is 20 um): the cell is wholly in it at once, and the
-    // transit takes half the time.
+    // A throat 10 um long (the contraction's is 20 um): the transit, from the centroid's entry to
+    // its exit, takes half the time.
     p.set_default("period", "40e-6");
     // The quick variant screens the reference throat alone, with the project's model, at 1 um: the
     // narrower throats would be four particles across or fewer, where the cell's area drifts beyond
