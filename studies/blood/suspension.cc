@@ -74,6 +74,7 @@ class SuspensionStudy : public Study {
       check_suspension_run(verdict, r, found, spacing);
       nlohmann::json j = suspension_run_json(r);
       add_steady_json(j, found);
+      j["target_hematocrit"] = p.real("hematocrit");
       summary["runs"].push_back(j);
       add_steady_rows(steady, r, found);
       add_laws_row(laws, r, found);

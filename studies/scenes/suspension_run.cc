@@ -64,15 +64,13 @@ std::vector<SuspensionDiagnostics> diagnostics_from(const RunRecord& record, con
   return series;
 }
 
-SuspensionRunResult describe_suspension_run(const SuspensionScene& scene, const std::string& tag,
-                                            double target_hematocrit) {
+SuspensionRunResult describe_suspension_run(const SuspensionScene& scene, const std::string& tag) {
   SuspensionRunResult run;
   run.tag = tag;
   run.set = scene.set;
   run.width = scene.channel.narrowest_width();
   run.period = scene.channel.period;
   run.lower_wall = scene.channel.centre_y - 0.5 * run.width;
-  run.target_hematocrit = target_hematocrit;
   run.hematocrit = scene.placement.hematocrit;
   run.cells = scene.membranes.size();
   run.plasma_velocity = scene.plasma_velocity;
@@ -170,7 +168,7 @@ double estimated_work(const SuspensionScene& scene, double end_time, const std::
 
 SuspensionRunResult run_suspension_scene(SuspensionScene scene, const SuspensionRunOptions& options,
                                          const OutputDirectory& out, Progress& progress) {
-  SuspensionRunResult run = describe_suspension_run(scene, options.tag, scene.placement.hematocrit);
+  SuspensionRunResult run = describe_suspension_run(scene, options.tag);
   sph::Simulation simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membranes);
   run.particles = simulation.particles().size();
   for (std::size_t c = 0; c < simulation.cells(); ++c) run.membrane_particles += simulation.membrane(c).size();
@@ -263,7 +261,7 @@ std::vector<SuspensionRunResult> run_suspension_scenes(std::vector<PlannedSuspen
   std::vector<SuspensionRunResult> described;
   for (const PlannedSuspensionRun& planned : plan) {
     work.push_back(planned.work);
-    described.push_back(describe_suspension_run(planned.scene, planned.options.tag, planned.scene.placement.hematocrit));
+    described.push_back(describe_suspension_run(planned.scene, planned.options.tag));
   }
   const RankSweep ranks(work, context);
   Progress progress(ranks.my_work(), progress_label(study, context), context.rank == 0);
@@ -343,7 +341,6 @@ nlohmann::json suspension_run_json(const SuspensionRunResult& run) {
   j["parameter_set"] = run.set;
   j["width_m"] = run.width;
   j["period_m"] = run.period;
-  j["target_hematocrit"] = run.target_hematocrit;
   j["hematocrit"] = run.hematocrit;
   j["cells"] = run.cells;
   j["plasma_velocity_m_per_s"] = run.plasma_velocity;

@@ -31,7 +31,7 @@ struct SuspensionRunOptions {
 
 struct SuspensionRunResult {
   std::string tag, set;
-  double width = 0.0, period = 0.0, lower_wall = 0.0, target_hematocrit = 0.0, hematocrit = 0.0;  // H placed
+  double width = 0.0, period = 0.0, lower_wall = 0.0, hematocrit = 0.0;  // the hematocrit placed
   std::size_t cells = 0, particles = 0, membrane_particles = 0;
   double plasma_velocity = 0.0, plasma_flow_rate = 0.0;
   std::vector<SuspensionDiagnostics> history;  // at t = 0 and every diagnostics interval
