@@ -90,25 +90,17 @@ class ApparentViscosityStudy : public Study {
 
     Verdict verdict(p, name());
     nlohmann::json summary = summary_head(*this, p, context);
-    Table steady = steady_table(), laws = laws_table();
-    std::vector<SteadySuspension> found;
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      found.push_back(steady_suspension(runs[k], p));
-      check_suspension_run(verdict, runs[k], found[k], p.real("spacing"));
-      nlohmann::json j = suspension_run_json(runs[k]);
-      add_steady_json(j, found[k]);
-      j["target_hematocrit"] = points[k].hematocrit;
-      summary["runs"].push_back(j);
-      add_steady_rows(steady, runs[k], found[k]);
-      add_laws_row(laws, runs[k], found[k]);
-    }
+    std::vector<double> targets;
+    for (const Point& q : points) targets.push_back(q.hematocrit);
+    const SuspensionFindings found = find_steady_suspensions(runs, targets, p, verdict, summary);
     // The rise with the hematocrit at each set and width (the plan's order: hematocrits innermost).
     const std::vector<double> hematocrits = p.real_list("hematocrits");
     if (hematocrits.size() > 1)
       for (std::size_t first = 0; first < points.size(); first += hematocrits.size()) {
         double least = std::numeric_limits<double>::infinity();
         for (std::size_t k = first; k + 1 < first + hematocrits.size(); ++k) {
-          const WindowAverage &low = found[k]["relative_viscosity"], &high = found[k + 1]["relative_viscosity"];
+          const WindowAverage &low = found.steady[k]["relative_viscosity"],
+                              &high = found.steady[k + 1]["relative_viscosity"];
           least = std::min(least, high.mean * (1.0 - high.spread) - low.mean * (1.0 + low.spread));
         }
         verdict.add(rises_check, points[first].set + ", W " + number(points[first].width * 1e6) + " um", least);
@@ -125,21 +117,8 @@ class ApparentViscosityStudy : public Study {
       summary["in_vitro_curves"].push_back(curve);
     }
     const std::vector<Check> checks = verdict.checks();
-    Hdf5File h5 = results_file(out, *this, p, context);
-    for (const SuspensionRunResult& r : runs) write_suspension_run(h5, r);
-    write_checks(h5, checks);
-    h5.close();
-
-    summary["windows"] = p.integer("windows");
-    summary["averaging_time_s"] = p.real("averaging_time");
-    summary["checks"] = checks_json(checks);
-    summary["units"] = {{"time_s", "s"}, {"width_m", "m"}, {"flow_rate_m2_per_s", "m^2/s per unit depth"}};
-    out.write_text("summary.json", summary.dump(2) + "\n");
-    out.write_table("laws", laws, "apparent viscosity: each point beside the in-vitro laws of a tube of its width");
-    out.write_table("steady", steady, "apparent viscosity: the averages over the steady windows, spread and change");
-    out.write_table("cost", suspension_cost_table(runs), "apparent viscosity: cells, particles, drifts and cost");
-    write_checks(out, checks);
-    std::cout << laws.text() << "\n"
+    write_suspension_results(out, *this, p, context, runs, found, checks, summary, "apparent viscosity");
+    std::cout << found.laws_table.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/" << "\n";
     checkpoints.remove_all();
     return checks;

@@ -4,6 +4,7 @@
 
 #include "studies/blood/blood_laws.h"
 #include "studies/harness/input_error.h"
+#include "studies/harness/provenance.h"
 #include "studies/scenes/cell_run.h"
 
 namespace studies {
@@ -90,6 +91,8 @@ SteadySuspension steady_suspension(const SuspensionRunResult& run, const Paramet
   return s;
 }
 
+namespace {
+
 void check_suspension_run(Verdict& verdict, const SuspensionRunResult& r, const SteadySuspension& s, double spacing) {
   check_cell_model(verdict, r.tag, r.max_area_drift, r.max_perimeter_drift, r.max_leaked, r.self_crossings);
   const WindowAverage &mu = s["relative_viscosity"], &fahraeus = s["tube_over_discharge"];
@@ -153,6 +156,46 @@ Table suspension_cost_table(const std::vector<SuspensionRunResult>& runs) {
                std::to_string(r.max_leaked), std::to_string(r.steps), Table::fixed(r.wall_time, 1),
                Table::scientific(double(r.particles) * double(r.steps) / r.wall_time, 2)});
   return t;
+}
+
+}  // namespace
+
+SuspensionFindings find_steady_suspensions(const std::vector<SuspensionRunResult>& runs,
+                                           const std::vector<double>& target_hematocrits, const ParameterSet& p,
+                                           Verdict& verdict, nlohmann::json& summary) {
+  SuspensionFindings f{{}, steady_table(), laws_table()};
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const SuspensionRunResult& r = runs[k];
+    f.steady.push_back(steady_suspension(r, p));
+    check_suspension_run(verdict, r, f.steady[k], p.real("spacing"));
+    nlohmann::json j = suspension_run_json(r);
+    add_steady_json(j, f.steady[k]);
+    j["target_hematocrit"] = target_hematocrits.at(k);
+    summary["runs"].push_back(j);
+    add_steady_rows(f.steady_table, r, f.steady[k]);
+    add_laws_row(f.laws_table, r, f.steady[k]);
+  }
+  return f;
+}
+
+void write_suspension_results(const OutputDirectory& out, const Study& study, const ParameterSet& p,
+                              const RunContext& context, const std::vector<SuspensionRunResult>& runs,
+                              const SuspensionFindings& findings, const std::vector<Check>& checks,
+                              nlohmann::json summary, const std::string& what) {
+  Hdf5File h5 = results_file(out, study, p, context);
+  for (const SuspensionRunResult& r : runs) write_suspension_run(h5, r);
+  write_checks(h5, checks);
+  h5.close();
+
+  summary["windows"] = p.integer("windows");
+  summary["averaging_time_s"] = p.real("averaging_time");
+  summary["checks"] = checks_json(checks);
+  summary["units"] = {{"time_s", "s"}, {"width_m", "m"}, {"flow_rate_m2_per_s", "m^2/s per unit depth"}};
+  out.write_text("summary.json", summary.dump(2) + "\n");
+  out.write_table("steady", findings.steady_table, what + ": the averages over the steady windows, their spread and change");
+  out.write_table("laws", findings.laws_table, what + ": each run beside the in-vitro laws of a tube of its width");
+  out.write_table("cost", suspension_cost_table(runs), what + ": cells, particles, drifts and cost of each run");
+  write_checks(out, checks);
 }
 
 }  // namespace studies

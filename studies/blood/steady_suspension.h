@@ -10,7 +10,9 @@
 #include <string>
 
 #include "studies/harness/check.h"
+#include "studies/harness/output_directory.h"
 #include "studies/harness/parameters.h"
+#include "studies/harness/study.h"
 #include "studies/harness/table.h"
 #include "studies/scenes/suspension_run.h"
 
@@ -32,18 +34,22 @@ struct SteadySuspension {
 };
 SteadySuspension steady_suspension(const SuspensionRunResult& run, const ParameterSet& parameters);
 
-// Adds the run's checks to the verdict, where = the run's tag.
-void check_suspension_run(Verdict& verdict, const SuspensionRunResult& run, const SteadySuspension& steady,
-                          double spacing);
+// Every run of a suspension study found steady: each run's averages, its checks added to the
+// verdict, its entry in summary["runs"] with the hematocrit it was asked for, and the tables of
+// the averages and of the runs beside the laws.
+struct SuspensionFindings {
+  std::vector<SteadySuspension> steady;  // of each run, in order
+  Table steady_table, laws_table;
+};
+SuspensionFindings find_steady_suspensions(const std::vector<SuspensionRunResult>& runs,
+                                           const std::vector<double>& target_hematocrits,
+                                           const ParameterSet& parameters, Verdict& verdict, nlohmann::json& summary);
 
-// summary.json's "steady" (each average with its spread, change and window means) and "in_vitro".
-void add_steady_json(nlohmann::json& run_json, const SteadySuspension& steady);
-
-// The tables: each average of each run with its windows; each run beside the laws.
-Table steady_table();
-void add_steady_rows(Table& table, const SuspensionRunResult& run, const SteadySuspension& steady);
-Table laws_table();
-void add_laws_row(Table& table, const SuspensionRunResult& run, const SteadySuspension& steady);
-Table suspension_cost_table(const std::vector<SuspensionRunResult>& runs);
+// Writes results.h5 (every run and the checks), summary.json (with the averaging and the checks)
+// and tables/ (steady, laws, cost, checks), each table's caption beginning with `what`.
+void write_suspension_results(const OutputDirectory& out, const Study& study, const ParameterSet& parameters,
+                              const RunContext& context, const std::vector<SuspensionRunResult>& runs,
+                              const SuspensionFindings& findings, const std::vector<Check>& checks,
+                              nlohmann::json summary, const std::string& what);
 
 }  // namespace studies

@@ -65,36 +65,13 @@ class SuspensionStudy : public Study {
         run_suspension_scenes(std::move(plan), checkpoints, out, context, name());
     if (context.rank != 0) return {};
 
-    const double spacing = p.real("spacing");
     Verdict verdict(p, name());
     nlohmann::json summary = summary_head(*this, p, context);
-    Table steady = steady_table(), laws = laws_table();
-    for (const SuspensionRunResult& r : runs) {
-      const SteadySuspension found = steady_suspension(r, p);
-      check_suspension_run(verdict, r, found, spacing);
-      nlohmann::json j = suspension_run_json(r);
-      add_steady_json(j, found);
-      j["target_hematocrit"] = p.real("hematocrit");
-      summary["runs"].push_back(j);
-      add_steady_rows(steady, r, found);
-      add_laws_row(laws, r, found);
-    }
+    const SuspensionFindings found =
+        find_steady_suspensions(runs, std::vector<double>(runs.size(), p.real("hematocrit")), p, verdict, summary);
     const std::vector<Check> checks = verdict.checks();
-    Hdf5File h5 = results_file(out, *this, p, context);
-    for (const SuspensionRunResult& r : runs) write_suspension_run(h5, r);
-    write_checks(h5, checks);
-    h5.close();
-
-    summary["windows"] = p.integer("windows");
-    summary["averaging_time_s"] = p.real("averaging_time");
-    summary["checks"] = checks_json(checks);
-    summary["units"] = {{"time_s", "s"}, {"width_m", "m"}, {"flow_rate_m2_per_s", "m^2/s per unit depth"}};
-    out.write_text("summary.json", summary.dump(2) + "\n");
-    out.write_table("steady", steady, "suspension: the averages over the steady windows, their spread and change");
-    out.write_table("laws", laws, "suspension: the 2D channel beside the in-vitro laws of a tube of its width");
-    out.write_table("cost", suspension_cost_table(runs), "suspension: cells, particles, drifts and cost of each run");
-    write_checks(out, checks);
-    std::cout << laws.text() << "\n" << steady.text() << "\n"
+    write_suspension_results(out, *this, p, context, runs, found, checks, summary, name());
+    std::cout << found.laws_table.text() << "\n" << found.steady_table.text() << "\n"
               << "results in " << out.root() << ": summary.json, results.h5, tables/"
               << (p.flag("snapshots") ? ", vtk/ (open vtk/*.pvd in ParaView)" : "") << "\n";
     checkpoints.remove_all();
