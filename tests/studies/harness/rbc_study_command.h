@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cctype>
@@ -42,10 +43,60 @@ inline Outcome rbc_study_on_two_ranks(const std::string& arguments) {
                      " -np 2 --oversubscribe " + RBC_STUDY_EXECUTABLE + " " + arguments);
 }
 
-// A folder under the test temporary directory that does not exist (yet).
+// The folders the tests write, removed once their test (or, for those a whole test program
+// shares, the program) has passed; a failing test leaves its folder to be looked at.
+class FolderCleaner : public ::testing::EmptyTestEventListener {
+ public:
+  static FolderCleaner& instance() {
+    static FolderCleaner* cleaner = [] {
+      auto* c = new FolderCleaner;  // owned by the listener list
+      ::testing::UnitTest::GetInstance()->listeners().Append(c);
+      return c;
+    }();
+    return *cleaner;
+  }
+  void after_test(const std::filesystem::path& path) { of_test_.push_back(path); }
+  void after_program(const std::filesystem::path& path) { of_program_.push_back(path); }
+  void OnTestEnd(const ::testing::TestInfo& test) override {
+    if (test.result()->Passed()) remove(of_test_);
+    of_test_.clear();
+  }
+  void OnTestProgramEnd(const ::testing::UnitTest& unit) override {
+    if (unit.Passed()) remove(of_program_);
+    of_program_.clear();
+  }
+
+ private:
+  static void remove(const std::vector<std::filesystem::path>& paths) {
+    std::error_code ignored;
+    for (const std::filesystem::path& path : paths) {
+      std::filesystem::remove_all(path, ignored);
+      std::filesystem::remove(path.string() + ".log", ignored);
+    }
+  }
+  std::vector<std::filesystem::path> of_test_, of_program_;
+};
+
+inline std::filesystem::path test_folder_path(const std::string& name) {
+  return std::filesystem::path(::testing::TempDir()) / ("rbc_study_" + name);
+}
+
+// A folder under the test temporary directory that does not exist (yet), removed (with its
+// `.log` beside it) when the test that asked for it has passed.
 inline std::string fresh_folder(const std::string& name) {
-  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / ("rbc_study_" + name);
+  const std::filesystem::path path = test_folder_path(name);
   std::filesystem::remove_all(path);
+  FolderCleaner::instance().after_test(path);
+  return path.string();
+}
+
+// The same for a folder that the tests of one process share (a reference run made once): its
+// name carries the process id, since ctest runs two test processes at once, and it is removed
+// when the whole test program has passed.
+inline std::string fresh_process_folder(const std::string& name) {
+  const std::filesystem::path path = test_folder_path(name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(path);
+  FolderCleaner::instance().after_program(path);
   return path.string();
 }
 

@@ -117,7 +117,7 @@ std::vector<std::string> defects_in(const std::string& folder) {
 std::string uninterrupted_run() {
   static const std::string folder = [] {
     // One per process: ctest runs each test in its own process, two at once.
-    const std::string f = fresh_folder("checkpoint_reference_" + std::to_string(::getpid()));
+    const std::string f = fresh_process_folder("checkpoint_reference");
     const Outcome o = rbc_study(joined(study_arguments) + " --output " + f);
     EXPECT_EQ(o.exit_code, 0) << o.output;
     return f;

@@ -39,7 +39,7 @@ const std::string study_arguments =
 std::string uninterrupted_run() {
   static const std::string folder = [] {
     // One per process: ctest runs each test in its own process, two at once.
-    const std::string f = fresh_folder("faults_reference_" + std::to_string(::getpid()));
+    const std::string f = fresh_process_folder("faults_reference");
     const Outcome o = rbc_study(study_arguments + " --output " + f);
     EXPECT_EQ(o.exit_code, 0) << o.output;
     return f;
