@@ -33,7 +33,7 @@ rbc_test(test_studies
           studies/harness/test_checkpoint.cc studies/harness/test_outputs.cc studies/harness/test_rbc_study.cc
           studies/harness/test_verify.cc studies/harness/test_verdicts.cc studies/harness/test_repository_text.cc
           studies/harness/test_rank_sweep.cc studies/harness/test_determinism.cc
-          studies/harness/test_run_time_checks.cc studies/harness/test_faults.cc
+          studies/harness/test_run_time_checks.cc studies/harness/test_faults.cc studies/harness/test_progress.cc
           studies/scenes/test_startup_scene.cc studies/scenes/test_cell_scene.cc studies/scenes/test_throat_passage.cc
           studies/scenes/test_cell_placement.cc studies/scenes/test_suspension_scene.cc
           studies/scenes/test_suspension_run.cc

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -27,7 +28,24 @@ Progress::Progress(double total_work, std::string label, bool shown)
 
 void Progress::advance(double work, const std::string& what) {
   done_ += work;
+  run_done_ += work;
   draw(what, false);
+}
+
+void Progress::begin_run(double estimate) {
+  run_estimate_ = estimate;
+  run_done_ = 0.0;
+}
+
+void Progress::revise_run(double estimate) {
+  const double at_least = std::max(estimate, run_done_);
+  total_ = std::max(total_ + at_least - run_estimate_, done_);
+  run_estimate_ = at_least;
+}
+
+void Progress::end_run() {
+  revise_run(run_done_);
+  run_estimate_ = run_done_ = 0.0;
 }
 
 void Progress::draw(const std::string& what, bool force) {
@@ -37,7 +55,7 @@ void Progress::draw(const std::string& what, bool force) {
   if (!force && since_draw < (terminal_ ? 0.2 : 5.0)) return;
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double fraction = std::min(1.0, done_ / total_);
+  const double fraction = this->fraction();
   const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : NAN;
   if (terminal_) {
     const int width = 30, filled = static_cast<int>(fraction * width);

@@ -2,6 +2,7 @@
 // every few seconds (for logs and CI).
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -14,12 +15,22 @@ class Progress {
   Progress(double total_work, std::string label, bool shown = true);
   // Adds to the work done and redraws when due; `what` says what is running now.
   void advance(double work, const std::string& what);
+  // A run whose work was estimated at `estimate` (counted in total_work) begins; revise_run
+  // replaces its estimate by a better one (its work so far, extrapolated to its end), end_run by
+  // the work it took, so that a run that ends early or outlives its estimate leaves the total
+  // and the ETA right.
+  void begin_run(double estimate);
+  void revise_run(double estimate);
+  void end_run();
   void finish();
+  // The work done over the total, at most 1.
+  double fraction() const { return std::min(1.0, done_ / total_); }
 
  private:
   void draw(const std::string& what, bool force);
   using Clock = std::chrono::steady_clock;
   double total_, done_ = 0.0;
+  double run_estimate_ = 0.0, run_done_ = 0.0;  // of the run begun
   std::string label_;
   bool terminal_;
   Clock::time_point start_, last_draw_;

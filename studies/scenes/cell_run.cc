@@ -262,6 +262,10 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
           options.checkpoints->after_step(options.tag, s,
                                           [&] { return cell_run_record(run, last, wall_time_before + elapsed()); });
       });
+      // The run's work extrapolated from its mean step so far to its end time.
+      if (simulation.time() > 0.0)
+        progress.revise_run(double(simulation.particles().size()) * double(simulation.steps()) * options.end_time /
+                            simulation.time());
       last = diagnose_cell(simulation, scene, last.centroid_x);
       record(last);
       const bool is_snapshot = std::any_of(options.snapshot_times.begin(), options.snapshot_times.end(),
@@ -320,7 +324,11 @@ std::vector<CellRunResult> run_cell_scenes(std::vector<PlannedCellRun> plan, Che
   const std::vector<nlohmann::json> records = ranks.run([&](std::size_t k) {
     CellRunOptions options = plan[k].options;
     options.checkpoints = &checkpoints;
-    return to_json(finished_cell_run_record(run_cell_scene(std::move(plan[k].scene), options, out, progress)));
+    progress.begin_run(plan[k].work);
+    const nlohmann::json record =
+        to_json(finished_cell_run_record(run_cell_scene(std::move(plan[k].scene), options, out, progress)));
+    progress.end_run();
+    return record;
   });
   progress.finish();
   std::vector<CellRunResult> runs;

@@ -228,6 +228,10 @@ SuspensionRunResult run_suspension_scene(SuspensionScene scene, const Suspension
           options.checkpoints->after_step(options.tag, s,
                                           [&] { return suspension_run_record(run, wall_time_before + elapsed()); });
       });
+      // The run's work extrapolated from its mean step so far to its end time.
+      if (simulation.time() > 0.0)
+        progress.revise_run(double(simulation.particles().size()) * double(simulation.steps()) * options.end_time /
+                            simulation.time());
       const bool on_interval = std::abs(stop / interval - std::round(stop / interval)) < 1e-9 ||
                                std::abs(stop - options.end_time) <= 1e-12 * options.end_time;
       if (on_interval) run.history.push_back(diagnose_suspension(simulation, scene));
@@ -268,7 +272,11 @@ std::vector<SuspensionRunResult> run_suspension_scenes(std::vector<PlannedSuspen
   const std::vector<nlohmann::json> records = ranks.run([&](std::size_t k) {
     SuspensionRunOptions options = plan[k].options;
     options.checkpoints = &checkpoints;
-    return to_json(finished_suspension_run_record(run_suspension_scene(std::move(plan[k].scene), options, out, progress)));
+    progress.begin_run(plan[k].work);
+    const nlohmann::json record =
+        to_json(finished_suspension_run_record(run_suspension_scene(std::move(plan[k].scene), options, out, progress)));
+    progress.end_run();
+    return record;
   });
   progress.finish();
   std::vector<SuspensionRunResult> runs;
