@@ -151,6 +151,16 @@ class StiffnessScreenStudy : public Study {
                      "at the reference throat, grows as the square root of the force (the same density variation "
                      "for every run)",
                      {"same_throat_velocity", "same_pressure"});
+    p.declare_real("thesis.sound_speed_factor", "1", "",
+                   "the set's sound speed over that which keeps the driving's density variation at the thesis set's "
+                   "at the reference throat (sound_speed there) [thesis set]",
+                   0.0, false);
+    p.declare_real("physiological.sound_speed_factor", "2", "",
+                   "the set's sound speed over that which keeps the driving's density variation at the thesis set's "
+                   "at the reference throat: the soft membrane wraps the throat's corners and folds at its rear, "
+                   "and the films it holds there carry pressures beyond the driving's (at 1, a plasma particle in "
+                   "such a film is compressed past 10% at the 3 and 4 um throats) [physiological set]",
+                   0.0, false);
     p.declare_real("thesis.throat_velocity", "1.5e-2", "m/s",
                    "the screen's operating point, the throat's centreline velocity without the cell (the thesis set's "
                    "contraction driving; Ca 4e-3) [thesis set]",
@@ -462,7 +472,7 @@ class StiffnessScreenStudy : public Study {
   // force builds against the throat, about rho F times the period, grows with it; the sound speed
   // grows as its square root from sound_speed for the thesis set at the reference throat, so that
   // every run keeps that density variation Delta p / (rho c^2) (Morris 1997's condition;
-  // docs/physics.md section 3, "Stiffness screen"), the membrane's repulsion D kept at its value.
+  // docs/physics.md section 3, "Stiffness screen"), times the set's sound_speed_factor.
   static Drive drive_of(const ParameterSet& p, const Point& q) {
     auto force_for = [&](const std::string& set, double width) {
       ParameterSet at = p;
@@ -474,7 +484,12 @@ class StiffnessScreenStudy : public Study {
     };
     const double reference_force = force_for(q.set, p.real("throat_width"));
     const double force = p.choice("drive") == "same_pressure" ? reference_force : force_for(q.set, q.width);
-    return {force, p.real("sound_speed") * std::sqrt(force / force_for("thesis", p.real("throat_width")))};
+    return {force, base_sound_speed(p, q.set) * std::sqrt(force / force_for("thesis", p.real("throat_width")))};
+  }
+
+  // The sound speed the set's scaling starts from: sound_speed times its sound_speed_factor.
+  static double base_sound_speed(const ParameterSet& p, const std::string& set) {
+    return p.real("sound_speed") * p.real(set + ".sound_speed_factor");
   }
 
   // The scene of one point: its width, spacing, stiffness, model and driving.
@@ -494,13 +509,16 @@ class StiffnessScreenStudy : public Study {
         s.set(name.rfind("set.", 0) == 0 ? q.set + name.substr(3) : name, value);
     s.set(q.set + ".body_force", text_of(q.drive.body_force));
     s.set("sound_speed", text_of(q.drive.sound_speed));
-    // The membrane's repulsion is D = repulsion_strength rho c^2 dx^2: the same D at every width
-    // (the sound speed is numerical, the repulsion a force of the model). The area law stands,
-    // like c, for an incompressible cytoplasm: it grows with c^2, the force, so that the area
-    // gives under the throat's pressure no more than at the reference throat.
-    const double c_ratio = q.drive.sound_speed / p.real("sound_speed");
-    s.set("repulsion_strength", text_of(p.real("repulsion_strength") / (c_ratio * c_ratio)));
-    s.set(q.set + ".area_modulus", text_of(s.real(q.set + ".area_modulus") * c_ratio * c_ratio));
+    // The membrane's repulsion is D = repulsion_strength rho c^2 dx^2: the same D at every width,
+    // that of the set's base sound speed (the sound speed is numerical, the repulsion a force of
+    // the model). The area law stands, like c, for an incompressible cytoplasm: it grows with c^2
+    // from sound_speed, so that the area gives under the throat's pressure and the membrane's
+    // tension no more than the thesis set's at the reference throat.
+    const double c_over_base = q.drive.sound_speed / base_sound_speed(p, q.set);
+    const double c_over_reference = q.drive.sound_speed / p.real("sound_speed");
+    s.set("repulsion_strength", text_of(p.real("repulsion_strength") / (c_over_base * c_over_base)));
+    s.set(q.set + ".area_modulus",
+          text_of(s.real(q.set + ".area_modulus") * c_over_reference * c_over_reference));
     return make_cell_scene(CellSceneKind::contraction, q.set, s);
   }
 
