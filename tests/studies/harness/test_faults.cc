@@ -280,8 +280,11 @@ TEST(Faults, ARankKilledInATwoRankSweepLeavesRunsThatAnyRankCountFinishesBitwise
   EXPECT_FALSE(fs::exists(folder + "/results.h5"));
   ASSERT_TRUE(fs::exists(folder + "/checkpoints/command.json"));
   EXPECT_TRUE(studies::read_checkpoint(finished).finished) << "the other rank's finished run is kept";
-  ASSERT_TRUE(fs::exists(unfinished)) << "the killed rank's run has its last checkpoint";
-  EXPECT_FALSE(studies::read_checkpoint(unfinished).finished) << "the killed rank's run was part-way";
+  // Killed between a checkpoint's two renames (the newest to the previous, the new file to the
+  // newest), the run's last checkpoint is its previous generation, which a restart reads.
+  const std::string last = fs::exists(unfinished) ? unfinished : studies::previous_checkpoint(unfinished);
+  ASSERT_TRUE(fs::exists(last)) << "the killed rank's run has its last checkpoint";
+  EXPECT_FALSE(studies::read_checkpoint(last).finished) << "the killed rank's run was part-way";
 
   // Finished on one rank, and on two, from copies of what the killed sweep left.
   for (const int count : {1, 2}) {
