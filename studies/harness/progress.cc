@@ -37,15 +37,19 @@ void Progress::begin_run(double estimate) {
   run_done_ = 0.0;
 }
 
-void Progress::revise_run(double estimate) {
-  const double at_least = std::max(estimate, run_done_);
-  total_ = std::max(total_ + at_least - run_estimate_, done_);
-  run_estimate_ = at_least;
+void Progress::revise_run(double fraction_done) {
+  if (!(fraction_done > 0.0)) return;
+  set_run_estimate(run_done_ / std::min(1.0, fraction_done));
 }
 
 void Progress::end_run() {
-  revise_run(run_done_);
+  set_run_estimate(run_done_);
   run_estimate_ = run_done_ = 0.0;
+}
+
+void Progress::set_run_estimate(double estimate) {
+  total_ = std::max(total_ + estimate - run_estimate_, done_);
+  run_estimate_ = estimate;
 }
 
 void Progress::draw(const std::string& what, bool force) {

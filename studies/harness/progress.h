@@ -16,11 +16,11 @@ class Progress {
   // Adds to the work done and redraws when due; `what` says what is running now.
   void advance(double work, const std::string& what);
   // A run whose work was estimated at `estimate` (counted in total_work) begins; revise_run
-  // replaces its estimate by a better one (its work so far, extrapolated to its end), end_run by
-  // the work it took, so that a run that ends early or outlives its estimate leaves the total
-  // and the ETA right.
+  // replaces its estimate by its work so far over the fraction of it done (its time over its end
+  // time, say; past 1, the work so far), end_run by the work it took, so that a run that ends
+  // early or outlives its estimate leaves the total and the ETA right.
   void begin_run(double estimate);
-  void revise_run(double estimate);
+  void revise_run(double fraction_done);
   void end_run();
   void finish();
   // The work done over the total, at most 1.
@@ -28,6 +28,7 @@ class Progress {
 
  private:
   void draw(const std::string& what, bool force);
+  void set_run_estimate(double estimate);
   using Clock = std::chrono::steady_clock;
   double total_, done_ = 0.0;
   double run_estimate_ = 0.0, run_done_ = 0.0;  // of the run begun

@@ -151,15 +151,16 @@ class StiffnessScreenStudy : public Study {
                      "at the reference throat, grows as the square root of the force (the same density variation "
                      "for every run)",
                      {"same_throat_velocity", "same_pressure"});
-    p.declare_real("thesis.sound_speed_factor", "1", "",
-                   "the set's sound speed over that which keeps the driving's density variation at the thesis set's "
-                   "at the reference throat (sound_speed there) [thesis set]",
+    const std::string sound_speed_factor =
+        "the set's sound speed over that which keeps the driving's density variation at the thesis set's at the "
+        "reference throat";
+    p.declare_real("thesis.sound_speed_factor", "1", "", sound_speed_factor + " (sound_speed there) [thesis set]",
                    0.0, false);
     p.declare_real("physiological.sound_speed_factor", "2", "",
-                   "the set's sound speed over that which keeps the driving's density variation at the thesis set's "
-                   "at the reference throat: the soft membrane wraps the throat's corners and folds at its rear, "
-                   "and the films it holds there carry pressures beyond the driving's (at 1, a plasma particle in "
-                   "such a film is compressed past 10% at the 3 and 4 um throats) [physiological set]",
+                   sound_speed_factor +
+                       ": the soft membrane wraps the throat's corners and folds at its rear, and the films it holds "
+                       "there carry pressures beyond the driving's (at 1, a plasma particle in such a film is "
+                       "compressed past 10% at the 3 and 4 um throats) [physiological set]",
                    0.0, false);
     p.declare_real("thesis.throat_velocity", "1.5e-2", "m/s",
                    "the screen's operating point, the throat's centreline velocity without the cell (the thesis set's "

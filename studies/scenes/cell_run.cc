@@ -262,10 +262,7 @@ CellRunResult run_cell_scene(CellScene scene, const CellRunOptions& options, con
           options.checkpoints->after_step(options.tag, s,
                                           [&] { return cell_run_record(run, last, wall_time_before + elapsed()); });
       });
-      // The run's work extrapolated from its mean step so far to its end time.
-      if (simulation.time() > 0.0)
-        progress.revise_run(double(simulation.particles().size()) * double(simulation.steps()) * options.end_time /
-                            simulation.time());
+      progress.revise_run(simulation.time() / options.end_time);  // extrapolated from the mean step so far
       last = diagnose_cell(simulation, scene, last.centroid_x);
       record(last);
       const bool is_snapshot = std::any_of(options.snapshot_times.begin(), options.snapshot_times.end(),

@@ -228,10 +228,7 @@ SuspensionRunResult run_suspension_scene(SuspensionScene scene, const Suspension
           options.checkpoints->after_step(options.tag, s,
                                           [&] { return suspension_run_record(run, wall_time_before + elapsed()); });
       });
-      // The run's work extrapolated from its mean step so far to its end time.
-      if (simulation.time() > 0.0)
-        progress.revise_run(double(simulation.particles().size()) * double(simulation.steps()) * options.end_time /
-                            simulation.time());
+      progress.revise_run(simulation.time() / options.end_time);  // extrapolated from the mean step so far
       const bool on_interval = std::abs(stop / interval - std::round(stop / interval)) < 1e-9 ||
                                std::abs(stop - options.end_time) <= 1e-12 * options.end_time;
       if (on_interval) run.history.push_back(diagnose_suspension(simulation, scene));
