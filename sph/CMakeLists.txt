@@ -16,6 +16,7 @@ set(rbc_sph_sources
   membrane_coupling.cc
   run_time_checks.cc
   implicit_viscosity.cc
+  profiled_channel.cc
   channel_fill.cc
   contour.cc
   membrane.cc)

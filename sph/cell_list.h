@@ -8,17 +8,30 @@
 #include <cstdint>
 #include <vector>
 
+#include "profiled_channel.h"
+
 namespace sph {
 
 // The region the particles live in: periodic in x with period `period_x`, starting at x_min;
 // in y either bounded by [y_min, y_max] (the outermost wall particles) or periodic with period
-// y_max - y_min.
+// y_max - y_min. A channel fill also gives the wall lines its fluid lies between (`walls`; no
+// knots where there are none or they are not known), which the run-time checks hold it to within
+// `wall_tolerance`: half the fill's spacing, the depth of a straight wall's first row (the fill
+// puts fluid particles up to the wall line, and each wall particle may move by rounding).
 struct Domain {
   double x_min = 0.0;
   double period_x = 0.0;
   double y_min = 0.0;
   double y_max = 0.0;
   bool periodic_y = false;
+  ProfiledChannel walls;
+  double wall_tolerance = 0.0;  // m
+
+  Domain() = default;
+  Domain(double x_min, double period_x, double y_min, double y_max, bool periodic_y)
+      : x_min(x_min), period_x(period_x), y_min(y_min), y_max(y_max), periodic_y(periodic_y) {}
+
+  bool has_wall_lines() const { return !walls.knot_x.empty(); }
 
   double period_y() const { return y_max - y_min; }
   // Minimum-image separations (thesis section 3.8.4).

@@ -64,6 +64,9 @@ ChannelParticles fill_straight_channel(const StraightChannel& channel, int parti
   result.domain.period_x = channel.period;
   result.domain.y_min = channel.lower_wall_y - wall_rows * dy;
   result.domain.y_max = channel.upper_wall_y + wall_rows * dy;
+  result.domain.walls = {channel.period, {0.0, channel.period}, {channel.lower_wall_y, channel.lower_wall_y},
+                         {channel.upper_wall_y, channel.upper_wall_y}};
+  result.domain.wall_tolerance = 0.5 * dy;
   return result;
 }
 
@@ -72,15 +75,6 @@ ChannelParticles fill_straight_channel(const StraightChannel& channel, int parti
 namespace sph {
 
 namespace {
-
-// Linear interpolation through the knots, x wrapped into [0, period).
-double interpolate(const std::vector<double>& knot_x, const std::vector<double>& value, double period, double x) {
-  x -= period * std::floor(x / period);
-  const auto upper = std::upper_bound(knot_x.begin(), knot_x.end(), x);
-  const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(upper - knot_x.begin(), 1), knot_x.size() - 1);
-  const double s = (x - knot_x[k - 1]) / (knot_x[k] - knot_x[k - 1]);
-  return value[k - 1] + s * (value[k] - value[k - 1]);
-}
 
 // The nearest point to (px, py) of the polyline through (kx, ky), periodic copies at +-period
 // included (kx may be empty of a period: then no copies); returns the squared distance.
@@ -144,9 +138,6 @@ void copy_particle(const Particles& from, std::size_t i, Particles& to) {
 
 }  // namespace
 
-double ProfiledChannel::lower(double x) const { return interpolate(knot_x, lower_y, period, x); }
-double ProfiledChannel::upper(double x) const { return interpolate(knot_x, upper_y, period, x); }
-
 double profiled_channel_lattice_points(const ProfiledChannel& channel, double spacing, int wall_rows) {
   const double columns = std::max(1.0, std::round(channel.period / spacing));
   const double bottom = *std::min_element(channel.lower_y.begin(), channel.lower_y.end());
@@ -209,6 +200,8 @@ ChannelParticles fill_profiled_channel(const ProfiledChannel& channel, double sp
   result.domain.period_x = channel.period;
   result.domain.y_min = bottom - depth_limit;
   result.domain.y_max = top + depth_limit;
+  result.domain.walls = channel;
+  result.domain.wall_tolerance = 0.5 * dy;
   return result;
 }
 

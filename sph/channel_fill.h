@@ -44,15 +44,6 @@ double straight_channel_particles(const StraightChannel& channel, int particles_
 // The number of wall rows that covers a kernel support radius at a spacing.
 int wall_rows_for_support(double support_radius, double spacing);
 
-// A channel periodic in x with walls at rest along the piecewise-linear curves y = lower_y(x) and
-// y = upper_y(x) through the knots (knot_x from 0 to period; the values at 0 and at period equal).
-struct ProfiledChannel {
-  double period = 0.0;
-  std::vector<double> knot_x, lower_y, upper_y;
-  double lower(double x) const;  // x wrapped into [0, period)
-  double upper(double x) const;
-};
-
 // Walls of any shape (docs/physics.md section 1, "Walls"): one square lattice of spacing about
 // `spacing` (x adjusted to fit the period, rows from the lowest point of the lower wall) over the
 // whole channel; lattice points between the walls are fluid, those behind a wall line by less than

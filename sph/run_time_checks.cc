@@ -1,7 +1,7 @@
 // The run-time checks of the SPH core (docs/architecture.md, exit code 3): every fluid particle
-// finite, inside the domain, below the speed limit and near its rest density after every step;
-// with a cell, every membrane_check_interval steps, a membrane that does not cross itself and no
-// particle on the wrong side of it.
+// finite, inside the domain and between its wall lines, below the speed limit and near its rest
+// density after every step; with a cell, every membrane_check_interval steps, a membrane that does
+// not cross itself and no particle on the wrong side of it.
 #include "simulation.h"
 
 #include <algorithm>
@@ -18,7 +18,8 @@ void Simulation::scan_stability(std::size_t i, std::size_t& first_nonfinite, std
   const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
   if (!(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(v2) && std::isfinite(p.rho[i])))
     first_nonfinite = std::min(first_nonfinite, i);
-  else if (!domain_.periodic_y && (p.y[i] < domain_.y_min || p.y[i] > domain_.y_max))
+  else if (!domain_.periodic_y && (p.y[i] < domain_.y_min || p.y[i] > domain_.y_max ||
+                                    (domain_.has_wall_lines() && domain_.walls.behind_wall(p.x[i], p.y[i]) > domain_.wall_tolerance)))
     first_outside = std::min(first_outside, i);
   else if (v2 > physics_.speed_limit * physics_.speed_limit)
     first_fast = std::min(first_fast, i);
@@ -26,12 +27,13 @@ void Simulation::scan_stability(std::size_t i, std::size_t& first_nonfinite, std
     first_dense = std::min(first_dense, i);
 }
 
-// Run-time checks (docs/architecture.md, exit code 3): every fluid particle finite, inside the domain,
-// slower than the speed limit and within the density deviation limit. A failure names the check
-// of the root cause first: a non-finite value before a particle out of the domain, before a
-// speed, before a density (a particle gone wrong disturbs the densities of its neighbours, which
-// may come earlier in the arrays). An explicit step's last kick scans in its own sweep
-// (scan_stability); other steps scan here.
+// Run-time checks (docs/architecture.md, exit code 3): every fluid particle finite, inside the
+// domain and not behind a wall line (Domain::walls, wall_tolerance), slower than the speed limit and within the
+// density deviation limit. A failure names the check of the root cause first: a non-finite value
+// before a particle out of the domain or through a wall, before a speed, before a density (a
+// particle gone wrong disturbs the densities of its neighbours, which may come earlier in the
+// arrays). An explicit step's last kick scans in its own sweep (scan_stability); other steps scan
+// here.
 void Simulation::check_stability() const {
   const Particles& p = particles_;
   const std::size_t n = p.size();
@@ -54,7 +56,11 @@ void Simulation::check_stability() const {
     check << "non-finite value (position, velocity or density)";
   } else if (first_outside < n) {
     i = first_outside;
-    check << "particle outside the domain (through a wall)";
+    if (p.y[i] < domain_.y_min || p.y[i] > domain_.y_max)
+      check << "particle outside the domain (through a wall)";
+    else
+      check << "particle through a wall: " << domain_.walls.behind_wall(p.x[i], p.y[i])
+            << " m behind the wall line (allowed: " << domain_.wall_tolerance << " m)";
   } else if (first_fast < n) {
     i = first_fast;
     check << "speed " << std::hypot(p.vx[i], p.vy[i]) << " m/s above the limit " << physics_.speed_limit << " m/s";

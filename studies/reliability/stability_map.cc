@@ -43,14 +43,15 @@ std::string check_label(const std::string& message) {
       {"non-finite", "non-finite"},         {"above the limit", "speed"},
       {"deviates from", "density"},         {"outside the domain", "out of domain"},
       {"crosses itself", "membrane crossing"}, {"leaked", "leak"},
-      {"conjugate gradients", "implicit viscosity"}};
+      {"conjugate gradients", "implicit viscosity"}, {"through a wall:", "through a wall"}};
   for (const auto& [part, label] : labels)
     if (message.find(part) != std::string::npos) return label;
   return "other";
 }
 
 const std::vector<std::string> check_codes = {"stable", "non-finite", "speed", "density", "out of domain",
-                                              "membrane crossing", "leak", "implicit viscosity", "other"};
+                                              "membrane crossing", "leak", "implicit viscosity", "through a wall",
+                                              "other"};
 long check_code(const std::string& label) {
   for (std::size_t k = 0; k < check_codes.size(); ++k)
     if (check_codes[k] == label) return long(k);

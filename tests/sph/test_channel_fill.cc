@@ -2,7 +2,7 @@
 // in a contraction every wall particle knows its depth behind the wall curve and the unit normal
 // to it, within the rows asked for; a cell's membrane particles replace the fluid next to them,
 // the fluid inside becomes cytoplasm, a cell too close to a wall is refused; the Hu & Adams masses
-// start every phase at its rest density.
+// start every phase at its rest density; the fill's domain knows the wall lines.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -81,6 +81,26 @@ TEST(ProfiledChannelFill, ContractionWallParticlesKnowTheirDepthAndNormal) {
   EXPECT_EQ(fluid, 1800u);
   EXPECT_NEAR(double(p.size()), 2406.0, 60.0);
   EXPECT_GT(walls, 2u * 3u * 100u);
+}
+
+TEST(ProfiledChannelFill, TheDomainKnowsTheWallLinesItsFluidLiesBetween) {
+  const sph::ProfiledChannel c = contraction();
+  const double dx = 0.5e-6, u = 1e-6;
+  const sph::Domain domain = sph::fill_profiled_channel(c, dx, 3, {1e3, 1e-3}).domain;
+  ASSERT_TRUE(domain.has_wall_lines());
+  // In the throat (walls at -+2.5 um), on the taper (the lower wall at -5 um at x = 10 um) and
+  // across the period's end (x = 52 um is x = 2 um of the wide end).
+  EXPECT_NEAR(domain.walls.behind_wall(25 * u, -2.75 * u), 0.25 * u, 1e-15);
+  EXPECT_NEAR(domain.walls.behind_wall(25 * u, 2.6 * u), 0.1 * u, 1e-15);
+  EXPECT_NEAR(domain.walls.behind_wall(10 * u, -4.0 * u), -1.0 * u, 1e-15);
+  EXPECT_NEAR(domain.walls.behind_wall(52 * u, 7.0 * u), -0.5 * u, 1e-15);
+  EXPECT_LE(domain.walls.behind_wall(25 * u, 0.0), -2.5 * u + 1e-15);
+  // A straight channel's fill gives its two wall lines.
+  const sph::Domain straight = sph::fill_straight_channel({40e-6, 1e-6, 11e-6, 0.0, 0.0}, 20, 3, {1e3, 1e-3}).domain;
+  ASSERT_TRUE(straight.has_wall_lines());
+  EXPECT_NEAR(straight.walls.behind_wall(3 * u, 0.5 * u), 0.5 * u, 1e-15);
+  EXPECT_NEAR(straight.walls.behind_wall(3 * u, 11.2 * u), 0.2 * u, 1e-15);
+  EXPECT_NEAR(straight.walls.behind_wall(3 * u, 6 * u), -5 * u, 1e-15);
 }
 
 TEST(ProfiledChannelFill, ImpossibleChannelsAreRefused) {

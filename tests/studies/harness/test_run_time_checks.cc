@@ -1,6 +1,6 @@
-// The run-time checks, each triggered: a non-finite value, a speed above the
-// limit, a density off its rest density by more than the limit, a particle out of the domain
-// (through the walls), a membrane crossing itself, a particle leaked through the membrane. Each
+// The run-time checks, each triggered: a non-finite value, a speed above the limit, a density off
+// its rest density by more than the limit, a particle out of the domain (beyond the walls' rows) or
+// behind a wall line, a membrane crossing itself, a particle leaked through the membrane. Each
 // stops the run with sph::InstabilityError saying which check, when and where; through rbc-study
 // that is exit code 3 with the message, and the snapshots written before it kept.
 #include <gtest/gtest.h>
@@ -99,6 +99,19 @@ TEST(RunTimeChecks, ParticleOutOfTheDomain) {
     s.fill.particles.y[i] = s.fill.domain.y_max + 1e-7;  // beyond the upper wall's rows
   });
   expect_contains(m, "particle outside the domain (through a wall)");
+}
+
+TEST(RunTimeChecks, ParticleThroughAWall) {
+  const std::string m = instability_message([](CellScene& s) {
+    // Three quarters of a spacing behind the lower wall line, between its first two rows and
+    // midway between two particles of each: inside the domain.
+    const std::size_t i = plasma_particle(s);
+    sph::Particles& p = s.fill.particles;
+    p.x[i] += 0.5 * s.fill.spacing_x;
+    p.y[i] = s.fill.domain.walls.lower(p.x[i]) - 0.75 * s.fill.spacing_y;
+  });
+  expect_contains(m, "particle through a wall: ");
+  expect_contains(m, " m behind the wall line (allowed: ");
 }
 
 TEST(RunTimeChecks, MembraneCrossingItself) {
