@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -310,8 +311,11 @@ ImplicitViscosity::Outcome ImplicitViscosity::conjugate_gradients(std::int32_t b
   Outcome outcome;
   outcome.converged = rr[0] <= tol2 * bb[0] && rr[1] <= tol2 * bb[1];
   outcome.iterations = iterations;
-  outcome.error =
-      std::max(bb[0] > 0.0 ? std::sqrt(rr[0] / bb[0]) : 0.0, bb[1] > 0.0 ? std::sqrt(rr[1] / bb[1]) : 0.0);
+  // NaN when a sum is not finite (std::max would drop a NaN second argument).
+  const double error0 = bb[0] == 0.0 ? 0.0 : std::sqrt(rr[0] / bb[0]);
+  const double error1 = bb[1] == 0.0 ? 0.0 : std::sqrt(rr[1] / bb[1]);
+  outcome.error = std::isnan(error0) || std::isnan(error1) ? std::numeric_limits<double>::quiet_NaN()
+                                                           : std::max(error0, error1);
   return outcome;
 }
 

@@ -8,13 +8,29 @@ namespace sph {
 
 namespace {
 
-// Linear interpolation through the knots, x wrapped into [0, period).
-double interpolate(const std::vector<double>& knot_x, const std::vector<double>& value, double period, double x) {
+// The segment of the knots that holds x (wrapped into [0, period)): its index k, from knot k - 1 to
+// knot k, and where x lies along it.
+std::size_t segment(const std::vector<double>& knot_x, double period, double& x) {
   x -= period * std::floor(x / period);
   const auto upper = std::upper_bound(knot_x.begin(), knot_x.end(), x);
-  const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(upper - knot_x.begin(), 1), knot_x.size() - 1);
+  return std::min<std::size_t>(std::max<std::ptrdiff_t>(upper - knot_x.begin(), 1), knot_x.size() - 1);
+}
+
+// Linear interpolation through the knots, x wrapped into [0, period).
+double interpolate(const std::vector<double>& knot_x, const std::vector<double>& value, double period, double x) {
+  const std::size_t k = segment(knot_x, period, x);
   const double s = (x - knot_x[k - 1]) / (knot_x[k] - knot_x[k - 1]);
   return value[k - 1] + s * (value[k] - value[k - 1]);
+}
+
+// How far (x, y) is behind the wall line through `value` (side +1: the fluid above it, -1: below),
+// along the normal of the wall's segment at x.
+double behind(const std::vector<double>& knot_x, const std::vector<double>& value, double period, double x, double y,
+              double side) {
+  const std::size_t k = segment(knot_x, period, x);
+  const double slope = (value[k] - value[k - 1]) / (knot_x[k] - knot_x[k - 1]);
+  const double wall = value[k - 1] + slope * (x - knot_x[k - 1]);
+  return side * (wall - y) / std::sqrt(1.0 + slope * slope);
 }
 
 }  // namespace
@@ -23,9 +39,9 @@ double ProfiledChannel::lower(double x) const { return interpolate(knot_x, lower
 double ProfiledChannel::upper(double x) const { return interpolate(knot_x, upper_y, period, x); }
 
 double ProfiledChannel::behind_wall(double x, double y) const {
-  // Straight walls (two knots) need no interpolation.
+  // Straight walls (two knots) need no search.
   if (knot_x.size() == 2) return std::max(lower_y[0] - y, y - upper_y[0]);
-  return std::max(lower(x) - y, y - upper(x));
+  return std::max(behind(knot_x, lower_y, period, x, y, 1.0), behind(knot_x, upper_y, period, x, y, -1.0));
 }
 
 }  // namespace sph

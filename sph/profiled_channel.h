@@ -13,8 +13,8 @@ struct ProfiledChannel {
   std::vector<double> knot_x, lower_y, upper_y;
   double lower(double x) const;  // x wrapped into [0, period)
   double upper(double x) const;
-  // How far (x, y) is behind the nearer wall line along y: y - upper(x) above the upper wall,
-  // lower(x) - y below the lower wall, <= 0 between them.
+  // How far (x, y) is behind the nearer wall line, along the normal of the wall's segment at x:
+  // > 0 above the upper wall or below the lower one, <= 0 between them.
   double behind_wall(double x, double y) const;
 };
 

@@ -217,6 +217,16 @@ void Simulation::implicit_kick(double tau) {
             << physics_.implicit_viscosity_tolerance << " in " << physics_.implicit_viscosity_max_iterations
             << " iterations at t = " << time_ << " s (relative residual " << implicit_viscosity_->last_error()
             << ")";
+    // A non-finite velocity or acceleration makes the system's right-hand side non-finite: name
+    // that particle, the cause.
+    const Particles& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!is_wall(p.kind[i]) &&
+          !(std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.ax[i]) && std::isfinite(p.ay[i]))) {
+        message << ": the velocity or acceleration of particle id " << p.id[i] << " at (x, y) = (" << p.x[i] << ", "
+                << p.y[i] << ") m is not finite";
+        break;
+      }
     throw InstabilityError(message.str());
   }
 }

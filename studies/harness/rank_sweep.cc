@@ -109,16 +109,28 @@ std::vector<nlohmann::json> RankSweep::run(const std::function<nlohmann::json(st
     break;
   }
 
-  nlohmann::json failure;  // of the lowest-numbered run, over all ranks
+  std::vector<nlohmann::json> failures;  // at most one per rank
   for (const std::vector<std::uint8_t>& bytes : all_gather(nlohmann::json::to_cbor(ours), ranks_)) {
     const nlohmann::json theirs = nlohmann::json::from_cbor(bytes);
     for (const nlohmann::json& r : theirs.at("results")) results.at(r.at("run").get<std::size_t>()) = r.at("result");
-    const nlohmann::json& f = theirs.at("failure");
-    if (!f.is_null() && (failure.is_null() || f.at("run").get<std::size_t>() < failure.at("run").get<std::size_t>()))
-      failure = f;
+    if (!theirs.at("failure").is_null()) failures.push_back(theirs.at("failure"));
   }
-  if (!failure.is_null()) rethrow(failure);
-  return results;
+  if (failures.empty()) return results;
+  // The failure of the lowest-numbered run, with what stopped the other ranks' runs after it (a
+  // file system's failure keeps its message as the rank said it).
+  std::sort(failures.begin(), failures.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.at("run").get<std::size_t>() < b.at("run").get<std::size_t>();
+  });
+  nlohmann::json failure = failures.front();
+  if (failure.at("kind") != "file_system") {
+    std::string message = failure.at("message");
+    for (std::size_t k = 1; k < failures.size(); ++k)
+      message += "\nanother run of the sweep stopped too (run " +
+                 std::to_string(failures[k].at("run").get<std::size_t>() + 1) + " of " +
+                 std::to_string(owner_.size()) + "): " + failures[k].at("message").get<std::string>();
+    failure["message"] = message;
+  }
+  rethrow(failure);
 }
 
 std::string progress_label(const std::string& study, const RunContext& context) {

@@ -89,10 +89,12 @@ TEST(ProfiledChannelFill, TheDomainKnowsTheWallLinesItsFluidLiesBetween) {
   const sph::Domain domain = sph::fill_profiled_channel(c, dx, 3, {1e3, 1e-3}).domain;
   ASSERT_TRUE(domain.has_wall_lines());
   // In the throat (walls at -+2.5 um), on the taper (the lower wall at -5 um at x = 10 um) and
-  // across the period's end (x = 52 um is x = 2 um of the wide end).
+  // across the period's end (x = 52 um is x = 2 um of the wide end), the distance to the wall line
+  // along its normal.
   EXPECT_NEAR(domain.walls.behind_wall(25 * u, -2.75 * u), 0.25 * u, 1e-15);
   EXPECT_NEAR(domain.walls.behind_wall(25 * u, 2.6 * u), 0.1 * u, 1e-15);
-  EXPECT_NEAR(domain.walls.behind_wall(10 * u, -4.0 * u), -1.0 * u, 1e-15);
+  // On the taper (slope 1/2) along its normal: 1 um above the wall vertically, 1 / sqrt(1.25) um.
+  EXPECT_NEAR(domain.walls.behind_wall(10 * u, -4.0 * u), -1.0 * u / std::sqrt(1.25), 1e-15);
   EXPECT_NEAR(domain.walls.behind_wall(52 * u, 7.0 * u), -0.5 * u, 1e-15);
   EXPECT_LE(domain.walls.behind_wall(25 * u, 0.0), -2.5 * u + 1e-15);
   // A straight channel's fill gives its two wall lines.

@@ -161,12 +161,15 @@ TEST(RankSweepEndToEnd, CellSweepOnTwoRanksWritesWhatOneRankWrites) {
 
 TEST(RankSweepEndToEnd, ARunGoingUnstableOnOneRankEndsBothWithExitCode3) {
   // At eight times the acoustic bound both runs blow up; the 20-across run (the costlier) is on
-  // rank 0, the 10-across one on rank 1, and the failure of the first run is what both report.
+  // rank 0, the 10-across one on rank 1; both report the failure of the first run, and the other's
+  // after it.
   const std::string folder = fresh_folder("rank_sweep_unstable");
   const Outcome o = rbc_study_on_two_ranks("run poiseuille-convergence --quick --set resolutions=10,20 "
                                            "--set time_step_factor=8 --threads 1 --no-plots --output " + folder);
   EXPECT_EQ(o.exit_code, 3) << o.output;
   EXPECT_NE(o.output.find("unstable: "), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("another run of the sweep stopped too (run 2 of 2): unstable: "), std::string::npos)
+      << o.output;
   EXPECT_TRUE(fs::exists(folder + "/vtk/poiseuille_n010_unstable.vtp"));
   EXPECT_TRUE(fs::exists(folder + "/vtk/poiseuille_n020_unstable.vtp"));
   EXPECT_FALSE(fs::exists(folder + "/summary.json"));

@@ -72,6 +72,22 @@ TEST(RunTimeChecks, NonFiniteValue) {
   expect_contains(m, "particle id ");
 }
 
+TEST(RunTimeChecks, NonFiniteValueWithImplicitViscosityNamesTheParticle) {
+  // The implicit kick's system takes the non-finite velocity first: its conjugate gradients fail,
+  // and the message names the particle.
+  std::int64_t id = -1;
+  const std::string m = instability_message(
+      [&](CellScene& s) {
+        const std::size_t i = plasma_particle(s);
+        id = s.fill.particles.id[i];
+        s.fill.particles.vx[i] = std::numeric_limits<double>::quiet_NaN();
+      },
+      3, {"viscous_integration=crank_nicolson"});
+  expect_contains(m, "implicit viscosity: the conjugate gradients did not reach the tolerance");
+  expect_contains(m, "(relative residual nan)");
+  expect_contains(m, "the velocity or acceleration of particle id " + std::to_string(id) + " at (x, y) = (");
+}
+
 TEST(RunTimeChecks, SpeedAboveTheLimit) {
   const std::string m = instability_message([](CellScene& s) {
     s.fill.particles.vx[plasma_particle(s)] = 2.0 * s.physics.speed_limit;
