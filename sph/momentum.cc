@@ -51,9 +51,9 @@ void Simulation::strain_rate_pass() {
 // dv_i/dt = 1/m_i sum_j (V_i^2 + V_j^2) [-p~_ij grad_i W_ij + mu~_ij (x_ij . grad_i W_ij)
 //           / (r^2 + eta^2) v_ij], p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j),
 // mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
-// pressure exerts no force across a density jump. Membrane particles also repel every particle
-// within r0 that is not their ring neighbour on their own cell's membrane (membrane.h), the
-// particles of other cells too, and wall particles every particle within r0. riemann_dissipation = full adds the
+// pressure exerts no force across a density jump. With a cell, every two particles closer than r0
+// also repel (membrane.h), but the ring neighbours on a membrane: the membranes of other cells,
+// the fluid, the walls. riemann_dissipation = full adds the
 // Riemann solver's dissipative pressure to each pair's (physics.h). With dual time stepping the viscous
 // part goes to prior_ax, held over the advection step; ViscousTerm::none leaves it out.
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
@@ -112,9 +112,9 @@ void Simulation::momentum_pass() {
         const double p_ij = (p.rho[j] * p.p[i] + p.rho[i] * p.p[j]) / (p.rho[i] + p.rho[j]) + dissipation;
         ax -= volumes * p_ij * f * dx;
         ay -= volumes * p_ij * f * dy;
-        // Membrane repulsion, F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 (thesis eq. 3.53); the
-        // wall particles repel the fluid in the same way (docs/physics.md section 3).
-        if ((membrane_i || p.kind[j] == Kind::membrane || is_wall(p.kind[j])) && r < r0) {
+        // Membrane repulsion, F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 (thesis eq. 3.53), between
+        // any two particles closer than r0 but ring neighbours (docs/physics.md section 3).
+        if (r < r0) {
           bool neighbours_on_ring = false;
           if (membrane_i && p.kind[j] == Kind::membrane && p.cell[i] == p.cell[j]) {
             const std::int32_t d = std::abs(p.ring[i] - p.ring[j]);

@@ -2,8 +2,9 @@
 // cell index with its own ring and cytoplasm, an overlapping cell is refused; two identical cells
 // half a period apart move as one cell does in a channel of half the period (the bookkeeping of
 // rings, membranes and forces per cell), their membranes repel each other's particles even at
-// ring positions that would be neighbours on one ring, and a cell's particle inside another cell
-// is a leak that names the overlap.
+// ring positions that would be neighbours on one ring, any two particles closer than the
+// repulsion's range repel (fluid and walls too), and a cell's particle inside another cell is a
+// leak that names the overlap.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -187,6 +188,50 @@ TEST(Cells, MembranesOfTwoCellsRepelAtRingPositionsThatWouldBeNeighboursOnOneRin
   const double difference = with.particles().ax[i] - without.particles().ax[i];
   EXPECT_NEAR(difference, expected, 1e-9 * std::abs(expected));
   EXPECT_LT(difference, 0.0) << "pushed away from cell 1";
+}
+
+TEST(Cells, WithACellAnyTwoParticlesCloserThanTheRangeRepelFluidAndWallsAlike) {
+  // A triangle cell far away; two plasma particles 0.2 um apart, and a plasma particle 0.2 um
+  // above a wall particle, every other pair farther than the range: the difference the repulsion
+  // makes to their accelerations is D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 / m_i.
+  const sph::Domain domain{0.0, 40e-6, -20e-6, 20e-6, true};
+  const double r = 0.2e-6, r0 = 0.35e-6, m = 1e-10;
+  auto scene = [&](double strength) {
+    sph::Particles p;
+    sph::Contour contour;
+    const double xs[3] = {30e-6, 27e-6, 27e-6}, ys[3] = {0.0, 3e-6, -3e-6};
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t i = p.add(sph::Kind::membrane, xs[k], ys[k], m, 1e3, 1e-3);
+      p.ring[i] = k;
+      p.cell[i] = 0;
+      contour.x.push_back(xs[k]);
+      contour.y.push_back(ys[k]);
+    }
+    p.add(sph::Kind::fluid, 5e-6, 0.0, m, 1e3, 1e-3);      // id 3
+    p.add(sph::Kind::fluid, 5e-6 + r, 0.0, m, 1e3, 1e-3);  // id 4
+    p.add(sph::Kind::wall, 15e-6, 0.0, m, 1e3, 1e-3);      // id 5
+    p.add(sph::Kind::fluid, 15e-6, r, m, 1e3, 1e-3);       // id 6
+    for (std::size_t i = 0; i < p.size(); ++i) p.id[i] = static_cast<std::int64_t>(i);
+    sph::MembraneLaws l;
+    l.spring = sph::SpringLaw::none;
+    l.repulsion_strength = strength;
+    l.repulsion_range = r0;
+    sph::Physics ph = physics();
+    ph.body_force.x = 0.0;
+    return sph::Simulation(p, ph, domain, sph::make_membrane(contour, l));
+  };
+  const double strength = 1e-14;
+  const sph::Simulation with = scene(strength), without = scene(0.0);
+  auto index = [&](std::int64_t id) {
+    std::size_t i = 0;
+    while (with.particles().id[i] != id) ++i;
+    return i;
+  };
+  const double s4 = std::pow(r0 / r, 4), push = strength * (s4 * s4 * s4 - s4) / (r * r) * r / m;
+  const sph::Particles &a = with.particles(), &b = without.particles();
+  EXPECT_NEAR(a.ax[index(3)] - b.ax[index(3)], -push, 1e-9 * push) << "pushed away from its fluid neighbour";
+  EXPECT_NEAR(a.ax[index(4)] - b.ax[index(4)], push, 1e-9 * push);
+  EXPECT_NEAR(a.ay[index(6)] - b.ay[index(6)], push, 1e-9 * push) << "pushed away from the wall";
 }
 
 TEST(Cells, ACellsParticleInsideAnotherCellIsALeakThatNamesTheOverlap) {
