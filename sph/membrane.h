@@ -16,8 +16,8 @@
 //
 // and the short-range repulsion between any two particles of a scene with a cell but ring
 // neighbours (against leakage, self-crossing and particles meeting; Monaghan 1994's boundary
-// force, thesis eq. 3.53): F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 for r < r0, evaluated in the
-// momentum pass.
+// force, thesis eq. 3.53): F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 for r < r0 (two fluid
+// particles: r0 / 2 in its place), evaluated in the momentum pass.
 // Per unit depth: k in N/m^2 (k l0 is the 2D elastic modulus E_s, N/m), kb in J, kA in N/m^2
 // (a 2D bulk modulus: the pressure jump per relative area change), kL in N/m, D in J/m.
 #pragma once

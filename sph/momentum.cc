@@ -53,7 +53,7 @@ void Simulation::strain_rate_pass() {
 // mu~_ij the interface viscosity; it reduces to the form above for a single phase, and a uniform
 // pressure exerts no force across a density jump. With a cell, every two particles closer than r0
 // also repel (membrane.h), but the ring neighbours on a membrane: the membranes of other cells,
-// the fluid, the walls. riemann_dissipation = full adds the
+// the fluid, the walls; two fluid particles closer than r0 / 2. riemann_dissipation = full adds the
 // Riemann solver's dissipative pressure to each pair's (physics.h). With dual time stepping the viscous
 // part goes to prior_ax, held over the advection step; ViscousTerm::none leaves it out.
 template <class Kernel, ViscousTerm viscous, WallModel wall, bool multiphase>
@@ -113,15 +113,18 @@ void Simulation::momentum_pass() {
         ax -= volumes * p_ij * f * dx;
         ay -= volumes * p_ij * f * dy;
         // Membrane repulsion, F_ij = D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 (thesis eq. 3.53), between
-        // any two particles closer than r0 but ring neighbours (docs/physics.md section 3).
-        if (r < r0) {
+        // any two particles closer than r0 but ring neighbours; two fluid particles (plasma or
+        // cytoplasm) by the same law with half the range (docs/physics.md section 3).
+        const bool fluid_pair = !membrane_i && p.kind[j] != Kind::membrane && !is_wall(p.kind[j]);
+        const double range = fluid_pair ? 0.5 * r0 : r0;
+        if (r < range) {
           bool neighbours_on_ring = false;
           if (membrane_i && p.kind[j] == Kind::membrane && p.cell[i] == p.cell[j]) {
             const std::int32_t d = std::abs(p.ring[i] - p.ring[j]);
             neighbours_on_ring = d == 1 || d == ring_sizes[p.cell[i]] - 1;
           }
           if (!neighbours_on_ring) {
-            const double s2 = r0 * r0 / r2, s4 = s2 * s2;
+            const double s2 = range * range / r2, s4 = s2 * s2;
             const double push = repulsion * (s4 * s4 * s4 - s4) / r2 * inv_m_i;
             ax += push * dx;
             ay += push * dy;

@@ -3,7 +3,7 @@
 // half a period apart move as one cell does in a channel of half the period (the bookkeeping of
 // rings, membranes and forces per cell), their membranes repel each other's particles even at
 // ring positions that would be neighbours on one ring, any two particles closer than the
-// repulsion's range repel (fluid and walls too), and a cell's particle inside another cell is a
+// repulsion's range repel (fluid and walls too; two fluid particles within half of it), and a cell's particle inside another cell is a
 // leak that names the overlap.
 #include <gtest/gtest.h>
 
@@ -191,11 +191,12 @@ TEST(Cells, MembranesOfTwoCellsRepelAtRingPositionsThatWouldBeNeighboursOnOneRin
 }
 
 TEST(Cells, WithACellAnyTwoParticlesCloserThanTheRangeRepelFluidAndWallsAlike) {
-  // A triangle cell far away; two plasma particles 0.2 um apart, and a plasma particle 0.2 um
-  // above a wall particle, every other pair farther than the range: the difference the repulsion
-  // makes to their accelerations is D [(r0/r)^12 - (r0/r)^4] x_ij / r^2 / m_i.
+  // A triangle cell far away; two plasma particles 0.1 um apart (within half the range, that of
+  // two fluid particles), and a plasma particle 0.2 um above a wall particle, every other pair
+  // farther than the range: the difference the repulsion makes to their accelerations is
+  // D [(R/r)^12 - (R/r)^4] x_ij / r^2 / m_i, R = r0 / 2 and r0.
   const sph::Domain domain{0.0, 40e-6, -20e-6, 20e-6, true};
-  const double r = 0.2e-6, r0 = 0.35e-6, m = 1e-10;
+  const double r = 0.2e-6, rf = 0.1e-6, r0 = 0.35e-6, m = 1e-10;
   auto scene = [&](double strength) {
     sph::Particles p;
     sph::Contour contour;
@@ -208,7 +209,7 @@ TEST(Cells, WithACellAnyTwoParticlesCloserThanTheRangeRepelFluidAndWallsAlike) {
       contour.y.push_back(ys[k]);
     }
     p.add(sph::Kind::fluid, 5e-6, 0.0, m, 1e3, 1e-3);      // id 3
-    p.add(sph::Kind::fluid, 5e-6 + r, 0.0, m, 1e3, 1e-3);  // id 4
+    p.add(sph::Kind::fluid, 5e-6 + rf, 0.0, m, 1e3, 1e-3);  // id 4
     p.add(sph::Kind::wall, 15e-6, 0.0, m, 1e3, 1e-3);      // id 5
     p.add(sph::Kind::fluid, 15e-6, r, m, 1e3, 1e-3);       // id 6
     for (std::size_t i = 0; i < p.size(); ++i) p.id[i] = static_cast<std::int64_t>(i);
@@ -227,10 +228,14 @@ TEST(Cells, WithACellAnyTwoParticlesCloserThanTheRangeRepelFluidAndWallsAlike) {
     while (with.particles().id[i] != id) ++i;
     return i;
   };
-  const double s4 = std::pow(r0 / r, 4), push = strength * (s4 * s4 * s4 - s4) / (r * r) * r / m;
+  auto law = [&](double range, double d) {
+    const double s4 = std::pow(range / d, 4);
+    return strength * (s4 * s4 * s4 - s4) / (d * d) * d / m;
+  };
+  const double push = law(r0, r), fluid_push = law(0.5 * r0, rf);
   const sph::Particles &a = with.particles(), &b = without.particles();
-  EXPECT_NEAR(a.ax[index(3)] - b.ax[index(3)], -push, 1e-9 * push) << "pushed away from its fluid neighbour";
-  EXPECT_NEAR(a.ax[index(4)] - b.ax[index(4)], push, 1e-9 * push);
+  EXPECT_NEAR(a.ax[index(3)] - b.ax[index(3)], -fluid_push, 1e-9 * fluid_push) << "pushed from its fluid neighbour";
+  EXPECT_NEAR(a.ax[index(4)] - b.ax[index(4)], fluid_push, 1e-9 * fluid_push);
   EXPECT_NEAR(a.ay[index(6)] - b.ay[index(6)], push, 1e-9 * push) << "pushed away from the wall";
 }
 

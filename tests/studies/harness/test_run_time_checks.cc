@@ -104,7 +104,7 @@ TEST(RunTimeChecks, DensityOffItsRestDensity) {
     sph::Particles& p = s.fill.particles;
     const std::size_t k = p.add(sph::Kind::fluid, p.x[i] + 1e-8, p.y[i], p.m[i], p.rho0[i], p.mu[i]);
     p.id[k] = static_cast<std::int64_t>(k);
-  });
+  }, 3, {"repulsion_strength=0"});  // the repulsion would fling them apart first
   expect_contains(m, "deviates from its phase's rest density");
   expect_contains(m, "by more than 5%");
 }
