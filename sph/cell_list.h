@@ -17,7 +17,7 @@ namespace sph {
 // y_max - y_min. A channel fill also gives the wall lines its fluid lies between (`walls`; no
 // knots where there are none or they are not known), which the run-time checks hold it to within
 // `wall_tolerance`: half the fill's spacing, the depth of a straight wall's first row (the fill
-// puts fluid particles up to the wall line, and each wall particle may move by rounding).
+// of a profiled wall puts fluid particles up to the wall line).
 struct Domain {
   double x_min = 0.0;
   double period_x = 0.0;

@@ -8,8 +8,8 @@ namespace sph {
 
 namespace {
 
-// The segment of the knots that holds x (wrapped into [0, period)): its index k, from knot k - 1 to
-// knot k, and where x lies along it.
+// The segment of the knots that holds x, from knot k - 1 to knot k: returns k, and wraps x into
+// [0, period) in place.
 std::size_t segment(const std::vector<double>& knot_x, double period, double& x) {
   x -= period * std::floor(x / period);
   const auto upper = std::upper_bound(knot_x.begin(), knot_x.end(), x);
