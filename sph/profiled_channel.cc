@@ -23,11 +23,10 @@ double interpolate(const std::vector<double>& knot_x, const std::vector<double>&
   return value[k - 1] + s * (value[k] - value[k - 1]);
 }
 
-// How far (x, y) is behind the wall line through `value` (side +1: the fluid above it, -1: below),
-// along the normal of the wall's segment at x.
-double behind(const std::vector<double>& knot_x, const std::vector<double>& value, double period, double x, double y,
+// How far (x, y) is behind the wall line through `value` on segment k (side +1: the fluid above
+// it, -1: below), along the segment's normal.
+double behind(const std::vector<double>& knot_x, const std::vector<double>& value, std::size_t k, double x, double y,
               double side) {
-  const std::size_t k = segment(knot_x, period, x);
   const double slope = (value[k] - value[k - 1]) / (knot_x[k] - knot_x[k - 1]);
   const double wall = value[k - 1] + slope * (x - knot_x[k - 1]);
   return side * (wall - y) / std::sqrt(1.0 + slope * slope);
@@ -41,7 +40,8 @@ double ProfiledChannel::upper(double x) const { return interpolate(knot_x, upper
 double ProfiledChannel::behind_wall(double x, double y) const {
   // Straight walls (two knots) need no search.
   if (knot_x.size() == 2) return std::max(lower_y[0] - y, y - upper_y[0]);
-  return std::max(behind(knot_x, lower_y, period, x, y, 1.0), behind(knot_x, upper_y, period, x, y, -1.0));
+  const std::size_t k = segment(knot_x, period, x);  // the same segment for both walls
+  return std::max(behind(knot_x, lower_y, k, x, y, 1.0), behind(knot_x, upper_y, k, x, y, -1.0));
 }
 
 }  // namespace sph

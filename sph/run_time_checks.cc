@@ -18,8 +18,9 @@ void Simulation::scan_stability(std::size_t i, std::size_t& first_nonfinite, std
   const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
   if (!(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(v2) && std::isfinite(p.rho[i])))
     first_nonfinite = std::min(first_nonfinite, i);
-  else if (!domain_.periodic_y && (p.y[i] < domain_.y_min || p.y[i] > domain_.y_max ||
-                                    (domain_.has_wall_lines() && domain_.walls.behind_wall(p.x[i], p.y[i]) > domain_.wall_tolerance)))
+  else if (!domain_.periodic_y &&
+           (p.y[i] < domain_.y_min || p.y[i] > domain_.y_max ||
+            (domain_.has_wall_lines() && domain_.walls.behind_wall(p.x[i], p.y[i]) > domain_.wall_tolerance)))
     first_outside = std::min(first_outside, i);
   else if (v2 > physics_.speed_limit * physics_.speed_limit)
     first_fast = std::min(first_fast, i);
@@ -28,8 +29,8 @@ void Simulation::scan_stability(std::size_t i, std::size_t& first_nonfinite, std
 }
 
 // Run-time checks (docs/architecture.md, exit code 3): every fluid particle finite, inside the
-// domain and not behind a wall line (Domain::walls, wall_tolerance), slower than the speed limit and within the
-// density deviation limit. A failure names the check of the root cause first: a non-finite value
+// domain and not behind a wall line (Domain::walls, wall_tolerance), slower than the speed limit
+// and within the density deviation limit. A failure names the check of the root cause first: a non-finite value
 // before a particle out of the domain or through a wall, before a speed, before a density (a
 // particle gone wrong disturbs the densities of its neighbours, which may come earlier in the
 // arrays). An explicit step's last kick scans in its own sweep (scan_stability); other steps scan

@@ -3,8 +3,8 @@
 // half a period apart move as one cell does in a channel of half the period (the bookkeeping of
 // rings, membranes and forces per cell), their membranes repel each other's particles even at
 // ring positions that would be neighbours on one ring, any two particles closer than the
-// repulsion's range repel (fluid and walls too; two fluid particles within half of it), and a cell's particle inside another cell is a
-// leak that names the overlap.
+// repulsion's range repel (fluid and walls too; two fluid particles within half of it), and a
+// cell's particle inside another cell is a leak that names the overlap.
 #include <gtest/gtest.h>
 
 #include <cmath>
