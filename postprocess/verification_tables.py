@@ -392,6 +392,17 @@ def bench_throughput(s):
     return table + (f"\nThe time per particle-step over the sizes, largest over smallest: {flat}.\n" if flat else "")
 
 
+def bench_baseline(s):
+    """This build against the baseline build, measured alternately in the one run."""
+    rows = [[c["scene"], c["particles"], f"{c['threads']} thread" + ("s" if c["threads"] > 1 else ""),
+             fixed(1e9 / c["median_this_build"], 1), fixed(1e9 / c["median_baseline"], 1), fixed(c["speedup"], 2)]
+            for c in s.get("baseline_comparison", [])]
+    b = s.get("baseline", {})
+    return (markdown(["scene", "particles", "threads", "this build [ns per particle-step]",
+                      "baseline [ns per particle-step]", "speedup"], rows) +
+            f"\nThis build: code {b.get('this_code_version', '?')}; the baseline: code {b.get('code_version', '?')}.\n")
+
+
 TABLES = {
     "convergence": startup_convergence, "cost": startup_cost, "errors": startup_comparison,
     "cases": startup_reference, "straight": fem_straight, "contraction": fem_contraction,
@@ -399,7 +410,7 @@ TABLES = {
     "flow_rates": contraction_flow_rates, "field_errors": contraction_flow_errors,
     "fastest": work_precision_fastest, "runs": work_precision_runs, "studies": verify_studies, "checks": checks,
     "shapes": parachute_shapes, "sweep": parachute_sweep, "transit": contraction_transit, "capsule": capsule_ladder,
-    "comparison": cell_shape_comparison, "throughput": bench_throughput, "points": stiffness_screen_points,
+    "comparison": cell_shape_comparison, "throughput": bench_throughput, "baseline": bench_baseline, "points": stiffness_screen_points,
     "sensitivity": stiffness_screen_sensitivity, "laws": suspension_laws, "steady": suspension_steady,
 }
 

@@ -7,14 +7,28 @@
 // over 1e3) are measured under the same load on a shared machine. The steps measured are those of
 // a long run: the Verlet list is rebuilt only when particles have moved half its skin, which at
 // these speeds is every few thousand steps, and the stepping between rebuilds is what is timed.
+// With `baseline`, another build of rbc-study (a frozen build of another commit,
+// scripts/frozen-build.sh) measures every case beside this one, the two alternating, so that the
+// gain of a change is a ratio measured on one machine in one run.
+#include <fcntl.h>
 #include <omp.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <nlohmann/json.hpp>
+
+extern char** environ;
 
 #include "studies/scenes/cell_scene.h"
 #include "studies/harness/input_error.h"
@@ -94,6 +108,86 @@ sph::Simulation parachute_simulation(bool implicit, bool measured_split) {
   return sph::Simulation(std::move(scene.fill.particles), scene.physics, scene.fill.domain, scene.membrane);
 }
 
+// One measurement of a case by a build of rbc-study, this one or the baseline: a fresh `rbc-study
+// run bench` of that case alone on `threads` threads, one repeat of `min_time`, in its own process,
+// so that both builds step the case from the same start under the same conditions. The process
+// gets the environment without MPI's variables, so that it starts as a run of its own.
+struct BuildMeasurement {
+  double particle_steps_per_s = 0.0;
+  std::string code_version;
+};
+
+BuildMeasurement measure_build(const std::string& binary, const std::string& scratch, const BenchScene& c,
+                               int threads, double min_time) {
+  static int invocation = 0;
+  const std::string output = scratch + "/run" + std::to_string(invocation++);
+  std::vector<std::string> args = {binary, "run", "bench", "--output", output, "--no-plots",
+                                   "--set", "scenes=" + c.name, "--set", "thread_counts=" + std::to_string(threads),
+                                   "--set", "repeats=1", "--set", "min_time=" + Table::scientific(min_time, 6),
+                                   "--set", "independent_copies=false", "--set", "thread_splits=measured"};
+  if (c.name == "channel") {
+    args.push_back("--set");
+    args.push_back("particles=" + std::to_string(c.nominal_particles));
+  }
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string v = *e;
+    if (v.rfind("OMPI_", 0) == 0 || v.rfind("PMIX_", 0) == 0 || v.rfind("OPAL_", 0) == 0 || v.rfind("PRTE_", 0) == 0)
+      continue;
+    env.push_back(*e);
+  }
+  env.push_back(nullptr);
+  const std::string log = output + ".log";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), env.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0)
+    throw std::runtime_error("bench: could not start " + binary + ": " + std::strerror(spawned));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error("bench: waiting for " + binary + ": " + std::strerror(errno));
+  std::ifstream summary_file(output + "/summary.json");
+  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0) || !summary_file) {
+    std::ifstream log_file(log);
+    const std::string text((std::istreambuf_iterator<char>(log_file)), std::istreambuf_iterator<char>());
+    throw std::runtime_error("bench: " + binary + " measuring " + c.name + " on " + std::to_string(threads) +
+                             " threads did not finish (" +
+                             (WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status)) : "killed") +
+                             "); its output:\n" + text);
+  }
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  return {summary.at("measurements").at(0).at("median_particle_steps_per_s").get<double>(),
+          summary.at("provenance").at("code_version").get<std::string>()};
+}
+
+// The path of this process's own binary.
+std::string own_binary() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) throw std::runtime_error("bench: cannot find its own binary (/proc/self/exe): " + error.message());
+  return self.string();
+}
+
+// A case measured by both builds: each alternation's pair, the order swapped from one to the next.
+struct Comparison {
+  std::string scene;
+  std::size_t particles = 0;
+  int threads = 0;
+  std::vector<double> this_build, baseline;  // particle-steps/s, one per alternation
+  double median_ratio() const {
+    std::vector<double> r;
+    for (std::size_t k = 0; k < this_build.size(); ++k) r.push_back(this_build[k] / baseline[k]);
+    return Measurement::median(r);
+  }
+};
+
 class BenchStudy : public Study {
  public:
   std::string name() const override { return "bench"; }
@@ -116,6 +210,10 @@ class BenchStudy : public Study {
                    "also step as many independent copies of each case as the most threads, one thread each, at once "
                    "(the same steps): what the cores give for work that shares nothing, the ceiling of the speedup on "
                    "this machine at that moment");
+    p.declare_text("baseline", "none",
+                   "another rbc-study binary to compare this build against, such as a frozen build of another commit "
+                   "(scripts/frozen-build.sh): every case on every thread count measured by both, alternately, "
+                   "`repeats` times, each measurement a fresh run of that case alone for `min_time`; none: no comparison");
     p.declare_text("thread_splits", "measured",
                    "comma-separated splits of the particle loops over more than one thread to measure: measured "
                    "(ranges sized by the threads' measured speeds, the solver's own, sph/work_partition.h), equal "
@@ -123,6 +221,10 @@ class BenchStudy : public Study {
   }
 
   void validate(const ParameterSet& p) const override {
+    const std::string baseline = p.text("baseline");
+    if (baseline != "none" && (::access(baseline.c_str(), X_OK) != 0 || std::filesystem::is_directory(baseline)))
+      throw InputError("parameter 'baseline' = '" + baseline +
+                       "': not an executable file; allowed: the path of an rbc-study binary, or none");
     for (const std::string& s : p.text_list("scenes"))
       if (s != "channel" && s != "parachute" && s != "parachute_implicit")
         throw InputError("parameter 'scenes' = '" + p.text("scenes") + "': unknown scene '" + s +
@@ -181,6 +283,7 @@ class BenchStudy : public Study {
     // machine's drifting load on all thread counts alike.
     omp_set_max_active_levels(1);
     std::vector<Measurement> measurements;
+    std::vector<std::size_t> case_particles;  // each case's particles
     for (const BenchScene& c : cases) {
       auto make_simulation = [&](bool measured_split) {
         return c.name == "channel" ? channel_simulation(c.nominal_particles, measured_split)
@@ -192,6 +295,7 @@ class BenchStudy : public Study {
       sph::Simulation simulation = make_simulation(true);
       for (int warm_up = 0; warm_up < 3; ++warm_up) one_step(simulation);
       const double particles = double(simulation.particles().size());
+      case_particles.push_back(simulation.particles().size());
       const double resident_per_particle = (double(resident_bytes()) - resident_before) / particles;
       std::optional<sph::Simulation> equal_split;  // the case with equal ranges, if asked for
       if (any_equal) equal_split.emplace(make_simulation(false));
@@ -240,11 +344,74 @@ class BenchStudy : public Study {
     progress.finish();
     omp_set_num_threads(context.threads > 0 ? context.threads : omp_get_num_procs());
 
-    const nlohmann::json summary = summary_json(*this, p, context, measurements);
+    // Against the baseline build: each case on each thread count, the two builds alternating,
+    // the one that goes first swapped from one alternation to the next.
+    std::vector<Comparison> comparisons;
+    std::string baseline_version, this_version;
+    const std::string baseline = p.text("baseline");
+    if (baseline != "none") {
+      std::string pattern = (std::filesystem::temp_directory_path() / "rbc-bench-XXXXXX").string();
+      if (!::mkdtemp(pattern.data())) throw std::runtime_error("bench: cannot make a scratch folder in /tmp");
+      const std::string scratch = pattern, self = own_binary();
+      Progress compared(double(cases.size() * thread_counts.size() * repeats) * 2.0 * min_time, name() + " baseline");
+      for (const BenchScene& c : cases)
+        for (long threads : thread_counts) {
+          Comparison comparison{c.name, case_particles[&c - cases.data()], static_cast<int>(threads), {}, {}};
+          for (int r = 0; r < repeats; ++r) {
+            BuildMeasurement mine, theirs;
+            if (r % 2 == 0) {
+              mine = measure_build(self, scratch, c, int(threads), min_time);
+              theirs = measure_build(baseline, scratch, c, int(threads), min_time);
+            } else {
+              theirs = measure_build(baseline, scratch, c, int(threads), min_time);
+              mine = measure_build(self, scratch, c, int(threads), min_time);
+            }
+            comparison.this_build.push_back(mine.particle_steps_per_s);
+            comparison.baseline.push_back(theirs.particle_steps_per_s);
+            this_version = mine.code_version;
+            baseline_version = theirs.code_version;
+            compared.advance(2.0 * min_time, c.name + " " + std::to_string(comparison.particles) + " on " +
+                                                 std::to_string(threads) + ", both builds");
+          }
+          comparisons.push_back(comparison);
+        }
+      compared.finish();
+      std::filesystem::remove_all(scratch);
+    }
+
+    nlohmann::json summary = summary_json(*this, p, context, measurements);
+    if (!comparisons.empty()) {
+      summary["baseline"] = {{"binary", baseline}, {"code_version", baseline_version},
+                             {"this_code_version", this_version}};
+      for (const Comparison& c : comparisons)
+        summary["baseline_comparison"].push_back({{"scene", c.scene},
+                                                  {"particles", c.particles},
+                                                  {"threads", c.threads},
+                                                  {"this_build_particle_steps_per_s", c.this_build},
+                                                  {"baseline_particle_steps_per_s", c.baseline},
+                                                  {"median_this_build", Measurement::median(c.this_build)},
+                                                  {"median_baseline", Measurement::median(c.baseline)},
+                                                  {"speedup", c.median_ratio()}});
+      summary["baseline_speedup"] = "the median over the alternations of this build's particle-steps/s over the "
+                                    "baseline's, each a fresh run of the case alone for min_time, the two builds "
+                                    "back to back, the first of them swapped from one alternation to the next";
+    }
     out.write_text("summary.json", summary.dump(2) + "\n");
     const Table table = throughput_table(measurements);
     out.write_table("throughput", table, "bench: throughput of the SPH step (medians of repeated measurements)");
     std::cout << table.text() << "\n";
+    if (!comparisons.empty()) {
+      Table against({"scene", "particles", "threads", "this build [particle-steps/s]", "baseline [particle-steps/s]",
+                     "speedup"});
+      for (const Comparison& c : comparisons)
+        against.add_row({c.scene, std::to_string(c.particles), std::to_string(c.threads),
+                         Table::scientific(Measurement::median(c.this_build)),
+                         Table::scientific(Measurement::median(c.baseline)), Table::fixed(c.median_ratio(), 2)});
+      out.write_table("baseline", against,
+                      "bench: this build (" + this_version + ") against the baseline (" + baseline_version +
+                          "), medians of alternated measurements");
+      std::cout << "against the baseline " << baseline << " (" << baseline_version << "):\n" << against.text() << "\n";
+    }
     for (const auto& f : summary["size_flatness"])
       std::cout << f["scene"].get<std::string>() << " on " << f["threads"] << " threads: time per particle-step from "
                 << f["smallest_particles"] << " to " << f["largest_particles"] << " particles varies by a factor "

@@ -83,6 +83,49 @@ TEST(BenchStudy, MeasuresEveryCaseOnEveryThreadCountAndWritesItsFigures) {
   EXPECT_TRUE(fs::exists(output + "/plots/bench.png")) << o.output;  // postprocess/plot_bench.py
 }
 
+// Against a baseline build (here the same binary, so that the test needs no second build): every
+// case on every thread count measured by both builds `repeats` times, each a fresh run of that
+// case alone, and the speedup the median of the alternations' ratios; the scratch runs removed.
+TEST(BenchStudy, MeasuresEveryCaseBesideABaselineBuildAlternately) {
+  const std::string output = fresh_folder("bench-baseline");
+  const auto scratch_folders = [] {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+      n += e.path().filename().string().rfind("rbc-bench-", 0) == 0;
+    return n;
+  };
+  const std::size_t scratch_before = scratch_folders();
+  const Outcome o = rbc_study("bench --set scenes=channel,parachute --set particles=1000 --set thread_counts=1,2 "
+                              "--set min_time=0.02 --set repeats=3 --set independent_copies=false --set baseline=" +
+                              std::string(RBC_STUDY_EXECUTABLE) + " --output " + output);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::ifstream in(output + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  ASSERT_EQ(summary["baseline_comparison"].size(), 4u);  // 2 scenes x 2 thread counts
+  EXPECT_EQ(summary["baseline"]["code_version"], summary["baseline"]["this_code_version"]);
+  EXPECT_EQ(summary["baseline"]["code_version"], summary["provenance"]["code_version"]);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& c = summary["baseline_comparison"][k];
+    EXPECT_EQ(c["scene"], summary["measurements"][k]["scene"]) << k;  // the same case
+    EXPECT_EQ(c["particles"], summary["measurements"][k]["particles"]) << k;
+    EXPECT_EQ(c["threads"].get<int>(), k % 2 == 0 ? 1 : 2) << k;
+    ASSERT_EQ(c["this_build_particle_steps_per_s"].size(), 3u);
+    ASSERT_EQ(c["baseline_particle_steps_per_s"].size(), 3u);
+    std::vector<double> ratios;
+    for (std::size_t r = 0; r < 3; ++r) {
+      const double mine = c["this_build_particle_steps_per_s"][r].get<double>();
+      const double theirs = c["baseline_particle_steps_per_s"][r].get<double>();
+      EXPECT_GT(mine, 0.0);
+      EXPECT_GT(theirs, 0.0);
+      ratios.push_back(mine / theirs);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    EXPECT_DOUBLE_EQ(c["speedup"].get<double>(), ratios[1]) << k;
+  }
+  EXPECT_TRUE(fs::exists(output + "/tables/baseline.md"));
+  EXPECT_EQ(scratch_folders(), scratch_before);
+}
+
 const std::string parachute = "run parachute --quick ";
 
 INSTANTIATE_TEST_SUITE_P(
@@ -114,7 +157,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"unknown bench thread split", "bench --quick --set thread_splits=measured,dynamic",
                  {"'thread_splits'", "'dynamic'", "measured, equal"}},
         BadInput{"bench thread split twice", "bench --quick --set thread_splits=equal,measured,equal",
-                 {"'thread_splits'", "'equal' twice"}}),
+                 {"'thread_splits'", "'equal' twice"}},
+        BadInput{"bench baseline not a binary", "bench --quick --set baseline=/nonexistent/rbc-study",
+                 {"'baseline'", "'/nonexistent/rbc-study'", "not an executable file", "or none"}}),
     bad_input_name);
 
 }  // namespace
