@@ -353,6 +353,13 @@ class BenchStudy : public Study {
       std::string pattern = (std::filesystem::temp_directory_path() / "rbc-bench-XXXXXX").string();
       if (!::mkdtemp(pattern.data())) throw std::runtime_error("bench: cannot make a scratch folder in /tmp");
       const std::string scratch = pattern, self = own_binary();
+      struct RemovedAtEnd {  // the scratch runs go, however the comparison ends
+        std::string path;
+        ~RemovedAtEnd() {
+          std::error_code ignored;
+          std::filesystem::remove_all(path, ignored);
+        }
+      } removed_at_end{scratch};
       Progress compared(double(cases.size() * thread_counts.size() * repeats) * 2.0 * min_time, name() + " baseline");
       for (const BenchScene& c : cases)
         for (long threads : thread_counts) {
@@ -376,7 +383,6 @@ class BenchStudy : public Study {
           comparisons.push_back(comparison);
         }
       compared.finish();
-      std::filesystem::remove_all(scratch);
     }
 
     nlohmann::json summary = summary_json(*this, p, context, measurements);
