@@ -45,6 +45,31 @@ if(RBC_MARCH AND NOT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}" MATCHES "-m
   add_compile_options($<$<AND:$<COMPILE_LANGUAGE:CXX>,$<NOT:$<CONFIG:Debug>>>:-march=${RBC_MARCH}>)
 endif()
 
+# The instruction set of the SPH core (sph/): RBC_SPH_MARCH, by default native, the build
+# machine's own, where the compiler knows it. The core's pair loops run in SIMD lanes (sph/lanes.h)
+# where the instruction set holds four doubles or more in a register (AVX2, AVX-512), the pair
+# passes about twice as fast as scalar ones on an AVX-512 machine
+# (docs/verification/cost-and-performance.md, "The cost of a pair"). Its
+# results are the same to round-off on every machine; -DRBC_SPH_MARCH=x86-64-v2 gives a core with
+# scalar pair loops whose results are bitwise the same on every x86-64 machine.
+check_cxx_compiler_flag(-march=native RBC_COMPILER_HAS_MARCH_NATIVE)
+if(RBC_COMPILER_HAS_MARCH_NATIVE)
+  set(rbc_default_sph_march native)
+else()
+  set(rbc_default_sph_march "${RBC_MARCH}")
+endif()
+set(RBC_SPH_MARCH "${rbc_default_sph_march}" CACHE STRING
+    "-march of the SPH core in optimised builds (empty: that of the rest of the build)")
+if(RBC_SPH_MARCH AND NOT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}" MATCHES "-march=")
+  string(MAKE_C_IDENTIFIER "RBC_COMPILER_HAS_MARCH_${RBC_SPH_MARCH}" rbc_sph_march_check)
+  check_cxx_compiler_flag(-march=${RBC_SPH_MARCH} ${rbc_sph_march_check})
+  if(NOT ${rbc_sph_march_check})
+    message(FATAL_ERROR "RBC_SPH_MARCH = '${RBC_SPH_MARCH}': the compiler refuses -march=${RBC_SPH_MARCH}; allowed: "
+                        "an architecture it knows (native, x86-64-v2, ...) or empty for RBC_MARCH's")
+  endif()
+  set(RBC_SPH_COMPILE_OPTIONS $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<NOT:$<CONFIG:Debug>>>:-march=${RBC_SPH_MARCH}>)
+endif()
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C CXX)

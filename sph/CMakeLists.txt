@@ -34,3 +34,8 @@ add_library(rbc_sph_poiseuille_policies ${rbc_sph_sources})
 target_compile_definitions(rbc_sph_poiseuille_policies PRIVATE RBC_SPH_POLICIES_ONLY)
 target_include_directories(rbc_sph_poiseuille_policies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rbc_sph_poiseuille_policies PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# The SPH core's instruction set, RBC_SPH_MARCH (the top-level CMakeLists.txt).
+foreach(core rbc_sph rbc_sph_poiseuille_policies)
+  target_compile_options(${core} PRIVATE ${RBC_SPH_COMPILE_OPTIONS})
+endforeach()

@@ -51,19 +51,30 @@ void Simulation::density_pass(double dt, DensityForm form) {
     double sum = 0.0, volume_sum = 0.0;
     switch (form) {
       case DensityForm::summation:
-        sum = p.m[i] * w0;
-        neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double, double, double r2) {
-          sum += p.m[j] * kernel.value(std::sqrt(r2));
-        });
-        set_density(i, sum);
+      case DensityForm::number_density: {
+        // sum_j m_j W_ij (summation) or sum_j W_ij (number density), the particle's own term apart.
+        const bool masses = form == DensityForm::summation;
+        if constexpr (pair_loops_in_lanes) {
+          Lanes lanes(0.0);
+          const double* m = p.m.data();
+          neighbours_.for_each_neighbour_block(
+              i, p.x.data(), p.y.data(),
+              [&](const LaneIndices& j, const Lanes&, const Lanes&, const Lanes& r2, LaneMask inside)
+                  __attribute__((always_inline)) {
+                    Lanes w = kernel.value(square_root(r2));
+                    if (masses) w *= gather(m, j);
+                    where(!inside, w) = 0.0;
+                    lanes += w;
+                  });
+          sum = stdx::reduce(lanes);
+        } else {
+          neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t j, double, double, double r2) {
+            sum += (masses ? p.m[j] : 1.0) * kernel.value(std::sqrt(r2));
+          });
+        }
+        set_density(i, masses ? p.m[i] * w0 + sum : p.m[i] * (w0 + sum));
         break;
-      case DensityForm::number_density:
-        sum = w0;
-        neighbours_.for_each_neighbour(i, p.x, p.y, [&](std::uint32_t, double, double, double r2) {
-          sum += kernel.value(std::sqrt(r2));
-        });
-        set_density(i, p.m[i] * sum);
-        break;
+      }
       case DensityForm::normalised_summation:
         sum = p.m[i] * w0;
         volume_sum = p.m[i] / p.rho[i] * w0;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "lanes.h"
+
 namespace sph {
 
 enum class KernelType { cubic_spline, quintic_spline, wendland_c2 };
@@ -44,6 +46,21 @@ struct CubicSpline {
     }
     return 0.0;
   }
+  // The same in SIMD lanes.
+  [[gnu::always_inline]] Lanes value(Lanes r) const {
+    const Lanes q = r * inv_h, s = 2.0 - q;
+    Lanes w = alpha * 0.25 * s * s * s;
+    where(q < 1.0, w) = alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    where(!(q < 2.0), w) = 0.0;
+    return w;
+  }
+  [[gnu::always_inline]] Lanes derivative(Lanes r) const {
+    const Lanes q = r * inv_h, s = 2.0 - q;
+    Lanes dw = -alpha * inv_h * 0.75 * s * s;
+    where(q < 1.0, dw) = alpha * inv_h * (-3.0 * q + 2.25 * q * q);
+    where(!(q < 2.0), dw) = 0.0;
+    return dw;
+  }
 
   double h, inv_h, alpha;
 };
@@ -70,12 +87,25 @@ struct QuinticSpline {
     return alpha * inv_h * (-5.0 * pow4(positive(3.0 - q)) + 30.0 * pow4(positive(2.0 - q)) - 75.0 * pow4(positive(1.0 - q)));
   }
 
+  // The same in SIMD lanes.
+  [[gnu::always_inline]] Lanes value(Lanes r) const {
+    const Lanes q = r * inv_h;
+    return alpha * (pow5(positive(3.0 - q)) - 6.0 * pow5(positive(2.0 - q)) + 15.0 * pow5(positive(1.0 - q)));
+  }
+  [[gnu::always_inline]] Lanes derivative(Lanes r) const {
+    const Lanes q = r * inv_h;
+    return alpha * inv_h * (-5.0 * pow4(positive(3.0 - q)) + 30.0 * pow4(positive(2.0 - q)) - 75.0 * pow4(positive(1.0 - q)));
+  }
+
   double h, inv_h, alpha;
 
  private:
   static double positive(double s) { return s > 0.0 ? s : 0.0; }
-  static double pow4(double s) { const double s2 = s * s; return s2 * s2; }
-  static double pow5(double s) { return pow4(s) * s; }
+  [[gnu::always_inline]] static Lanes positive(Lanes s) { return stdx::max(s, Lanes(0.0)); }
+  template <class T>
+  static T pow4(T s) { const T s2 = s * s; return s2 * s2; }
+  template <class T>
+  static T pow5(T s) { return pow4(s) * s; }
 };
 
 // Wendland C2 (Wendland 1995; Dehnen & Aly 2012 for its immunity to the pairing instability):
@@ -100,6 +130,19 @@ struct WendlandC2 {
     if (q >= 2.0) return 0.0;
     const double s = 1.0 - 0.5 * q;
     return -5.0 * alpha * inv_h * q * s * s * s;
+  }
+  // The same in SIMD lanes.
+  [[gnu::always_inline]] Lanes value(Lanes r) const {
+    const Lanes q = r * inv_h, s = 1.0 - 0.5 * q, s2 = s * s;
+    Lanes w = alpha * s2 * s2 * (1.0 + 2.0 * q);
+    where(q >= 2.0, w) = 0.0;
+    return w;
+  }
+  [[gnu::always_inline]] Lanes derivative(Lanes r) const {
+    const Lanes q = r * inv_h, s = 1.0 - 0.5 * q;
+    Lanes dw = -5.0 * alpha * inv_h * q * s * s * s;
+    where(q >= 2.0, dw) = 0.0;
+    return dw;
   }
 
   double h, inv_h, alpha;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "lanes.h"
 #include "step_policies.h"
 #include "viscous_force.h"
 #include "wall_models.h"
@@ -80,6 +81,9 @@ void Simulation::momentum_pass() {
   ViscousOperator& op = viscous_operator_;
   if constexpr (implicit) op.resize(n, neighbours_.entries());
   const double radius2 = neighbours_.radius_squared();
+  // The pair loop in SIMD lanes where the pair holds nothing but what they compute.
+  const bool lanes = pair_loops_in_lanes && !multiphase && viscous == ViscousTerm::morris && !riemann && !correct &&
+                     !(xsph > 0.0);
   std::uint64_t pairs = 0;
   double max_a2 = 0.0;
 #pragma omp parallel reduction(+ : pairs) reduction(max : max_a2)
@@ -190,6 +194,49 @@ void Simulation::momentum_pass() {
       op.wall_diagonal[i] = wall_diagonal;
       op.wall_source_x[i] = wall_source_x;
       op.wall_source_y[i] = wall_source_y;
+    } else if (lanes) {
+      // One phase, Morris's viscous term, nothing else in the pair: the same sums in SIMD lanes
+      // (sph/lanes.h), eight neighbours at a time.
+      Lanes lane_ax(0.0), lane_ay(0.0), lane_viscous_x(0.0), lane_viscous_y(0.0);
+      const double vx_i = p.vx[i], vy_i = p.vy[i], mu_i = p.mu[i], rho_i = p.rho[i];
+      neighbours_.for_each_neighbour_block(
+          i, p.x.data(), p.y.data(),
+          [&](const LaneIndices& j, const Lanes& dx, const Lanes& dy, const Lanes& r2, LaneMask inside) __attribute__((always_inline)) {
+            const Lanes r = square_root(r2), dw = kernel.derivative(r), f = dw / r;
+            const Lanes m_j = gather(p.m.data(), j), rho_j = gather(p.rho.data(), j);
+            Lanes pressure = -m_j * (pi_over_rho2 + gather(p.p.data(), j) / (rho_j * rho_j)) * f;
+            Lanes vx = vx_i - gather(p.vx.data(), j), vy = vy_i - gather(p.vy.data(), j);
+            if constexpr (wall != WallModel::dummy) {
+              const Lanes wall_j([&](auto l) { return is_wall(p.kind[j[l]]) ? 1.0 : 0.0; });
+              const LaneMask walls = wall_j > 0.5 && inside;
+              if (stdx::any_of(walls)) {
+                if constexpr (wall == WallModel::morris) {
+                  // v_A - v_B = beta (v_A - v_w), morris_wall_factor's beta in lanes
+                  const Lanes d_b = gather(p.wall_depth.data(), j);
+                  const Lanes d_a = dx * gather(p.wall_nx.data(), j) + dy * gather(p.wall_ny.data(), j) - d_b;
+                  Lanes beta = stdx::min(Lanes(beta_max), 1.0 + d_b / d_a);
+                  where(!(d_a > 0.0), beta) = beta_max;
+                  where(walls, vx) = beta * vx;
+                  where(walls, vy) = beta * vy;
+                } else {
+                  where(walls, vx) = vx_i - gather(p.ghost_vx.data(), j);
+                  where(walls, vy) = vy_i - gather(p.ghost_vy.data(), j);
+                }
+              }
+            }
+            Lanes coefficient = m_j * (mu_i + gather(p.mu.data(), j)) * r * dw / (rho_i * rho_j * (r2 + eta2));
+            where(!inside, pressure) = 0.0;
+            where(!inside, coefficient) = 0.0;
+            lane_ax += pressure * dx;
+            lane_ay += pressure * dy;
+            lane_viscous_x += coefficient * vx;
+            lane_viscous_y += coefficient * vy;
+            my_pairs += static_cast<std::uint64_t>(stdx::popcount(inside));
+          });
+      ax = stdx::reduce(lane_ax);
+      ay = stdx::reduce(lane_ay);
+      viscous_x = stdx::reduce(lane_viscous_x);
+      viscous_y = stdx::reduce(lane_viscous_y);
     } else {
       (void)radius2;
       neighbours_.for_each_neighbour(i, p.x, p.y,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cell_list.h"
+#include "lanes.h"
 
 namespace sph {
 
@@ -72,6 +73,32 @@ class NeighbourList {
       f(k, j, dx, dy, dx * dx + dy * dy);
     }
   }
+  // i's list in blocks of lane_count entries (sph/lanes.h): f(j, dx, dy, r2, inside) with each
+  // lane's neighbour j, its separation (minimum image) and whether it is within the support
+  // radius; the last block's lanes past the list's end repeat its last entry, outside.
+  template <class F>
+  [[gnu::always_inline]] void for_each_neighbour_block(std::size_t i, const double* x, const double* y, F&& f) const {
+    const Lanes xi(x[i]), yi(y[i]);
+    const double period_x = domain_.period_x, half_x = 0.5 * period_x;
+    const double period_y = domain_.periodic_y ? domain_.period_y() : 0.0;
+    const std::uint32_t begin = start_[i], end = start_[i + 1];
+    const Lanes lane_number([](auto l) { return double(l); });
+    for (std::uint32_t k0 = begin; k0 < end; k0 += lane_count) {
+      LaneIndices j;
+      for (int l = 0; l < lane_count; ++l) j[l] = neighbours_[std::min<std::uint32_t>(k0 + l, end - 1)];
+      Lanes dx = xi - gather(x, j), dy = yi - gather(y, j);
+      where(dx > half_x, dx) -= period_x;
+      where(dx < -half_x, dx) += period_x;
+      if (domain_.periodic_y) {
+        where(dy > 0.5 * period_y, dy) -= period_y;
+        where(dy < -0.5 * period_y, dy) += period_y;
+      }
+      const Lanes r2 = dx * dx + dy * dy;
+      const LaneMask in_list = lane_number < double(end - k0);
+      f(j, dx, dy, r2, in_list && r2 < radius2_);
+    }
+  }
+
   std::uint32_t entries_begin(std::size_t i) const { return start_[i]; }
   std::uint32_t entries_end(std::size_t i) const { return start_[i + 1]; }
   std::uint32_t entry(std::uint32_t k) const { return neighbours_[k]; }
