@@ -67,7 +67,11 @@ if(RBC_SPH_MARCH AND NOT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}" MATCHES
     message(FATAL_ERROR "RBC_SPH_MARCH = '${RBC_SPH_MARCH}': the compiler refuses -march=${RBC_SPH_MARCH}; allowed: "
                         "an architecture it knows (native, x86-64-v2, ...) or empty for RBC_MARCH's")
   endif()
-  set(RBC_SPH_COMPILE_OPTIONS $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<NOT:$<CONFIG:Debug>>>:-march=${RBC_SPH_MARCH}>)
+  # No contraction of a * b + c into one rounding: a loop the compiler vectorises over the particles
+  # would otherwise round its vector body and its scalar remainder differently, and a particle's
+  # bits would depend on which thread's range it fell in.
+  set(RBC_SPH_COMPILE_OPTIONS $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<NOT:$<CONFIG:Debug>>>:-march=${RBC_SPH_MARCH}>
+                              -ffp-contract=off)
 endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)

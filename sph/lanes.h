@@ -29,9 +29,13 @@ using LaneIndices = std::uint32_t[lane_count];
 
 // The square root of each lane. GCC 12's AVX-512 square root starts from an undefined register,
 // which -Wmaybe-uninitialized takes for a read of one (GCC bug 105593): silenced here alone.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 [[gnu::always_inline]] inline Lanes square_root(const Lanes& x) { return stdx::sqrt(x); }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 }  // namespace sph
