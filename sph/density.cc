@@ -59,7 +59,7 @@ void Simulation::density_pass(double dt, DensityForm form) {
           const double* m = p.m.data();
           neighbours_.for_each_neighbour_block(
               i, p.x.data(), p.y.data(),
-              [&](const LaneIndices& j, const Lanes&, const Lanes&, const Lanes& r2, LaneMask inside)
+              [&](std::uint32_t, const LaneIndices& j, const Lanes&, const Lanes&, const Lanes& r2, LaneMask inside)
                   __attribute__((always_inline)) {
                     Lanes w = kernel.value(square_root(r2));
                     if (masses) w *= gather(m, j);

@@ -81,8 +81,9 @@ void Simulation::momentum_pass() {
   ViscousOperator& op = viscous_operator_;
   if constexpr (implicit) op.resize(n, neighbours_.entries());
   const double radius2 = neighbours_.radius_squared();
-  // The pair loop in SIMD lanes where the pair holds nothing but what they compute.
-  const bool lanes = pair_loops_in_lanes && !multiphase && viscous == ViscousTerm::morris && !riemann && !correct &&
+  // The pair loop in SIMD lanes where the pair holds nothing but what they compute: the pressure,
+  // the repulsion and Morris's viscous term, explicit or the implicit operator's weights.
+  const bool lanes = pair_loops_in_lanes && (viscous == ViscousTerm::morris || implicit) && !riemann && !correct &&
                      !(xsph > 0.0);
   std::uint64_t pairs = 0;
   double max_a2 = 0.0;
@@ -185,7 +186,118 @@ void Simulation::momentum_pass() {
         xsph_y -= w * (p.vy[i] - p.vy[j]);
       }
     };
-    if constexpr (implicit) {
+    if (lanes) {
+      // Nothing in the pair but the pressure, the repulsion and Morris's viscous term: the same
+      // sums in SIMD lanes (sph/lanes.h), eight list entries at a time.
+      Lanes lane_ax(0.0), lane_ay(0.0), lane_viscous_x(0.0), lane_viscous_y(0.0);
+      Lanes lane_wall_diagonal(0.0), lane_wall_source_x(0.0), lane_wall_source_y(0.0);
+      const double vx_i = p.vx[i], vy_i = p.vy[i], mu_i = p.mu[i], rho_i = p.rho[i], p_i = p.p[i], m_i = p.m[i];
+      const std::uint32_t end = neighbours_.entries_end(i);
+      neighbours_.for_each_neighbour_block(
+          i, p.x.data(), p.y.data(),
+          [&](std::uint32_t k0, const LaneIndices& j, const Lanes& dx, const Lanes& dy, const Lanes& r2,
+              LaneMask inside) __attribute__((always_inline)) {
+            const Lanes r = square_root(r2), dw = kernel.derivative(r), f = dw / r;
+            const Lanes m_j = gather(p.m.data(), j), rho_j = gather(p.rho.data(), j), p_j = gather(p.p.data(), j);
+            const Lanes mu_j = gather(p.mu.data(), j);
+            const Lanes kind_j([&](auto l) { return double(p.kind[j[l]]); });
+            const LaneMask walls = kind_j == double(Kind::wall) && inside;
+            Lanes pressure, coefficient;
+            if constexpr (multiphase) {
+              const Lanes v_j = m_j / rho_j, volumes = (v_i * v_i + v_j * v_j) * inv_m_i;
+              pressure = -volumes * (rho_j * p_i + rho_i * p_j) / (rho_i + rho_j) * f;
+              const Lanes mu_ij = harmonic ? 2.0 * mu_i * mu_j / (mu_i + mu_j) : 0.5 * (mu_i + mu_j);
+              coefficient = volumes * mu_ij * r * dw / (r2 + eta2);
+              // The repulsion, r0 from a membrane or wall particle, r0 / 2 between two fluid ones.
+              Lanes range(r0);
+              if (!membrane_i) where(kind_j == double(Kind::fluid) || kind_j == double(Kind::cytoplasm), range) = 0.5 * r0;
+              LaneMask near = inside && r < range;
+              if (stdx::any_of(near)) {
+                if (membrane_i) {
+                  const std::int32_t ring_i = p.ring[i], cell_i = p.cell[i], ring_size = ring_sizes[cell_i];
+                  const Lanes on_ring([&](auto l) {
+                    const std::uint32_t jl = j[l];
+                    if (p.kind[jl] != Kind::membrane || p.cell[jl] != cell_i) return 0.0;
+                    const std::int32_t d = std::abs(ring_i - p.ring[jl]);
+                    return d == 1 || d == ring_size - 1 ? 1.0 : 0.0;
+                  });
+                  near = near && on_ring < 0.5;
+                }
+                const Lanes s2 = range * range / r2, s4 = s2 * s2;
+                Lanes push = repulsion * (s4 * s4 * s4 - s4) / r2 * inv_m_i;
+                where(!near, push) = 0.0;
+                lane_ax += push * dx;
+                lane_ay += push * dy;
+              }
+            } else {
+              pressure = -m_j * (pi_over_rho2 + p_j / (rho_j * rho_j)) * f;
+              coefficient = m_j * (mu_i + mu_j) * r * dw / (rho_i * rho_j * (r2 + eta2));
+            }
+            where(!inside, pressure) = 0.0;
+            where(!inside, coefficient) = 0.0;
+            lane_ax += pressure * dx;
+            lane_ay += pressure * dy;
+            my_pairs += static_cast<std::uint64_t>(stdx::popcount(inside));
+            // Morris walls: the velocity difference to a wall neighbour extrapolated by beta
+            // (wall_models.h, morris_wall_factor)
+            Lanes beta(1.0);
+            const bool any_wall = stdx::any_of(walls);
+            if constexpr (wall == WallModel::morris) {
+              if (any_wall) {
+                const Lanes d_b = gather(p.wall_depth.data(), j);
+                const Lanes d_a = dx * gather(p.wall_nx.data(), j) + dy * gather(p.wall_ny.data(), j) - d_b;
+                where(walls, beta) = stdx::min(Lanes(beta_max), 1.0 + d_b / d_a);
+                where(walls && !(d_a > 0.0), beta) = beta_max;
+              }
+            }
+            if constexpr (implicit) {
+              // The operator's weights w_ij = -m_i c_ij of this block's entries, a wall
+              // neighbour's on the diagonal and in the source instead (as the scalar pair above).
+              const Lanes w = -m_i * coefficient;
+              Lanes weight = w;
+              where(walls, weight) = 0.0;
+              const std::uint32_t count = std::min<std::uint32_t>(lane_count, end - k0);
+              if (count == lane_count) {
+                weight.copy_to(op.weight.data() + k0, stdx::element_aligned);
+              } else {
+                for (std::uint32_t l = 0; l < count; ++l) op.weight[k0 + l] = weight[l];
+              }
+              if (any_wall) {
+                Lanes wall_w = w * beta;
+                where(!walls, wall_w) = 0.0;
+                const double* gx = wall == WallModel::adami ? p.ghost_vx.data() : p.vx.data();
+                const double* gy = wall == WallModel::adami ? p.ghost_vy.data() : p.vy.data();
+                lane_wall_diagonal += wall_w;
+                lane_wall_source_x += wall_w * gather(gx, j);
+                lane_wall_source_y += wall_w * gather(gy, j);
+              }
+            } else {
+              // v_ij, with the wall model's velocity for a wall neighbour (wall_models.h)
+              Lanes vx = vx_i - gather(p.vx.data(), j), vy = vy_i - gather(p.vy.data(), j);
+              if constexpr (wall == WallModel::morris) {
+                vx *= beta;
+                vy *= beta;
+              } else if constexpr (wall == WallModel::adami) {
+                if (any_wall) {
+                  where(walls, vx) = vx_i - gather(p.ghost_vx.data(), j);
+                  where(walls, vy) = vy_i - gather(p.ghost_vy.data(), j);
+                }
+              }
+              lane_viscous_x += coefficient * vx;
+              lane_viscous_y += coefficient * vy;
+            }
+          });
+      ax = stdx::reduce(lane_ax);
+      ay = stdx::reduce(lane_ay);
+      if constexpr (implicit) {
+        op.wall_diagonal[i] = stdx::reduce(lane_wall_diagonal);
+        op.wall_source_x[i] = stdx::reduce(lane_wall_source_x);
+        op.wall_source_y[i] = stdx::reduce(lane_wall_source_y);
+      } else {
+        viscous_x = stdx::reduce(lane_viscous_x);
+        viscous_y = stdx::reduce(lane_viscous_y);
+      }
+    } else if constexpr (implicit) {
       // Every list entry, so that the operator's weights are indexed like the list.
       neighbours_.for_each_entry(i, p.x, p.y, [&](std::uint32_t k, std::uint32_t j, double dx, double dy, double r2) {
         op.weight[k] = 0.0;
@@ -194,49 +306,6 @@ void Simulation::momentum_pass() {
       op.wall_diagonal[i] = wall_diagonal;
       op.wall_source_x[i] = wall_source_x;
       op.wall_source_y[i] = wall_source_y;
-    } else if (lanes) {
-      // One phase, Morris's viscous term, nothing else in the pair: the same sums in SIMD lanes
-      // (sph/lanes.h), eight neighbours at a time.
-      Lanes lane_ax(0.0), lane_ay(0.0), lane_viscous_x(0.0), lane_viscous_y(0.0);
-      const double vx_i = p.vx[i], vy_i = p.vy[i], mu_i = p.mu[i], rho_i = p.rho[i];
-      neighbours_.for_each_neighbour_block(
-          i, p.x.data(), p.y.data(),
-          [&](const LaneIndices& j, const Lanes& dx, const Lanes& dy, const Lanes& r2, LaneMask inside) __attribute__((always_inline)) {
-            const Lanes r = square_root(r2), dw = kernel.derivative(r), f = dw / r;
-            const Lanes m_j = gather(p.m.data(), j), rho_j = gather(p.rho.data(), j);
-            Lanes pressure = -m_j * (pi_over_rho2 + gather(p.p.data(), j) / (rho_j * rho_j)) * f;
-            Lanes vx = vx_i - gather(p.vx.data(), j), vy = vy_i - gather(p.vy.data(), j);
-            if constexpr (wall != WallModel::dummy) {
-              const Lanes wall_j([&](auto l) { return is_wall(p.kind[j[l]]) ? 1.0 : 0.0; });
-              const LaneMask walls = wall_j > 0.5 && inside;
-              if (stdx::any_of(walls)) {
-                if constexpr (wall == WallModel::morris) {
-                  // v_A - v_B = beta (v_A - v_w), morris_wall_factor's beta in lanes
-                  const Lanes d_b = gather(p.wall_depth.data(), j);
-                  const Lanes d_a = dx * gather(p.wall_nx.data(), j) + dy * gather(p.wall_ny.data(), j) - d_b;
-                  Lanes beta = stdx::min(Lanes(beta_max), 1.0 + d_b / d_a);
-                  where(!(d_a > 0.0), beta) = beta_max;
-                  where(walls, vx) = beta * vx;
-                  where(walls, vy) = beta * vy;
-                } else {
-                  where(walls, vx) = vx_i - gather(p.ghost_vx.data(), j);
-                  where(walls, vy) = vy_i - gather(p.ghost_vy.data(), j);
-                }
-              }
-            }
-            Lanes coefficient = m_j * (mu_i + gather(p.mu.data(), j)) * r * dw / (rho_i * rho_j * (r2 + eta2));
-            where(!inside, pressure) = 0.0;
-            where(!inside, coefficient) = 0.0;
-            lane_ax += pressure * dx;
-            lane_ay += pressure * dy;
-            lane_viscous_x += coefficient * vx;
-            lane_viscous_y += coefficient * vy;
-            my_pairs += static_cast<std::uint64_t>(stdx::popcount(inside));
-          });
-      ax = stdx::reduce(lane_ax);
-      ay = stdx::reduce(lane_ay);
-      viscous_x = stdx::reduce(lane_viscous_x);
-      viscous_y = stdx::reduce(lane_viscous_y);
     } else {
       (void)radius2;
       neighbours_.for_each_neighbour(i, p.x, p.y,

@@ -73,7 +73,8 @@ class NeighbourList {
       f(k, j, dx, dy, dx * dx + dy * dy);
     }
   }
-  // i's list in blocks of lane_count entries (sph/lanes.h): f(j, dx, dy, r2, inside) with each
+  // i's list in blocks of lane_count entries (sph/lanes.h): f(k0, j, dx, dy, r2, inside) with the
+  // block's first entry k0 (its lanes are entries k0, k0 + 1, ... up to entries_end(i)), each
   // lane's neighbour j, its separation (minimum image) and whether it is within the support
   // radius; the last block's lanes past the list's end repeat its last entry, outside.
   template <class F>
@@ -95,7 +96,7 @@ class NeighbourList {
       }
       const Lanes r2 = dx * dx + dy * dy;
       const LaneMask in_list = lane_number < double(end - k0);
-      f(j, dx, dy, r2, in_list && r2 < radius2_);
+      f(k0, j, dx, dy, r2, in_list && r2 < radius2_);
     }
   }
 

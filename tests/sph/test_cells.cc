@@ -3,10 +3,12 @@
 // half a period apart move as one cell does in a channel of half the period (the bookkeeping of
 // rings, membranes and forces per cell), their membranes repel each other's particles even at
 // ring positions that would be neighbours on one ring, any two particles closer than the
-// repulsion's range repel (fluid and walls too; two fluid particles within half of it), and a
-// cell's particle inside another cell is a leak that names the overlap.
+// repulsion's range repel (fluid and walls too; two fluid particles within half of it), a cell's
+// particle inside another cell is a leak that names the overlap, and the momentum pass in SIMD
+// lanes gives the scalar loop's forces to round-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -146,6 +148,44 @@ TEST(Cells, TwoCellsHalfAPeriodApartMoveAsOneCellInHalfThePeriod) {
   // coordinate is 2e-21 m; some hundred steps of it stay far below 1e-10 of a spacing (5e-17 m).
   EXPECT_LT(largest_distance(c, c0, 0.0), 1e-10 * dx);
   EXPECT_LT(largest_distance(c, c1, 10e-6), 1e-10 * dx);
+}
+
+TEST(Cells, TheMomentumPassInSimdLanesGivesTheScalarPairsForcesToRoundOff) {
+  // The pair loop takes the list eight entries at a time where the build has the registers for it
+  // (sph/lanes.h) and one entry at a time where a pair holds more (XSPH among it). At an XSPH
+  // factor of 1e-300 the correction, some 1e-303 m/s, is below the last bit of every velocity it is
+  // added to, so the two loops compute the same forces summed in another order: the cell's
+  // plasma, cytoplasm, membrane and walls, the explicit viscous force and the implicit one.
+  for (sph::ViscousIntegration integration :
+       {sph::ViscousIntegration::explicit_step, sph::ViscousIntegration::crank_nicolson}) {
+    auto scene = [&](double xsph) {
+      const sph::ProfiledChannel channel = straight(10e-6);
+      sph::ChannelParticles fill = sph::fill_profiled_channel(channel, dx, 3, {1e3, 1e-3});
+      sph::add_cell(fill, channel, ellipse(2e-6, 2e-6, ring_size, 5.25e-6, 5e-6), phases);
+      sph::set_masses_from_number_density(fill.particles, fill.domain, sph::KernelType::quintic_spline, dx);
+      sph::Physics ph = physics();
+      ph.viscous_integration = integration;
+      ph.implicit_viscosity_tolerance = 1e-13;
+      ph.xsph_epsilon = xsph;
+      sph::Simulation s(fill.particles, ph, fill.domain, sph::make_membrane(rest, laws()));
+      s.advance_to(2e-7);
+      return s;
+    };
+    const sph::Simulation lanes = scene(0.0), scalar = scene(1e-300);
+    ASSERT_EQ(lanes.steps(), scalar.steps());
+    const sph::Particles &a = lanes.particles(), &b = scalar.particles();
+    double largest_a = 0.0, largest_v = 0.0, difference_a = 0.0, difference_v = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.id[i], b.id[i]);
+      largest_a = std::max(largest_a, std::hypot(a.ax[i], a.ay[i]));
+      largest_v = std::max(largest_v, std::hypot(a.vx[i], a.vy[i]));
+      difference_a = std::max(difference_a, std::hypot(a.ax[i] - b.ax[i], a.ay[i] - b.ay[i]));
+      difference_v = std::max(difference_v, std::hypot(a.vx[i] - b.vx[i], a.vy[i] - b.vy[i]));
+    }
+    EXPECT_GT(largest_v, 0.0);
+    EXPECT_LT(difference_a, 1e-10 * largest_a) << sph::to_string(integration);
+    EXPECT_LT(difference_v, 1e-10 * largest_v) << sph::to_string(integration);
+  }
 }
 
 TEST(Cells, MembranesOfTwoCellsRepelAtRingPositionsThatWouldBeNeighboursOnOneRing) {
