@@ -32,9 +32,11 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rbc_study_test;
 
-// Two resolutions, five snapshots each, checkpoints every 0.05 s, and the plots.
+// Two resolutions, five snapshots each, a checkpoint at the end of each, and the plots. (With
+// checkpoints by the wall clock, how many a run writes, and so how full a disk it leaves, would
+// depend on how fast the machine runs it.)
 const std::string study_arguments =
-    "run poiseuille-convergence --quick --set resolutions=10,20 --threads 1 --checkpoint-interval 0.05";
+    "run poiseuille-convergence --quick --set resolutions=10,20 --threads 1 --checkpoint-interval 0";
 
 std::string uninterrupted_run() {
   static const std::string folder = [] {
@@ -47,11 +49,12 @@ std::string uninterrupted_run() {
   return folder;
 }
 
-// The bytes of the files in a folder, and what a tmpfs charges for them (whole 4 kB pages).
+// The bytes of a results folder's files but the plots (whose size depends on the machine's fonts
+// and image libraries), and what a tmpfs charges for them (whole 4 kB pages).
 std::uintmax_t bytes_in(const std::string& folder, bool in_pages) {
   std::uintmax_t total = 0;
   for (const auto& entry : fs::recursive_directory_iterator(folder))
-    if (entry.is_regular_file()) {
+    if (entry.is_regular_file() && entry.path().parent_path().filename() != "plots") {
       const std::uintmax_t size = entry.file_size();
       total += in_pages ? (size + 4095) / 4096 * 4096 : size;
     }
@@ -154,23 +157,25 @@ TEST_P(FullDisk, EndsWithItsExitCodeNamingTheFileAndRestartEndsBitwise) {
   expect_same_results(reference, folder);
 }
 
-// Points of the run the disk fills at: the first checkpoints, the snapshots, the second
-// resolution's checkpoints, and (the two generations of checkpoints still there, so more than the
-// finished run's files) results.h5 and the tables. The injected disk counts every byte written,
-// the files rewritten too, and so fills earlier; with it, a quota exceeded, an I/O error and a
-// permission withdrawn part-way (which root cannot be refused otherwise).
+// Points of the run the disk fills at, as fractions of the finished run's files without its
+// plots (the checkpoints, removed at the end, are more than half of what the run holds at once):
+// the first resolution's checkpoint, the second's snapshots, its checkpoint, results.h5 and the
+// tables; each fraction the middle of the range of disk sizes that fills there. The injected disk
+// counts every byte written, the files rewritten too, and so fills earlier; with it, a quota
+// exceeded, an I/O error and a permission withdrawn part-way (which root cannot be refused
+// otherwise).
 INSTANTIATE_TEST_SUITE_P(Faults, FullDisk,
-                         ::testing::Values(DiskCase{false, 0.15}, DiskCase{false, 0.4}, DiskCase{false, 0.7},
-                                           DiskCase{false, 1.1}, DiskCase{false, 1.2}, DiskCase{true, 0.05},
-                                           DiskCase{true, 0.3}, DiskCase{true, 0.8},
-                                           DiskCase{true, 0.3, "EDQUOT", "Disk quota exceeded"},
-                                           DiskCase{true, 0.3, "EIO", "Input/output error"},
-                                           DiskCase{true, 0.3, "EACCES", "Permission denied"}),
+                         ::testing::Values(DiskCase{false, 0.39}, DiskCase{false, 0.68}, DiskCase{false, 1.17},
+                                           DiskCase{false, 1.71}, DiskCase{false, 1.98}, DiskCase{true, 0.12},
+                                           DiskCase{true, 0.82}, DiskCase{true, 1.5},
+                                           DiskCase{true, 0.82, "EDQUOT", "Disk quota exceeded"},
+                                           DiskCase{true, 0.82, "EIO", "Input/output error"},
+                                           DiskCase{true, 0.82, "EACCES", "Permission denied"}),
                          case_name);
 
 TEST(Faults, AFullDiskUnderATwoRankSweepEndsEveryRankWithExitCode5AndOneRankFinishesItBitwise) {
   const std::string reference = uninterrupted_run();
-  const std::uintmax_t size = static_cast<std::uintmax_t>(0.4 * bytes_in(reference, true));
+  const std::uintmax_t size = static_cast<std::uintmax_t>(0.88 * bytes_in(reference, true));
   SmallDisk small(fresh_folder("faults_two_ranks"), size, false);
   const std::string folder = small.folder() + "/results";
   const Outcome full = run_command(small.environment() + "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
