@@ -16,9 +16,10 @@ ImplicitViscosity::ImplicitViscosity(double theta, double tolerance, int max_ite
   if (max_iterations < 1) throw std::invalid_argument("implicit_viscosity_max_iterations must be >= 1");
 }
 
-// Row u of the matrix (the particle i = particle_[u]): the diagonal and one value per neighbour
-// of i that is not a wall, in ascending column (the lists are in ascending j, and the unknowns
-// number the particles in order).
+// Room for row u of the matrix (the particle i = particle_[u]): the diagonal and one value per
+// neighbour of i that is not a wall. Each kick fills a row with the diagonal and the neighbours
+// within the support (the list's skin holds more), in ascending column (the lists are in
+// ascending j, and the unknowns number the particles in order).
 void ImplicitViscosity::build_pattern(const Particles& p, const NeighbourList& list) {
   const std::size_t n = p.size();
   unknown_.assign(n, -1);
@@ -37,30 +38,9 @@ void ImplicitViscosity::build_pattern(const Particles& p, const NeighbourList& l
       if (unknown_[list.entry(k)] >= 0) ++count;
     row_start_[u + 1] = row_start_[u] + count;
   }
+  row_end_.assign(row_start_.begin(), row_start_.end() - 1);
   column_.resize(row_start_[unknowns]);
   value_.resize(row_start_[unknowns]);
-  slot_.assign(list.entries(), -1);
-  diagonal_slot_.resize(unknowns);
-  for (std::int32_t u = 0; u < unknowns; ++u) {
-    const std::size_t i = particle_[u];
-    std::int32_t s = row_start_[u];
-    bool diagonal_placed = false;
-    for (std::uint32_t k = list.entries_begin(i); k < list.entries_end(i); ++k) {
-      const std::int32_t c = unknown_[list.entry(k)];
-      if (c < 0) continue;
-      if (!diagonal_placed && c > u) {
-        diagonal_slot_[u] = s;
-        column_[s++] = u;
-        diagonal_placed = true;
-      }
-      slot_[k] = s;
-      column_[s++] = c;
-    }
-    if (!diagonal_placed) {
-      diagonal_slot_[u] = s;
-      column_[s++] = u;
-    }
-  }
   inverse_diagonal_.resize(unknowns);
   for (int c = 0; c < 2; ++c) {
     rhs_[c].resize(unknowns);
@@ -128,17 +108,31 @@ bool ImplicitViscosity::kick(Particles& p, const NeighbourList& list, const Visc
         const std::size_t i = particle_[u];
         double diagonal = op.wall_diagonal[i];
         double kv_x = op.wall_diagonal[i] * p.vx[i], kv_y = op.wall_diagonal[i] * p.vy[i];
+        // The row's entries: the neighbours that are unknowns and within the support (a zero
+        // weight, beyond it, adds nothing to any sum), the diagonal in its place by column.
+        std::int32_t s = row_start_[u], diagonal_slot = -1;
         for (std::uint32_t e = list.entries_begin(i); e < list.entries_end(i); ++e) {
-          if (slot_[e] < 0) continue;
-          const double w = op.weight[e];
           const std::uint32_t j = list.entry(e);
-          value_[slot_[e]] = -implicit * w;
+          const std::int32_t c = unknown_[j];
+          const double w = op.weight[e];
+          if (c < 0 || w == 0.0) continue;
+          if (diagonal_slot < 0 && c > u) {
+            diagonal_slot = s;
+            column_[s++] = u;
+          }
+          column_[s] = c;
+          value_[s++] = -implicit * w;
           diagonal += w;
           kv_x += w * (p.vx[i] - p.vx[j]);
           kv_y += w * (p.vy[i] - p.vy[j]);
         }
-        value_[diagonal_slot_[u]] = p.m[i] + implicit * diagonal;
-        inverse_diagonal_[u] = 1.0 / value_[diagonal_slot_[u]];
+        if (diagonal_slot < 0) {
+          diagonal_slot = s;
+          column_[s++] = u;
+        }
+        row_end_[u] = s;
+        value_[diagonal_slot] = p.m[i] + implicit * diagonal;
+        inverse_diagonal_[u] = 1.0 / value_[diagonal_slot];
         rhs_[0][u] = tau * (op.wall_source_x[i] - kv_x + p.m[i] * p.ax[i]);
         rhs_[1][u] = tau * (op.wall_source_y[i] - kv_y + p.m[i] * p.ay[i]);
       }
@@ -186,6 +180,7 @@ bool ImplicitViscosity::kick(Particles& p, const NeighbourList& list, const Visc
 ImplicitViscosity::Outcome ImplicitViscosity::conjugate_gradients(std::int32_t blocks) {
   const std::int32_t n = static_cast<std::int32_t>(particle_.size());
   const std::int32_t* row = row_start_.data();
+  const std::int32_t* row_end = row_end_.data();
   const std::int32_t* col = column_.data();
   const double* a = value_.data();
   const double* d = inverse_diagonal_.data();
@@ -206,7 +201,7 @@ ImplicitViscosity::Outcome ImplicitViscosity::conjugate_gradients(std::int32_t b
   // Row v of A times the two components of y.
   auto row_times = [&](std::int32_t v, double* const y[2], double& ay0, double& ay1) {
     ay0 = 0.0, ay1 = 0.0;
-    for (std::int32_t e = row[v]; e < row[v + 1]; ++e) {
+    for (std::int32_t e = row[v]; e < row_end[v]; ++e) {
       ay0 += a[e] * y[0][col[e]];
       ay1 += a[e] * y[1][col[e]];
     }

@@ -81,7 +81,9 @@ class ImplicitViscosity {
 
   // The last kick's system in compressed rows (for tests): A = M + tau theta K over the unknowns,
   // the right-hand sides, and the unknown of each particle (-1 for walls).
+  // Row u's entries are row_start()[u] .. row_end()[u] - 1.
   const std::vector<std::int32_t>& row_start() const { return row_start_; }
+  const std::vector<std::int32_t>& row_end() const { return row_end_; }
   const std::vector<std::int32_t>& column() const { return column_; }
   const std::vector<double>& value() const { return value_; }
   const std::vector<double>& right_hand_side(int component) const { return rhs_[component]; }
@@ -113,9 +115,7 @@ class ImplicitViscosity {
   std::size_t pattern_particles_ = 0;
   std::vector<std::int32_t> unknown_;    // unknown of each particle, -1 for walls
   std::vector<std::uint32_t> particle_;  // particle of each unknown
-  std::vector<std::int32_t> slot_;       // matrix value index of each list entry, -1 for wall neighbours
-  std::vector<std::int32_t> diagonal_slot_;  // per unknown
-  std::vector<std::int32_t> row_start_, column_;
+  std::vector<std::int32_t> row_start_, row_end_, column_;  // the rows' room, the last kick's entries
   std::vector<double> value_, inverse_diagonal_;
   // Per component: right-hand side, increment (the solution), residual r, preconditioned residual
   // u, search direction p, A p (s), A u (w).

@@ -84,7 +84,7 @@ TEST(ImplicitViscosity, ConjugateGradientsSolveTheAssembledSystemAsADirectSolver
     Eigen::SparseMatrix<double, Eigen::RowMajor> a(n, n);
     std::vector<Eigen::Triplet<double>> entries;
     for (int u = 0; u < n; ++u)
-      for (int k = row[u]; k < row[u + 1]; ++k) entries.emplace_back(u, implicit.column()[k], implicit.value()[k]);
+      for (int k = row[u]; k < implicit.row_end()[u]; ++k) entries.emplace_back(u, implicit.column()[k], implicit.value()[k]);
     a.setFromTriplets(entries.begin(), entries.end());
     // Symmetric, with a diagonal that dominates its row (M + tau theta K, K a weighted Laplacian).
     EXPECT_LT((Eigen::SparseMatrix<double>(a) - Eigen::SparseMatrix<double>(a.transpose())).norm(), 1e-14 * a.norm());
