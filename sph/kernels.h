@@ -101,7 +101,10 @@ struct QuinticSpline {
 
  private:
   static double positive(double s) { return s > 0.0 ? s : 0.0; }
-  [[gnu::always_inline]] static Lanes positive(Lanes s) { return stdx::max(s, Lanes(0.0)); }
+  [[gnu::always_inline]] static Lanes positive(Lanes s) {
+    where(!(s > 0.0), s) = 0.0;  // as the scalar's select (stdx::max is not inlined by GCC 12)
+    return s;
+  }
   template <class T>
   static T pow4(T s) { const T s2 = s * s; return s2 * s2; }
   template <class T>

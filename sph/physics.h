@@ -192,7 +192,7 @@ struct Physics {
 
   // Neighbour search: the Verlet skin as a fraction of the support radius, and the number of
   // searches between reorders of the particles into rows (RowOrder: memory locality; 0 never).
-  double neighbour_skin = 0.1;
+  double neighbour_skin = 0.05;
   int reorder_interval = 4;
 
   // How the loops over the particles are split over the threads: in ranges sized by the threads'

@@ -58,9 +58,11 @@ void declare_viscous_integration_parameters(ParameterSet& p) {
                    "h/4 the particle travels in the advection step tau (after Skillen et al. 2013), so that a slow "
                    "flow is hardly shifted",
                    sph::shifting_scale_names());
-  p.declare_real("neighbour_skin", "0.1", "",
+  p.declare_real("neighbour_skin", "0.05", "",
                  "Verlet skin of the neighbour lists over the support radius: a longer list per particle, rebuilt "
-                 "less often (sph/neighbour_list.h)",
+                 "less often (sph/neighbour_list.h; the pair loops in SIMD lanes take the skin's entries too, and "
+                 "0.05 steps the channel 1.15 times and the parachute 1.14 times faster than 0.1, "
+                 "docs/verification/cost-and-performance.md)",
                  0.0, true, 1.0, true);
 }
 
