@@ -16,6 +16,10 @@ constexpr int lane_count = 8;
 // register (AVX2, AVX-512). With two (SSE) the gathers and selects cost more than the lanes save,
 // and the loops stay scalar.
 constexpr bool pair_loops_in_lanes = stdx::native_simd<double>::size() >= 4;
+// Whether the SPH core, as built (RBC_SPH_MARCH), runs its pair loops in lanes: a code built for
+// another instruction set than the core's, such as a test, asks the core rather than
+// pair_loops_in_lanes.
+bool core_pair_loops_in_lanes();
 using Lanes = stdx::fixed_size_simd<double, lane_count>;
 using LaneMask = Lanes::mask_type;
 

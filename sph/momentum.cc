@@ -45,6 +45,14 @@ void Simulation::strain_rate_pass() {
   });
 }
 
+// The repulsion of two particles closer than `range` over m_i, F_ij / m_i = D [(R/r)^12 - (R/r)^4]
+// x_ij / r^2 / m_i (thesis eq. 3.53): the factor of x_ij; T a double or the lanes of eight pairs.
+template <class T>
+[[gnu::always_inline]] inline T repulsion_factor(double strength, const T& range, const T& r2, double inv_m_i) {
+  const T s2 = range * range / r2, s4 = s2 * s2;
+  return strength * (s4 * s4 * s4 - s4) / r2 * inv_m_i;
+}
+
 // Momentum (thesis eq. 3.47; Morris 1997) for every particle but the walls:
 // dv_i/dt = - sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_i W_ij + viscous_i + F(t);
 // with XSPH (thesis eq. 3.52, with v_ij: the thesis' x_ij is a typo) alongside.
@@ -129,8 +137,7 @@ void Simulation::momentum_pass() {
             neighbours_on_ring = d == 1 || d == ring_sizes[p.cell[i]] - 1;
           }
           if (!neighbours_on_ring) {
-            const double s2 = range * range / r2, s4 = s2 * s2;
-            const double push = repulsion * (s4 * s4 * s4 - s4) / r2 * inv_m_i;
+            const double push = repulsion_factor(repulsion, range, r2, inv_m_i);
             ax += push * dx;
             ay += push * dy;
           }
@@ -206,7 +213,7 @@ void Simulation::momentum_pass() {
             if constexpr (multiphase) {
               const Lanes v_j = m_j / rho_j, volumes = (v_i * v_i + v_j * v_j) * inv_m_i;
               pressure = -volumes * (rho_j * p_i + rho_i * p_j) / (rho_i + rho_j) * f;
-              const Lanes mu_ij = harmonic ? 2.0 * mu_i * mu_j / (mu_i + mu_j) : 0.5 * (mu_i + mu_j);
+              const Lanes mu_ij = interface_viscosity(mu_i, mu_j, harmonic);
               coefficient = volumes * mu_ij * r * dw / (r2 + eta2);
               // The repulsion, r0 from a membrane or wall particle, r0 / 2 between two fluid ones.
               Lanes range(r0);
@@ -223,8 +230,7 @@ void Simulation::momentum_pass() {
                   });
                   near = near && on_ring < 0.5;
                 }
-                const Lanes s2 = range * range / r2, s4 = s2 * s2;
-                Lanes push = repulsion * (s4 * s4 * s4 - s4) / r2 * inv_m_i;
+                Lanes push = repulsion_factor(repulsion, range, r2, inv_m_i);
                 where(!near, push) = 0.0;
                 lane_ax += push * dx;
                 lane_ay += push * dy;

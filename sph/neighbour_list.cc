@@ -56,4 +56,6 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
   ++builds_;
 }
 
+bool core_pair_loops_in_lanes() { return pair_loops_in_lanes; }
+
 }  // namespace sph

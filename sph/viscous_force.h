@@ -10,6 +10,13 @@
 
 namespace sph {
 
+// The interface viscosity mu~_ij of two particles (Hu & Adams 2006): harmonic 2 mu_i mu_j /
+// (mu_i + mu_j) or the arithmetic mean; T a double or the lanes of eight pairs (sph/lanes.h).
+template <class T>
+[[gnu::always_inline]] inline T interface_viscosity(double mu_i, const T& mu_j, bool harmonic) {
+  return harmonic ? T(2.0 * mu_i * mu_j / (mu_i + mu_j)) : T(0.5 * (mu_i + mu_j));
+}
+
 // The Morris viscous pair coefficient c_ij of a_i = sum_j c_ij v_ij (c_ij <= 0): Morris 1997,
 // m_j (mu_i + mu_j) r W'(r) / (rho_i rho_j (r^2 + eta^2)); with several phases Hu & Adams 2006,
 // (V_i^2 + V_j^2) / m_i mu~_ij r W'(r) / (r^2 + eta^2), `volumes` = (V_i^2 + V_j^2) / m_i.
@@ -18,7 +25,7 @@ template <bool multiphase>
 inline double viscous_pair_coefficient(const Particles& p, std::size_t i, std::size_t j, double r, double r2,
                                        double dw, double eta2, bool harmonic, double volumes) {
   if constexpr (multiphase) {
-    const double mu_ij = harmonic ? 2.0 * p.mu[i] * p.mu[j] / (p.mu[i] + p.mu[j]) : 0.5 * (p.mu[i] + p.mu[j]);
+    const double mu_ij = interface_viscosity(p.mu[i], p.mu[j], harmonic);
     return volumes * mu_ij * r * dw / (r2 + eta2);
   } else {
     (void)harmonic;

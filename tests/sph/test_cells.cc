@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sph/channel_fill.h"
+#include "sph/lanes.h"
 #include "sph/membrane.h"
 #include "sph/simulation.h"
 
@@ -156,6 +157,7 @@ TEST(Cells, TheMomentumPassInSimdLanesGivesTheScalarPairsForcesToRoundOff) {
   // factor of 1e-300 the correction, some 1e-303 m/s, is below the last bit of every velocity it is
   // added to, so the two loops compute the same forces summed in another order: the cell's
   // plasma, cytoplasm, membrane and walls, the explicit viscous force and the implicit one.
+  if (!sph::core_pair_loops_in_lanes()) GTEST_SKIP() << "this build's pair loops are scalar: nothing to compare";
   for (sph::ViscousIntegration integration :
        {sph::ViscousIntegration::explicit_step, sph::ViscousIntegration::crank_nicolson}) {
     auto scene = [&](double xsph) {
